@@ -1,0 +1,28 @@
+#include "commands.hpp"
+
+#include "kanedyn/io/equations_report.hpp"
+#include "kanedyn/io/model_loader.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace kanedyn::app {
+
+void add_equations_command(CLI::App& app) {
+  struct Options {
+    std::string model;
+    std::vector<std::string> sets;
+    bool latex = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("equations", "Print the derived kinematics, partial velocities, Q and constraint matrices");
+  cmd->add_option("model", o->model, "model file (YAML)")->required();
+  cmd->add_option("--set", o->sets, "override a parameter value: NAME=VALUE (repeatable)");
+  cmd->add_flag("--latex", o->latex, "print LaTeX (align* blocks) instead of plain text");
+  cmd->callback([o] {
+    const kane::System system(io::load_model(o->model, io::parse_overrides(o->sets)));
+    io::print_equations(std::cout, system, o->latex ? io::EquationStyle::latex : io::EquationStyle::plain);
+  });
+}
+
+}  // namespace kanedyn::app

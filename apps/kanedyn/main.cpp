@@ -1,0 +1,24 @@
+#include "commands.hpp"
+
+#include "kanedyn/error.hpp"
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{"kanedyn: constrained multibody dynamics by Kane's method"};
+  app.require_subcommand(1);
+  kanedyn::app::add_impulse_command(app);
+  kanedyn::app::add_equations_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const kanedyn::Error& e) {
+    std::cerr << "kanedyn: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "kanedyn: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

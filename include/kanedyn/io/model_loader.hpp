@@ -1,0 +1,31 @@
+// Model files (format 1, docs/model-format.md) into a Description. Every error names the file,
+// the line and column, the offending name and what was expected.
+#pragma once
+
+#include "kanedyn/model/description.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace YAML { class Node; }
+
+namespace kanedyn::io {
+
+// NAME=VALUE pairs from the command line (--set): a parameter, a state coordinate or speed, or
+// `time`. Applied as the file is read, so checks see the overridden values.
+using Overrides = std::vector<std::pair<std::string, double>>;
+Overrides parse_overrides(const std::vector<std::string>& assignments);
+
+model::Description load_model(const std::string& path, const Overrides& overrides = {});
+model::Description load_model_from_string(const std::string& yaml, const std::string& name_for_errors,
+                                          const Overrides& overrides = {});
+
+// Building blocks shared with the loaders of other sections (simulate, attitude scenarios).
+Location location_of(const YAML::Node& node, const std::string& file);
+// Keys of `node` not in `allowed` are errors naming the nearest allowed key.
+void check_keys(const YAML::Node& node, const std::vector<std::string>& allowed, const std::string& what,
+                const std::string& file);
+double read_number(const YAML::Node& node, const std::string& what, const std::string& file);
+
+}  // namespace kanedyn::io

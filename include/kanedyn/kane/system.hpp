@@ -1,0 +1,142 @@
+// System: the compiled, immutable form of a model. Built once from a Description (derive, then
+// compile), shared freely between threads; every evaluation writes only into a Workspace.
+#pragma once
+
+#include "kanedyn/compile/tape.hpp"
+#include "kanedyn/kane/derivation.hpp"
+#include "kanedyn/model/description.hpp"
+
+#include <Eigen/Dense>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kanedyn::kane {
+
+// Where a point's or body's compiled quantities sit in the kinematic output buffer, and which
+// speeds can move it at all (structural sparsity used by the mass-matrix assembly).
+struct PointLayout {
+  std::size_t J = 0;          // 3 x nu partial velocities (column-major), N components
+  std::size_t v_t = 0;        // 3: velocity remainder (explicit time, X)
+  std::size_t first_speed = 0, last_speed = 0;  // nonzero columns lie in [first, last)
+};
+struct BodyLayout {
+  std::size_t point = 0;      // mass center (index into points)
+  std::size_t Wb = 0;         // 3 x nu partial angular velocities, body components
+  std::size_t w_t = 0;        // 3: angular velocity remainder, body components
+  std::size_t R_NB = 0;       // 9: rotation (column-major)
+  std::size_t mass = 0, inertia = 0;  // 1 and 9 (column-major, body components)
+  std::size_t first_speed = 0, last_speed = 0;  // support of the partial angular velocities
+};
+struct ParticleLayout {
+  std::size_t point = 0;
+  std::size_t mass = 0;
+};
+
+// Which speeds a set of constraint rows eliminates.
+struct ConstraintPartition {
+  std::vector<std::size_t> dependent;    // speed index per constraint row
+  std::vector<std::size_t> independent;  // the remaining speeds, ascending
+  std::vector<std::string> row_names;    // for messages
+};
+
+class System {
+ public:
+  explicit System(const model::Description& description);
+
+  const model::Description& description() const { return *description_; }
+  const Derivation& derivation() const { return *derivation_; }
+  std::size_t nq() const { return nq_; }
+  std::size_t nu() const { return nu_; }
+  std::size_t num_holonomic() const { return num_holonomic_; }
+  std::size_t num_constraints() const { return num_constraints_; }  // rows of C
+  const std::vector<std::size_t>& dependent() const { return partition_.dependent; }
+  const std::vector<std::size_t>& independent() const { return partition_.independent; }
+  const ConstraintPartition& partition() const { return partition_; }
+  const std::vector<double>& default_parameters() const { return description_->parameter_values; }
+
+  // Tape inputs are always [q (nq) | t | parameters].
+  std::size_t num_tape_inputs() const { return nq_ + 1 + description_->parameters.size(); }
+  std::vector<GiNaC::symbol> tape_inputs() const;
+
+  const compile::Tape& holonomic_tape() const { return holonomic_tape_; }  // f (m_h), df/dq (m_h x nq, col-major)
+  const compile::Tape& kinematic_tape() const { return kinematic_tape_; }  // layout below
+
+  // Kinematic output buffer layout.
+  std::size_t W_offset() const { return 0; }                 // nq x nu, column-major
+  std::size_t X_offset() const { return nq_ * nu_; }         // nq
+  std::size_t C_offset() const { return X_offset() + nq_; }  // m x nu, column-major
+  std::size_t c_offset() const { return C_offset() + num_constraints_ * nu_; }
+  const std::vector<PointLayout>& points() const { return points_; }
+  const std::vector<BodyLayout>& bodies() const { return bodies_; }
+  const std::vector<ParticleLayout>& particles() const { return particles_; }
+  std::size_t kinematic_size() const { return kinematic_size_; }
+
+ private:
+  std::shared_ptr<const model::Description> description_;
+  std::shared_ptr<Derivation> derivation_;
+  std::size_t nq_, nu_, num_holonomic_, num_constraints_;
+  ConstraintPartition partition_;
+  compile::Tape holonomic_tape_, kinematic_tape_;
+  std::vector<PointLayout> points_;
+  std::vector<BodyLayout> bodies_;
+  std::vector<ParticleLayout> particles_;
+  std::size_t kinematic_size_ = 0;
+};
+
+// The values a computation starts from: configuration, time, speeds and parameters.
+struct State {
+  Eigen::VectorXd q, u;
+  double t = 0;
+  Eigen::VectorXd parameters;
+};
+
+// u_D = A u_I + B (Eq. 17) and the factorization it came from.
+struct PartitionScratch {
+  Eigen::MatrixXd C_D, C_I;  // m x m, m x (nu - m): C split by dependent / independent columns
+  Eigen::MatrixXd A;         // m x (nu - m)
+  Eigen::VectorXd B;         // m
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // of C_D
+  void resize(Eigen::Index m, Eigen::Index nu);
+};
+
+// Scratch for one thread's evaluations of a System. Fields are filled by the stage named.
+struct Workspace {
+  explicit Workspace(const System& system);
+
+  Eigen::VectorXd inputs;          // [q | t | parameters]               (evaluate_kinematics)
+  std::vector<double> kin_slots;   // kinematic tape registers            (evaluate_kinematics)
+  std::vector<double> hol_slots;   // holonomic tape registers            (configuration)
+  Eigen::VectorXd kin;             // kinematic outputs, System layout    (evaluate_kinematics)
+  Eigen::VectorXd hol;             // f then df/dq                       (configuration)
+  Eigen::MatrixXd Q;               // nu x nu generalized mass matrix      (assemble_mass_matrix)
+  PartitionScratch constraints;    // A, B of u_D = A u_I + B               (partition_constraints)
+  Eigen::MatrixXd F_s;             // m_h x m_h: df/dq of the solved coordinates (configuration)
+  Eigen::PartialPivLU<Eigen::MatrixXd> F_s_lu;  //                         (configuration)
+  Eigen::VectorXd f, dq, q_trial;  // m_h, m_h, nq                         (configuration)
+};
+
+// Copies (q, t, parameters) into ws.inputs, the input vector of every tape.
+void load_inputs(const System& system, Workspace& ws, const State& state);
+
+// Evaluates the kinematic tape at (q, t, parameters) into ws.kin.
+void evaluate_kinematics(const System& system, Workspace& ws, const State& state);
+
+// Views into ws.kin.
+Eigen::Map<const Eigen::MatrixXd> W(const System& s, const Workspace& ws);
+Eigen::Map<const Eigen::VectorXd> X(const System& s, const Workspace& ws);
+Eigen::Map<const Eigen::MatrixXd> C(const System& s, const Workspace& ws);
+Eigen::Map<const Eigen::VectorXd> c(const System& s, const Workspace& ws);
+Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> J(const System& s, const Workspace& ws, std::size_t point);
+Eigen::Map<const Eigen::Vector3d> v_t(const System& s, const Workspace& ws, std::size_t point);
+
+// Q = sum over particles m J^T J + over bodies (m Jc^T Jc + Wb^T I Wb), from ws.kin into ws.Q.
+void assemble_mass_matrix(const System& system, Workspace& ws);
+
+// Kinetic energy at speeds u from the evaluated kinematics (includes explicit-time terms).
+double kinetic_energy(const System& system, const Workspace& ws, const Eigen::VectorXd& u);
+
+State make_state(const System& system);  // zeros, default parameters
+
+}  // namespace kanedyn::kane

@@ -1,0 +1,168 @@
+// Description: what the user wrote, as names and parsed expressions, with the file location of
+// every item so that later stages can still point at the line that caused a problem.
+#pragma once
+
+#include "kanedyn/error.hpp"
+#include "kanedyn/symbolic/symbols.hpp"
+
+#include <ginac/ginac.h>
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace kanedyn::model {
+
+struct Expr {
+  GiNaC::ex value;
+  std::string text;
+  Location where;
+};
+
+// Components of a vector in a named frame (the inertial frame when `frame` is empty).
+struct Vector {
+  std::array<Expr, 3> components;
+  std::string frame;
+  Location where;
+};
+
+struct Rotation {
+  enum class Type { axis_angle, sequence, quaternion };
+  Type type = Type::axis_angle;
+  std::array<double, 3> axis{};  // axis_angle: unit axis, components in the parent frame
+  Expr angle;                    // axis_angle
+  bool space_fixed = false;      // sequence: body- (false) or space- (true)
+  std::array<int, 3> axes{};     // sequence: 0-based axis numbers, e.g. {0, 1, 2} for 123
+  std::array<Expr, 3> angles;    // sequence
+  std::array<Expr, 4> quaternion;  // quaternion: e0 (scalar), e1, e2, e3
+  Location where;
+};
+
+struct Frame {
+  std::string name;
+  std::string parent;  // empty for the inertial frame
+  Rotation rotation;   // child relative to parent
+  Location where;
+};
+
+struct Point {
+  std::string name;
+  std::string from;  // empty: the inertial origin
+  Vector position;   // from `from`, components in position.frame
+  Location where;
+};
+
+struct Particle {
+  std::string point;
+  Expr mass;
+  Location where;
+};
+
+struct Body {
+  std::string name;
+  std::string frame;
+  std::string mass_center;
+  Expr mass;
+  std::array<Expr, 6> inertia;  // Ixx, Iyy, Izz, Ixy, Iyz, Izx: central, body-frame components
+  Location where;
+};
+
+struct Constraint {
+  std::string name;  // user name, or "holonomic[k]" / "nonholonomic[k]" (1-based)
+  Expr expr;         // f(q, t) = 0 for holonomic; linear in speeds for nonholonomic
+};
+
+struct ConstraintSet {
+  std::vector<Constraint> holonomic;
+  std::vector<Constraint> nonholonomic;
+  std::vector<std::string> dependent;  // speeds eliminated, one per constraint
+  Location where;
+  bool empty() const { return holonomic.empty() && nonholonomic.empty(); }
+};
+
+// u = Y(q, t) q' + Z(q, t): the definition of one generalized speed, either an expression in the
+// rates or a motion variable (a component of an angular velocity or a velocity in N).
+struct SpeedDefinition {
+  enum class Type { expression, angular_velocity, velocity };
+  std::string name;
+  Type type = Type::expression;
+  Expr expr;                        // expression
+  std::string target;               // angular_velocity: a body or frame; velocity: a point
+  std::string frame;                // frame of the axis components (inertial when empty)
+  std::array<double, 3> axis{};     // unit axis
+  Location where;
+};
+
+struct State {
+  double time = 0;
+  std::map<std::string, double> coordinates;
+  std::vector<std::string> solve;
+  std::map<std::string, double> speeds;
+  Location where;
+};
+
+struct Impact {
+  std::string name;
+  std::string point_a, point_b;  // A strikes B along the normal
+  Vector normal;
+  double restitution = 0;
+  Location where;
+};
+
+struct AppliedImpulse {
+  std::string point;  // a point impulse, or
+  std::string body;   // an angular impulse on a body
+  Vector value;
+  Location where;
+};
+
+enum class ImpulseMethod { nonminimal, minimal };
+
+struct ImpulseSpec {
+  std::vector<Impact> impacts;
+  std::vector<AppliedImpulse> applied;
+  ConstraintSet activate;
+  ImpulseMethod method = ImpulseMethod::nonminimal;
+  Location where;
+};
+
+struct Description {
+  std::string file;
+  std::string name;
+  std::string description;
+
+  symbolic::SymbolTable symbols;
+  GiNaC::symbol time{"t"};
+  std::vector<std::string> parameter_names;
+  std::vector<GiNaC::symbol> parameters;
+  std::vector<double> parameter_values;
+
+  std::vector<std::string> coordinate_names;
+  std::vector<GiNaC::symbol> coordinates;  // q
+  std::vector<GiNaC::symbol> rates;        // q'
+  std::vector<std::string> speed_names;
+  std::vector<GiNaC::symbol> speeds;       // u
+
+  // Exactly one of these describes how speeds and rates relate:
+  std::vector<SpeedDefinition> speed_definitions;  // `speeds:` u = Y q' + Z
+  std::vector<Expr> kinematics;                    // `kinematics:` q'_i = W_i u + X_i, per coordinate
+
+  std::vector<Frame> frames;  // frames[0] is the inertial frame; parents precede children
+  std::vector<Point> points;  // `from` points precede the points built on them
+  std::vector<Particle> particles;
+  std::vector<Body> bodies;
+  ConstraintSet constraints;
+
+  std::optional<State> state;
+  std::optional<ImpulseSpec> impulse;
+
+  int frame_index(const std::string& name) const;  // -1 if unknown
+  int point_index(const std::string& name) const;
+  int body_index(const std::string& name) const;
+  int speed_index(const std::string& name) const;
+  int coordinate_index(const std::string& name) const;
+};
+
+}  // namespace kanedyn::model

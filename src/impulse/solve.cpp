@@ -1,0 +1,288 @@
+#include "kanedyn/impulse/solve.hpp"
+
+#include "kanedyn/kane/constraints.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace kanedyn::impulse {
+
+using Eigen::Index;
+namespace {
+Index idx(std::size_t i) { return static_cast<Index>(i); }
+// Below this reciprocal condition number the system is singular to working precision.
+constexpr double kSingularRcond = 1e-13;
+}  // namespace
+
+Workspace::Workspace(const kane::System& s, const Problem& p) : kin(s), slots(p.tape().make_slots()) {
+  const Index nu = idx(s.nu()), m = idx(p.after().dependent.size()), k = idx(p.impacts().size());
+  const Index pdof = nu - m;
+  out = Eigen::VectorXd::Zero(idx(p.tape().num_outputs()));
+  C_all = Eigen::MatrixXd::Zero(m, nu);
+  c_all = Eigen::VectorXd::Zero(m);
+  partition.resize(m, nu);
+  G = Eigen::MatrixXd::Zero(nu, k);
+  Rr = Eigen::MatrixXd::Zero(k, nu);
+  r0 = Eigen::VectorXd::Zero(k);
+  I_applied = Eigen::VectorXd::Zero(nu);
+  const Index n_sys = p.method() == model::ImpulseMethod::minimal ? pdof : nu;
+  T = Eigen::MatrixXd::Zero(n_sys, n_sys);
+  E0 = Eigen::VectorXd::Zero(n_sys);
+  H = Eigen::MatrixXd::Zero(n_sys, k);
+  T_lu = Eigen::PartialPivLU<Eigen::MatrixXd>(n_sys);
+  TinvH = Eigen::MatrixXd::Zero(n_sys, k);
+  S = Eigen::MatrixXd::Zero(k, k);
+  TinvE = Eigen::VectorXd::Zero(n_sys);
+  s_rhs = Eigen::VectorXd::Zero(k);
+  lambda = Eigen::VectorXd::Zero(k);
+  S_lu = Eigen::PartialPivLU<Eigen::MatrixXd>(k);
+  Nmat = Eigen::MatrixXd::Zero(nu, pdof);
+  b0 = Eigen::VectorXd::Zero(nu);
+  Jt = Eigen::MatrixXd::Zero(3, pdof);
+  x = Eigen::VectorXd::Zero(n_sys);
+}
+
+namespace {
+
+// Stage 1: everything that depends on the configuration only.
+void evaluate_configuration(const kane::System& s, Workspace& ws, const kane::State& st, const Problem& p) {
+  kane::evaluate_kinematics(s, ws.kin, st);
+  kane::assemble_mass_matrix(s, ws.kin);
+  p.tape().evaluate({ws.kin.inputs.data(), static_cast<std::size_t>(ws.kin.inputs.size())}, ws.slots,
+                    {ws.out.data(), static_cast<std::size_t>(ws.out.size())});
+  const Index m0 = idx(s.num_constraints()), ma = idx(p.num_activated()), nu = idx(s.nu());
+  ws.C_all.topRows(m0) = kane::C(s, ws.kin);
+  ws.c_all.head(m0) = kane::c(s, ws.kin);
+  for (Index r = 0; r < nu; ++r)
+    for (Index i = 0; i < ma; ++i) ws.C_all(m0 + i, r) = ws.out[idx(p.C_offset()) + r * ma + i];
+  for (Index i = 0; i < ma; ++i) ws.c_all[m0 + i] = ws.out[idx(p.c_offset()) + i];
+  kane::partition_constraints(ws.C_all, ws.c_all, p.after(), s.description().speed_names, ws.partition);
+
+  // Generalized impulses: per unit impact magnitude (G) and of the applied impulses.
+  ws.I_applied.setZero();
+  for (const Applied& a : p.applied()) {
+    Eigen::Map<const Eigen::Vector3d> P(ws.out.data() + a.value);
+    if (a.angular) {
+      // w_r . H with w_r in N: body partials are in body components, so rotate H into B.
+      const kane::BodyLayout& b = s.bodies()[a.index];
+      Eigen::Map<const Eigen::Matrix3d> R_NB(ws.kin.kin.data() + b.R_NB);
+      Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Wb(ws.kin.kin.data() + b.Wb, 3, nu);
+      ws.I_applied.noalias() += Wb.transpose() * (R_NB.transpose() * P);
+    } else {
+      ws.I_applied.noalias() += kane::J(s, ws.kin, a.index).transpose() * P;
+    }
+  }
+  for (std::size_t c = 0; c < p.impacts().size(); ++c) {
+    const Impact& im = p.impacts()[c];
+    Eigen::Map<const Eigen::Vector3d> n(ws.out.data() + im.normal);
+    ws.G.col(idx(c)).noalias() = kane::J(s, ws.kin, im.point_b).transpose() * n;
+    ws.G.col(idx(c)).noalias() -= kane::J(s, ws.kin, im.point_a).transpose() * n;
+    // Relative normal speed of A with respect to B: Rr u + r0.
+    ws.Rr.row(idx(c)).noalias() = -ws.G.col(idx(c)).transpose();
+    ws.r0[idx(c)] = n.dot(kane::v_t(s, ws.kin, im.point_a) - kane::v_t(s, ws.kin, im.point_b));
+  }
+}
+
+// Nonminimal: T = [A1; A2 Q] in (dependent rows, then independent rows) order, columns in the
+// user's speed order; E0 = [B; A2 (Q u1 + I_applied)]; H = [0; A2 G].
+void build_nonminimal(const kane::System& s, Workspace& ws, const kane::State& st, const Problem& p) {
+  const auto& dep = p.after().dependent;
+  const auto& ind = p.after().independent;
+  const Index m = idx(dep.size());
+  const auto& A = ws.partition.A;
+  ws.T.setZero();
+  for (Index i = 0; i < m; ++i) {
+    for (std::size_t k = 0; k < ind.size(); ++k) ws.T(i, idx(ind[k])) = -A(i, idx(k));
+    ws.T(i, idx(dep[i])) = 1.0;
+    ws.E0[i] = ws.partition.B[i];
+    ws.H.row(i).setZero();
+  }
+  const auto& Q = ws.kin.Q;
+  for (std::size_t k = 0; k < ind.size(); ++k) {
+    const Index row = m + idx(k);
+    // Row k of A2 = [I A^T]: e_k + sum_i A(i, k) e_dep(i).
+    ws.T.row(row) = Q.row(idx(ind[k]));
+    double e = Q.row(idx(ind[k])).dot(st.u) + ws.I_applied[idx(ind[k])];
+    ws.H.row(row) = ws.G.row(idx(ind[k]));
+    for (Index i = 0; i < m; ++i) {
+      const double a = A(i, idx(k));
+      if (a == 0.0) continue;
+      ws.T.row(row) += a * Q.row(idx(dep[i]));
+      e += a * (Q.row(idx(dep[i])).dot(st.u) + ws.I_applied[idx(dep[i])]);
+      ws.H.row(row) += a * ws.G.row(idx(dep[i]));
+    }
+    ws.E0[row] = e;
+  }
+}
+
+// Minimal: Q~ = sum m v~^T v~ from the nonholonomic partial velocities, P~(t1) + I~ on the right.
+void build_minimal(const kane::System& s, Workspace& ws, const kane::State& st, const Problem& p) {
+  const auto& dep = p.after().dependent;
+  const auto& ind = p.after().independent;
+  const Index nu = idx(s.nu());
+  ws.Nmat.setZero();
+  ws.b0.setZero();
+  for (std::size_t k = 0; k < ind.size(); ++k) ws.Nmat(idx(ind[k]), idx(k)) = 1.0;
+  for (std::size_t i = 0; i < dep.size(); ++i) {
+    ws.Nmat.row(idx(dep[i])) = ws.partition.A.row(idx(i));
+    ws.b0[idx(dep[i])] = ws.partition.B[idx(i)];
+  }
+  ws.T.setZero();
+  ws.E0.setZero();
+  auto add_mass = [&](const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic>>& Jp,
+                      const Eigen::Vector3d& vt, double m) {
+    ws.Jt.noalias() = Jp * ws.Nmat;  // v~_r, r = 1..p
+    ws.T.noalias() += m * ws.Jt.transpose() * ws.Jt;
+    // Right-hand side: P~(t1) less the part of P~(t2) fixed by B and the explicit-time terms.
+    const Eigen::Vector3d v1 = Jp * st.u + vt;
+    const Eigen::Vector3d v2_fixed = Jp * ws.b0 + vt;
+    ws.E0.noalias() += m * ws.Jt.transpose() * (v1 - v2_fixed);
+  };
+  for (const auto& part : s.particles())
+    add_mass(kane::J(s, ws.kin, part.point), kane::v_t(s, ws.kin, part.point), ws.kin.kin[idx(part.mass)]);
+  for (const auto& b : s.bodies()) {
+    add_mass(kane::J(s, ws.kin, b.point), kane::v_t(s, ws.kin, b.point), ws.kin.kin[idx(b.mass)]);
+    Eigen::Map<const Eigen::Matrix3d> I(ws.kin.kin.data() + b.inertia);
+    Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Wb(ws.kin.kin.data() + b.Wb, 3, nu);
+    Eigen::Map<const Eigen::Vector3d> wt(ws.kin.kin.data() + b.w_t);
+    ws.Jt.noalias() = Wb * ws.Nmat;  // w~_r in body components
+    ws.T.noalias() += ws.Jt.transpose() * I * ws.Jt;
+    const Eigen::Vector3d w1 = Wb * st.u + wt;
+    const Eigen::Vector3d w2_fixed = Wb * ws.b0 + wt;
+    ws.E0.noalias() += ws.Jt.transpose() * (I * (w1 - w2_fixed));
+  }
+  // I~ = N^T I, per unit lambda: N^T G.
+  ws.E0.noalias() += ws.Nmat.transpose() * ws.I_applied;
+  ws.H.noalias() = ws.Nmat.transpose() * ws.G;
+}
+
+std::string mass_diagnosis(const kane::System& s, const Workspace& ws, const Problem& p) {
+  // T is singular when the mass matrix is singular on the admissible motions: some combination of
+  // independent speeds moves no mass.
+  const auto& ind = p.after().independent;
+  Eigen::MatrixXd N = Eigen::MatrixXd::Zero(idx(s.nu()), idx(ind.size()));
+  for (std::size_t k = 0; k < ind.size(); ++k) N(idx(ind[k]), idx(k)) = 1.0;
+  for (std::size_t i = 0; i < p.after().dependent.size(); ++i) N.row(idx(p.after().dependent[i])) = ws.partition.A.row(idx(i));
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(N.transpose() * ws.kin.Q * N);
+  std::ostringstream os;
+  os << "T is singular: the mass matrix vanishes along an admissible motion";
+  if (eig.info() == Eigen::Success && eig.eigenvalues().size() > 0) {
+    const Eigen::VectorXd v = N * eig.eigenvectors().col(0);
+    const auto& names = s.description().speed_names;
+    os << " (speeds ";
+    bool first = true;
+    for (Index r = 0; r < v.size(); ++r)
+      if (std::abs(v[r]) > 1e-6 * v.cwiseAbs().maxCoeff()) os << (first ? "" : ", ") << names[r], first = false;
+    os << " move no mass); give every coordinate a particle or body that it moves, or constrain it";
+  }
+  return os.str();
+}
+
+}  // namespace
+
+void solve(const kane::System& s, Workspace& ws, const kane::State& st, const Problem& p, Result& res) {
+  evaluate_configuration(s, ws, st, p);
+  const bool minimal = p.method() == model::ImpulseMethod::minimal;
+  if (minimal)
+    build_minimal(s, ws, st, p);
+  else
+    build_nonminimal(s, ws, st, p);
+
+  ws.T_lu.compute(ws.T);
+  res.T_rcond = ws.T.size() ? ws.T_lu.rcond() : 1.0;
+  if (!(res.T_rcond > kSingularRcond)) throw Error(mass_diagnosis(s, ws, p));
+
+  // Impact magnitudes: restitution rows on u(t2) = T^-1 (E0 + H lambda) [+ mapped through N].
+  const Index k = idx(p.impacts().size());
+  ws.TinvE.noalias() = ws.T_lu.solve(ws.E0);
+  if (k > 0) {
+    ws.TinvH.noalias() = ws.T_lu.solve(ws.H);
+    for (Index c = 0; c < k; ++c) {
+      const double e = p.impacts()[static_cast<std::size_t>(c)].restitution;
+      const double before = ws.Rr.row(c).dot(st.u) + ws.r0[c];
+      if (minimal) {
+        ws.S.row(c).noalias() = (ws.Rr.row(c) * ws.Nmat) * ws.TinvH;
+        ws.s_rhs[c] = -e * before - ws.r0[c] - ws.Rr.row(c).dot(ws.Nmat * ws.TinvE + ws.b0);
+      } else {
+        ws.S.row(c).noalias() = ws.Rr.row(c) * ws.TinvH;
+        ws.s_rhs[c] = -e * before - ws.r0[c] - ws.Rr.row(c).dot(ws.TinvE);
+      }
+    }
+    ws.S_lu.compute(ws.S);
+    if (!(ws.S_lu.rcond() > kSingularRcond)) {
+      std::ostringstream os;
+      os << "the impacts are redundant: their normal relative speeds are not independent at this configuration (";
+      for (Index c = 0; c < k; ++c) os << (c ? ", " : "") << p.impacts()[static_cast<std::size_t>(c)].name;
+      os << "); an impact between points that cannot move relative to each other along the normal has no solution";
+      throw Error(os.str());
+    }
+    ws.lambda.noalias() = ws.S_lu.solve(ws.s_rhs);
+    ws.x = ws.TinvE;
+    ws.x.noalias() += ws.TinvH * ws.lambda;
+  } else {
+    ws.x = ws.TinvE;
+  }
+
+  res.method = p.method();
+  res.u_before = st.u;
+  if (minimal) {
+    res.u_after = ws.b0;
+    res.u_after.noalias() += ws.Nmat * ws.x;
+  } else {
+    res.u_after = ws.x;
+  }
+  res.impulses = ws.lambda;
+  res.T = ws.T;
+  res.E = ws.E0;
+  if (k > 0) res.E.noalias() += ws.H * ws.lambda;
+
+  // Constraint impulses of the activated rows: Q du - I_applied - G lambda = C_all^T mu; the rows
+  // of the dependent speeds determine mu through C_D^T.
+  const Index ma = idx(p.num_activated());
+  res.constraint_impulses.resize(ma);
+  if (ma > 0) {
+    Eigen::VectorXd r = ws.kin.Q * (res.u_after - res.u_before) - ws.I_applied - ws.G * ws.lambda;
+    Eigen::VectorXd rD(idx(p.after().dependent.size()));
+    for (std::size_t i = 0; i < p.after().dependent.size(); ++i) rD[idx(i)] = r[idx(p.after().dependent[i])];
+    const Eigen::VectorXd mu = ws.partition.lu.transpose().solve(rD);
+    res.constraint_impulses = mu.tail(ma);
+  }
+
+  res.kinetic_energy_before = kane::kinetic_energy(s, ws.kin, res.u_before);
+  res.kinetic_energy_after = kane::kinetic_energy(s, ws.kin, res.u_after);
+  res.constraint_residual = ws.C_all.rows() ? (ws.C_all * res.u_after + ws.c_all).cwiseAbs().maxCoeff() : 0.0;
+
+  res.warnings.clear();
+  for (Index c = 0; c < k; ++c)
+    if (ws.lambda[c] < 0) {
+      std::ostringstream os;
+      os << "impact '" << p.impacts()[static_cast<std::size_t>(c)].name << "' has a negative impulse (" << ws.lambda[c]
+         << "): the contact would pull; the points were separating, or another impact carries the load";
+      res.warnings.push_back(os.str());
+    }
+  const double scale = std::max(1.0, std::abs(res.kinetic_energy_before));
+  if (res.kinetic_energy_after - res.kinetic_energy_before > 1e-9 * scale && p.applied().empty()) {
+    std::ostringstream os;
+    os << "the impulse gains kinetic energy (" << res.kinetic_energy_before << " -> " << res.kinetic_energy_after
+       << "): a restitution or impact geometry that creates energy is not physical";
+    res.warnings.push_back(os.str());
+  }
+}
+
+Result solve(const kane::System& s, Workspace& ws, const kane::State& st, const Problem& p) {
+  // Check activated holonomic constraints hold at the state before solving.
+  Result res;
+  solve(s, ws, st, p, res);
+  for (std::size_t i = 0; i < p.num_activated_holonomic(); ++i) {
+    const double f = ws.out[idx(p.f_offset() + i)];
+    if (std::abs(f) > 1e-9) {
+      std::ostringstream os;
+      os << "activated holonomic constraint '" << p.after().row_names[s.num_constraints() + i]
+         << "' does not hold at the state (residual " << f << "); a constraint can only activate where it is satisfied";
+      throw Error(os.str());
+    }
+  }
+  return res;
+}
+
+}  // namespace kanedyn::impulse

@@ -1,0 +1,152 @@
+#include "kanedyn/io/equations_report.hpp"
+
+#include <sstream>
+
+namespace kanedyn::io {
+
+using GiNaC::ex;
+
+namespace {
+// Beyond this many speeds the symbolic Q and A would be pages of output; they are evaluated
+// numerically anyway (System), so the report says so instead.
+constexpr std::size_t kMaxSymbolicSize = 8;
+
+std::string render(const ex& e, EquationStyle style) {
+  std::ostringstream os;
+  if (style == EquationStyle::latex) os << GiNaC::latex;
+  os << e;
+  return os.str();
+}
+}  // namespace
+
+ex tidy(const kane::System& s, const ex& e) {
+  ex r = s.derivation().graph.inline_all(e).expand();
+  r = r.subs(GiNaC::pow(GiNaC::sin(GiNaC::wild()), 2) == 1 - GiNaC::pow(GiNaC::cos(GiNaC::wild()), 2),
+             GiNaC::subs_options::algebraic).expand();
+  return r.normal();
+}
+
+void print_equations(std::ostream& os, const kane::System& s, EquationStyle style) {
+  const auto& d = s.description();
+  const auto& der = s.derivation();
+  const bool tex = style == EquationStyle::latex;
+  const std::string eq = tex ? " &= " : " = ";
+  const std::string end = tex ? " \\\\\n" : "\n";
+  auto begin_block = [&](const std::string& title) {
+    os << (tex ? "% " : "") << title << "\n";
+    if (tex) os << "\\begin{align*}\n";
+  };
+  auto end_block = [&] { os << (tex ? "\\end{align*}\n\n" : "\n"); };
+  auto speed_tex = [&](const std::string& name) { return name; };
+
+  os << (tex ? "% " : "") << d.name << "\n" << (tex ? "% " : "") << s.nq() << " coordinates, " << s.nu() << " speeds, "
+     << s.num_constraints() << " constraints (" << s.num_holonomic() << " holonomic), " << s.nu() - s.num_constraints()
+     << " degrees of freedom\n\n";
+
+  begin_block("Kinematical equations q' = W u + X");
+  for (std::size_t i = 0; i < s.nq(); ++i) {
+    ex rhs = der.X[i];
+    for (std::size_t r = 0; r < s.nu(); ++r) rhs += der.W[i][r] * d.speeds[r];
+    os << "  " << render(d.rates[i], style) << eq << render(tidy(s, rhs), style) << end;
+  }
+  end_block();
+
+  begin_block("Holonomic partial velocities v_r (N components) of particles and mass centers");
+  auto vec = [&](const kane::Vec3& v) {
+    std::string out = tex ? "\\left(" : "[";
+    for (int i = 0; i < 3; ++i) out += (i ? ", " : "") + render(tidy(s, v[i]), style);
+    return out + (tex ? "\\right)" : "]");
+  };
+  std::vector<std::size_t> massive;
+  for (const auto& p : d.particles) massive.push_back(static_cast<std::size_t>(d.point_index(p.point)));
+  for (const auto& b : d.bodies) massive.push_back(static_cast<std::size_t>(d.point_index(b.mass_center)));
+  for (std::size_t k : massive) {
+    const auto& v = der.points[k].v_NP_N;
+    for (std::size_t r = 0; r < s.nu(); ++r) {
+      if (v.partial[r][0].is_zero() && v.partial[r][1].is_zero() && v.partial[r][2].is_zero()) continue;
+      os << "  " << (tex ? "v_{" + std::to_string(r + 1) + "}^{" + d.points[k].name + "}" : "v_" + d.speed_names[r] + "(" + d.points[k].name + ")")
+         << eq << vec(v.partial[r]) << end;
+    }
+  }
+  for (std::size_t b = 0; b < d.bodies.size(); ++b) {
+    const auto& w = der.bodies[b].w_NB_B;
+    for (std::size_t r = 0; r < s.nu(); ++r) {
+      if (w.partial[r][0].is_zero() && w.partial[r][1].is_zero() && w.partial[r][2].is_zero()) continue;
+      os << "  " << (tex ? "\\omega_{" + std::to_string(r + 1) + "}^{" + d.bodies[b].name + "}" : "w_" + d.speed_names[r] + "(" + d.bodies[b].name + ", body components)")
+         << eq << vec(w.partial[r]) << end;
+    }
+  }
+  end_block();
+
+  if (s.nu() <= kMaxSymbolicSize) {
+    begin_block("Generalized mass matrix Q (F* = -Q u' - L; P(u2) - P(u1) = Q (u2 - u1), Eq. 27)");
+    for (std::size_t r = 0; r < s.nu(); ++r)
+      for (std::size_t c = r; c < s.nu(); ++c) {
+        ex q = 0;
+        auto dot = [](const kane::Vec3& a, const kane::Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+        for (const auto& p : d.particles) {
+          const auto& v = der.points[d.point_index(p.point)].v_NP_N.partial;
+          q += p.mass.value * dot(v[r], v[c]);
+        }
+        for (std::size_t b = 0; b < d.bodies.size(); ++b) {
+          const auto& body = d.bodies[b];
+          const auto& v = der.points[d.point_index(body.mass_center)].v_NP_N.partial;
+          const auto& w = der.bodies[b].w_NB_B.partial;
+          const auto& I = body.inertia;
+          const kane::Vec3 Iw{I[0].value * w[c][0] + I[3].value * w[c][1] + I[5].value * w[c][2],
+                              I[3].value * w[c][0] + I[1].value * w[c][1] + I[4].value * w[c][2],
+                              I[5].value * w[c][0] + I[4].value * w[c][1] + I[2].value * w[c][2]};
+          q += body.mass.value * dot(v[r], v[c]) + dot(w[r], Iw);
+        }
+        q = tidy(s, q);
+        if (q.is_zero()) continue;
+        os << "  " << (tex ? "Q_{" + std::to_string(r + 1) + std::to_string(c + 1) + "}" : "Q[" + speed_tex(d.speed_names[r]) + "," + d.speed_names[c] + "]")
+           << eq << render(q, style) << end;
+      }
+    end_block();
+  } else {
+    os << (tex ? "% " : "") << "Q: " << s.nu() << " x " << s.nu() << ", assembled numerically from the compiled partial velocities\n\n";
+  }
+
+  if (s.num_constraints() == 0) return;
+  begin_block("Constraints, velocity form C u + c = 0 (holonomic ones differentiated)");
+  for (std::size_t i = 0; i < s.num_constraints(); ++i) {
+    ex row = der.c[i];
+    for (std::size_t r = 0; r < s.nu(); ++r) row += der.C[i][r] * d.speeds[r];
+    os << "  " << (tex ? "\\text{" + der.constraint_names[i] + "}" : der.constraint_names[i]) << ":  "
+       << render(s.derivation().graph.inline_all(row), style) << (tex ? " &= 0" : " = 0") << end;
+  }
+  end_block();
+
+  const std::size_t m = s.num_constraints();
+  if (m > 4 || s.nu() > kMaxSymbolicSize) {
+    os << (tex ? "% " : "") << "A, B: evaluated numerically (u_D = A u_I + B, " << m << " dependent speeds)\n";
+    return;
+  }
+  GiNaC::matrix CD(m, m), CI(m, s.nu() - m), c(m, 1);
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t k = 0; k < m; ++k) CD(i, k) = der.graph.inline_all(der.C[i][s.dependent()[k]]);
+    for (std::size_t k = 0; k < s.independent().size(); ++k) CI(i, k) = der.graph.inline_all(der.C[i][s.independent()[k]]);
+    c(i, 0) = -der.graph.inline_all(der.c[i]);
+  }
+  const ex det = CD.determinant();
+  if (det.normal().is_zero()) {
+    os << "  (the constraints cannot be solved for the dependent speeds anywhere: det C_D = 0)\n";
+    return;
+  }
+  const GiNaC::matrix CDinv = CD.inverse();
+  const GiNaC::matrix A = CDinv.mul(CI).mul_scalar(-1);
+  const GiNaC::matrix B = CDinv.mul(c);
+  begin_block("Constraint matrices of Eq. (17): u_D = A u_I + B");
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t k = 0; k < s.independent().size(); ++k)
+      os << "  " << (tex ? "A_{" + std::to_string(i + 1) + std::to_string(k + 1) + "}" : "A[" + d.speed_names[s.dependent()[i]] + "," + d.speed_names[s.independent()[k]] + "]")
+         << eq << render(A(i, k).normal(), style) << end;
+  for (std::size_t i = 0; i < m; ++i)
+    os << "  " << (tex ? "B_{" + std::to_string(i + 1) + "}" : "B[" + d.speed_names[s.dependent()[i]] + "]") << eq
+       << render(B(i, 0).normal(), style) << end;
+  end_block();
+  os << (tex ? "% " : "") << "Impulse relations (Eq. 29-32): T = [A1; A2 Q], A1 = [-A I], A2 = [I A^T], E = [A1 u(t1); A2 (Q u(t1) + I)]\n";
+}
+
+}  // namespace kanedyn::io

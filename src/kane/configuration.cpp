@@ -1,0 +1,144 @@
+#include "kanedyn/kane/configuration.hpp"
+
+#include "kanedyn/kane/constraints.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace kanedyn::kane {
+
+namespace {
+using Eigen::Index;
+
+void evaluate_holonomic(const System& s, Workspace& ws, const Eigen::VectorXd& q, const State& st) {
+  const Index nq = static_cast<Index>(s.nq());
+  ws.inputs.head(nq) = q;
+  ws.inputs[nq] = st.t;
+  ws.inputs.tail(st.parameters.size()) = st.parameters;
+  s.holonomic_tape().evaluate({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.hol_slots,
+                              {ws.hol.data(), static_cast<std::size_t>(ws.hol.size())});
+}
+
+double max_abs_f(const System& s, const Workspace& ws) {
+  double r = 0;
+  for (std::size_t i = 0; i < s.num_holonomic(); ++i) {
+    const double v = ws.hol[static_cast<Index>(i)];
+    r = std::isnan(v) ? INFINITY : std::max(r, std::abs(v));
+  }
+  return r;
+}
+}  // namespace
+
+std::pair<double, std::size_t> holonomic_residual(const System& s, Workspace& ws, const State& st) {
+  evaluate_holonomic(s, ws, st.q, st);
+  double worst = 0;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < s.num_holonomic(); ++i) {
+    const double v = std::abs(ws.hol[static_cast<Index>(i)]);
+    if (std::isnan(v) || v > worst) worst = std::isnan(v) ? INFINITY : v, at = i;
+  }
+  return {worst, at};
+}
+
+NewtonReport solve_configuration(const System& s, Workspace& ws, State& st, const std::vector<std::size_t>& solve,
+                                 const NewtonOptions& opt) {
+  const Index m = static_cast<Index>(s.num_holonomic());
+  KANEDYN_THROW_UNLESS(static_cast<Index>(solve.size()) == m, "solve ", solve.size(), " coordinates for ", m,
+                       " holonomic constraints");
+  NewtonReport report;
+  if (m == 0) return report;
+  const Index nq = static_cast<Index>(s.nq());
+  evaluate_holonomic(s, ws, st.q, st);
+  double r = max_abs_f(s, ws);
+  for (report.iterations = 0; report.iterations < opt.max_iterations; ++report.iterations) {
+    if (r <= opt.tolerance) break;
+    for (Index i = 0; i < m; ++i) {
+      ws.f[i] = ws.hol[i];
+      for (Index k = 0; k < m; ++k) ws.F_s(i, k) = ws.hol[m + static_cast<Index>(solve[k]) * m + i];
+    }
+    ws.F_s_lu.compute(ws.F_s);
+    if (!(ws.F_s_lu.rcond() > 1e-14)) break;
+    ws.dq.noalias() = ws.F_s_lu.solve(ws.f);
+    // Backtracking on max |f|: halve the Newton step until the residual decreases.
+    double alpha = 1.0, trial = INFINITY;
+    for (int k = 0; k < 40; ++k, alpha *= 0.5) {
+      ws.q_trial = st.q;
+      for (Index i = 0; i < m; ++i) ws.q_trial[static_cast<Index>(solve[i])] -= alpha * ws.dq[i];
+      evaluate_holonomic(s, ws, ws.q_trial, st);
+      trial = max_abs_f(s, ws);
+      if (trial < r * (1 - 1e-4 * alpha) || trial <= opt.tolerance) break;
+    }
+    if (!(trial < r)) break;
+    st.q.head(nq) = ws.q_trial;
+    r = trial;
+  }
+  report.residual = r;
+  if (!(r <= opt.tolerance)) {
+    std::ostringstream os;
+    os << "the holonomic constraints could not be solved for [";
+    const auto& names = s.description().coordinate_names;
+    for (std::size_t i = 0; i < solve.size(); ++i) os << (i ? ", " : "") << names[solve[i]];
+    os << "]: Newton stopped after " << report.iterations << " iteration(s) with max |f| = " << r
+       << "; the guesses may be far from an assembly of the mechanism, or none exists for the given coordinates";
+    throw Error(s.description().state ? s.description().state->where : Location{}, os.str());
+  }
+  return report;
+}
+
+State prepare_state(const System& s, Workspace& ws) {
+  const model::Description& d = s.description();
+  State st = make_state(s);
+  if (!d.state) return st;
+  const model::State& spec = *d.state;
+  st.t = spec.time;
+  std::vector<std::size_t> solve;
+  for (const auto& name : spec.solve) solve.push_back(static_cast<std::size_t>(d.coordinate_index(name)));
+  for (std::size_t i = 0; i < d.coordinate_names.size(); ++i) {
+    auto it = spec.coordinates.find(d.coordinate_names[i]);
+    const bool solved = std::find(solve.begin(), solve.end(), i) != solve.end();
+    if (it == spec.coordinates.end() && !solved)
+      throw Error(spec.where, "state: coordinate '" + d.coordinate_names[i] + "' has no value (give one, or list it under solve:)");
+    st.q[static_cast<Index>(i)] = it == spec.coordinates.end() ? 0.0 : it->second;
+  }
+  if (!solve.empty()) solve_configuration(s, ws, st, solve);
+  auto [residual, worst] = holonomic_residual(s, ws, st);
+  // A state is on the constraint manifold when the residual is at round-off level of its terms.
+  if (s.num_holonomic() > 0 && residual > 1e-9) {
+    std::ostringstream os;
+    os << "state violates holonomic constraint '" << d.constraints.holonomic[worst].name << "' (residual " << residual
+       << "); correct the coordinates or list the dependent ones under solve:";
+    throw Error(spec.where, os.str());
+  }
+  // Quaternion rotations must be of unit norm at the state.
+  GiNaC::exmap values;
+  for (std::size_t i = 0; i < d.coordinates.size(); ++i) values[d.coordinates[i]] = st.q[static_cast<Index>(i)];
+  for (std::size_t i = 0; i < d.parameters.size(); ++i) values[d.parameters[i]] = st.parameters[static_cast<Index>(i)];
+  values[d.time] = st.t;
+  for (const auto& f : d.frames) {
+    if (f.parent.empty() || f.rotation.type != model::Rotation::Type::quaternion) continue;
+    double n2 = 0;
+    for (const auto& e : f.rotation.quaternion) {
+      const double v = GiNaC::ex_to<GiNaC::numeric>(e.value.subs(values).evalf()).to_double();
+      n2 += v * v;
+    }
+    if (std::abs(std::sqrt(n2) - 1) > 1e-9) {
+      std::ostringstream os;
+      os << "frame '" << f.name << "': the quaternion has norm " << std::sqrt(n2)
+         << " at the state; it must be of unit norm (within 1e-9)";
+      throw Error(f.rotation.where, os.str());
+    }
+  }
+  for (const auto& [name, value] : spec.speeds) st.u[d.speed_index(name)] = value;
+  evaluate_kinematics(s, ws, st);
+  if (s.num_constraints() > 0) {
+    try {
+      partition_constraints(s, ws);
+    } catch (const Error& e) {
+      throw Error(d.constraints.where, e.message());
+    }
+    complete_dependent_speeds(s, ws, st.u);
+  }
+  return st;
+}
+
+}  // namespace kanedyn::kane
