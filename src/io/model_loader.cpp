@@ -2,6 +2,7 @@
 
 #include "kanedyn/symbolic/parse.hpp"
 
+#include <Eigen/Dense>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -551,14 +552,21 @@ class Loader {
     double I[3][3] = {{value_of(b.inertia[0]), value_of(b.inertia[3]), value_of(b.inertia[5])},
                       {value_of(b.inertia[3]), value_of(b.inertia[1]), value_of(b.inertia[4])},
                       {value_of(b.inertia[5]), value_of(b.inertia[4]), value_of(b.inertia[2])}};
-    // Sylvester's criterion: leading principal minors positive.
-    double m1 = I[0][0], m2 = I[0][0] * I[1][1] - I[0][1] * I[1][0];
-    double m3 = I[0][0] * (I[1][1] * I[2][2] - I[1][2] * I[2][1]) - I[0][1] * (I[1][0] * I[2][2] - I[1][2] * I[2][0]) +
-                I[0][2] * (I[1][0] * I[2][1] - I[1][1] * I[2][0]);
-    if (!(m1 > 0 && m2 > 0 && m3 > 0)) {
+    Eigen::Matrix3d M;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) M(i, j) = I[i][j];
+    const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M).eigenvalues();  // ascending
+    if (!(l[0] > 0)) {
       std::ostringstream os;
-      os << w << " is not positive definite (leading minors " << m1 << ", " << m2 << ", " << m3
-         << "); a central inertia matrix needs positive principal moments obeying the triangle inequality";
+      os << w << " is not positive definite (principal moments " << l[0] << ", " << l[1] << ", " << l[2]
+         << "); a central inertia matrix has positive principal moments";
+      throw Error(at(node), os.str());
+    }
+    // Principal moments of a real body obey I3 <= I1 + I2 (equality for a lamina); allow round-off.
+    if (l[2] > (l[0] + l[1]) * (1 + 1e-9)) {
+      std::ostringstream os;
+      os << w << ": principal moments (" << l[0] << ", " << l[1] << ", " << l[2]
+         << ") violate the triangle inequality (the largest may not exceed the sum of the other two); no mass distribution has them";
       throw Error(at(node), os.str());
     }
   }

@@ -27,6 +27,26 @@ double max_abs_f(const System& s, const Workspace& ws) {
   }
   return r;
 }
+// Why df/dq of the solved coordinates is singular: redundant constraints, or coordinates the
+// constraints do not determine.
+std::string singular_jacobian(const System& s, const Workspace& ws, const std::vector<std::size_t>& solve) {
+  const auto& d = s.description();
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(ws.F_s.transpose());
+  qr.setThreshold(1e-10);
+  std::ostringstream os;
+  const Index m = ws.F_s.rows();
+  if (qr.rank() < m) {
+    os << "the holonomic constraints are redundant at this configuration: ";
+    for (Index k = qr.rank(); k < m; ++k)
+      os << (k > qr.rank() ? ", " : "") << d.constraints.holonomic[static_cast<std::size_t>(qr.colsPermutation().indices()[k])].name;
+    os << " depend(s) on the others; remove the duplicate";
+  } else {
+    os << "the holonomic constraints do not determine the coordinates [";
+    for (std::size_t i = 0; i < solve.size(); ++i) os << (i ? ", " : "") << d.coordinate_names[solve[i]];
+    os << "] here (their Jacobian is singular); solve for other coordinates";
+  }
+  return os.str();
+}
 }  // namespace
 
 std::pair<double, std::size_t> holonomic_residual(const System& s, Workspace& ws, const State& st) {
@@ -56,8 +76,10 @@ NewtonReport solve_configuration(const System& s, Workspace& ws, State& st, cons
       ws.f[i] = ws.hol[i];
       for (Index k = 0; k < m; ++k) ws.F_s(i, k) = ws.hol[m + static_cast<Index>(solve[k]) * m + i];
     }
+    if (!ws.F_s.allFinite()) break;  // a constraint is undefined here (e.g. sqrt of a negative)
     ws.F_s_lu.compute(ws.F_s);
-    if (!(ws.F_s_lu.rcond() > 1e-14)) break;
+    if (!(ws.F_s_lu.rcond() > 1e-14)) 
+      throw Error(s.description().state ? s.description().state->where : Location{}, singular_jacobian(s, ws, solve));
     ws.dq.noalias() = ws.F_s_lu.solve(ws.f);
     // Backtracking on max |f|: halve the Newton step until the residual decreases.
     double alpha = 1.0, trial = INFINITY;
@@ -79,6 +101,7 @@ NewtonReport solve_configuration(const System& s, Workspace& ws, State& st, cons
     const auto& names = s.description().coordinate_names;
     for (std::size_t i = 0; i < solve.size(); ++i) os << (i ? ", " : "") << names[solve[i]];
     os << "]: Newton stopped after " << report.iterations << " iteration(s) with max |f| = " << r
+       << (std::isfinite(r) ? "" : " (a constraint is undefined there, e.g. the square root of a negative number)")
        << "; the guesses may be far from an assembly of the mechanism, or none exists for the given coordinates";
     throw Error(s.description().state ? s.description().state->where : Location{}, os.str());
   }

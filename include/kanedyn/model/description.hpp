@@ -128,6 +128,77 @@ struct ImpulseSpec {
   Location where;
 };
 
+// Continuous loads (`loads:`); components in their `frame` (inertial when empty), expressions in
+// q, u, t and parameters.
+struct PointForce {
+  std::string point;
+  Vector force;
+  Location where;
+};
+
+struct BodyTorque {
+  std::string body;
+  Vector torque;
+  Location where;
+};
+
+// A linear spring and damper between two points: tension k (|r| - l0) + c d|r|/dt.
+struct Spring {
+  std::string point_a, point_b;
+  Expr stiffness, length, damping;
+  Location where;
+};
+
+struct Loads {
+  std::optional<Vector> gravity;  // acceleration of gravity, acts on every particle and body
+  std::vector<PointForce> forces;
+  std::vector<BodyTorque> torques;
+  std::vector<Spring> springs;
+  Location where;
+  bool empty() const { return !gravity && forces.empty() && torques.empty() && springs.empty(); }
+};
+
+enum class IntegratorMethod { bdf, adams, rk4 };
+
+// A unilateral contact: gap(q, t) >= 0. Closing at gap = 0 is an impact of point_a on point_b (a
+// point fixed in the inertial frame unless given) along `normal`; below `rest_speed` after the
+// impact the contact becomes the holonomic constraint gap = 0 until its force would pull.
+struct Contact {
+  std::string name;
+  std::string point_a, point_b;
+  Expr gap;
+  Vector normal;
+  double restitution = 0;
+  double rest_speed = 1e-3;
+  Location where;
+};
+
+enum class EventDirection { any, rising, falling };
+
+// A zero crossing of `when` (an expression in q, u, t): recorded, and optionally constraints
+// activated (with the impulse of their sudden activation) or deactivated (by name).
+struct Event {
+  std::string name;
+  Expr when;
+  EventDirection direction = EventDirection::any;
+  ConstraintSet activate;
+  std::vector<std::string> deactivate;
+  bool terminal = false;  // stop the run at this event
+  Location where;
+};
+
+struct SimulateSpec {
+  double duration = 0;
+  double output = 0;  // sample interval of the time series; 0: duration / 1000
+  IntegratorMethod method = IntegratorMethod::bdf;
+  double rtol = 1e-8, atol = 1e-10;
+  double step = 0;    // rk4 step; 0: output / 10
+  ConstraintSet active;  // switchable constraints in force at the start (deactivated by events)
+  std::vector<Contact> contacts;
+  std::vector<Event> events;
+  Location where;
+};
+
 struct Description {
   std::string file;
   std::string name;
@@ -157,6 +228,8 @@ struct Description {
 
   std::optional<State> state;
   std::optional<ImpulseSpec> impulse;
+  Loads loads;
+  std::optional<SimulateSpec> simulate;
 
   int frame_index(const std::string& name) const;  // -1 if unknown
   int point_index(const std::string& name) const;

@@ -1,0 +1,116 @@
+// The four attitude laws of docs/attitude.md. Each law declares the measurement it reads; the
+// velocity-free laws read AttitudeMeasurement, which has no angular velocity in it, so a rate
+// cannot reach them (tests/attitude/test_measurement_types.cpp documents this at compile time).
+#pragma once
+
+#include "kanedyn/attitude/quaternion.hpp"
+
+#include <Eigen/Dense>
+
+#include <optional>
+#include <string>
+#include <variant>
+
+namespace kanedyn::attitude {
+
+// What a velocity-free controller may read: time and attitude.
+struct AttitudeMeasurement {
+  double t;
+  Quaternion q_BN;
+};
+// What a full-state controller reads.
+struct FullStateMeasurement {
+  double t;
+  Quaternion q_BN;
+  Eigen::Vector3d w_BN_B;
+};
+
+// Dynamic states of the laws: passivity filter x (y = x + b ε) and integral ξ of ε. A law uses
+// only the ones it has; the others stay zero.
+struct ControllerState {
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  Eigen::Vector3d xi = Eigen::Vector3d::Zero();
+};
+struct ControllerOutput {
+  Eigen::Vector3d u_B;      // commanded torque, N m
+  ControllerState rate;     // d/dt of the controller state
+};
+
+// 1. u = -kp ε - kd ω
+struct FullStatePd {
+  using Measurement = FullStateMeasurement;
+  double kp, kd;
+};
+// 2. u = -kp ε - kd ω - ki ξ,  dξ/dt = ε
+struct FullStatePid {
+  using Measurement = FullStateMeasurement;
+  double kp, kd, ki;
+};
+// 3. y = x + b ε, dx/dt = -a y, u = -kp ε - ½ kd Gᵀ(q) y  (Lizarralde–Wen passivity filter)
+struct VelocityFreePd {
+  using Measurement = AttitudeMeasurement;
+  double kp, kd, a, b;
+};
+// 4. as 3, plus -ki ξ with dξ/dt = ε  (Subbarao & Akella 2004)
+struct VelocityFreePi {
+  using Measurement = AttitudeMeasurement;
+  double kp, kd, ki, a, b;
+};
+
+using Controller = std::variant<FullStatePd, FullStatePid, VelocityFreePd, VelocityFreePi>;
+
+// Gᵀ(q) y = η y - ε × y
+inline Eigen::Vector3d G_transpose_times(const Quaternion& q, const Eigen::Vector3d& y) {
+  return q.eta * y - q.eps.cross(y);
+}
+
+inline ControllerOutput evaluate(const FullStatePd& c, const FullStateMeasurement& m, const ControllerState&) {
+  return {-c.kp * m.q_BN.eps - c.kd * m.w_BN_B, {}};
+}
+inline ControllerOutput evaluate(const FullStatePid& c, const FullStateMeasurement& m, const ControllerState& s) {
+  ControllerOutput out{-c.kp * m.q_BN.eps - c.kd * m.w_BN_B - c.ki * s.xi, {}};
+  out.rate.xi = m.q_BN.eps;
+  return out;
+}
+inline ControllerOutput evaluate(const VelocityFreePd& c, const AttitudeMeasurement& m, const ControllerState& s) {
+  const Eigen::Vector3d y = s.x + c.b * m.q_BN.eps;
+  ControllerOutput out{-c.kp * m.q_BN.eps - 0.5 * c.kd * G_transpose_times(m.q_BN, y), {}};
+  out.rate.x = -c.a * y;
+  return out;
+}
+inline ControllerOutput evaluate(const VelocityFreePi& c, const AttitudeMeasurement& m, const ControllerState& s) {
+  const Eigen::Vector3d y = s.x + c.b * m.q_BN.eps;
+  ControllerOutput out{-c.kp * m.q_BN.eps - c.ki * s.xi - 0.5 * c.kd * G_transpose_times(m.q_BN, y), {}};
+  out.rate.x = -c.a * y;
+  out.rate.xi = m.q_BN.eps;
+  return out;
+}
+
+// The only place a measurement is made from the true state: a law gets exactly its Measurement.
+template <class Law>
+typename Law::Measurement measure(double t, const Quaternion& q_BN, const Eigen::Vector3d& w_BN_B) {
+  if constexpr (std::is_same_v<typename Law::Measurement, AttitudeMeasurement>)
+    return AttitudeMeasurement{t, q_BN};
+  else
+    return FullStateMeasurement{t, q_BN, w_BN_B};
+}
+
+// "full-state-pd", "full-state-pid", "velocity-free-pd", "velocity-free-pi".
+std::string type_name(const Controller& c);
+bool has_filter(const Controller& c);
+bool has_integral(const Controller& c);
+// The first violated gain condition as a sentence naming the gain, or "" when the gains are valid:
+// every gain positive and finite; for the velocity-free PI also a b kd / 2 > ki.
+std::string gain_problem(const Controller& c);
+void validate_gains(const Controller& c);  // throws kanedyn::Error with gain_problem()
+
+// Controller state at t = 0: x(0) = -b ε(0), so that y(0) = 0; ξ(0) = 0.
+ControllerState initial_controller_state(const Controller& c, const Quaternion& q0_BN);
+
+// J_max from Routh–Hurwitz on the per-axis characteristic polynomial (docs/attitude.md):
+//   full-state PID:    kd kp / ki
+//   velocity-free PI:  (a kp + ki)(a b kd / 2 - ki) / (2 a³ ki)
+// nullopt for the laws that are stable for every inertia.
+std::optional<double> inertia_bound_formula(const Controller& c);
+
+}  // namespace kanedyn::attitude
