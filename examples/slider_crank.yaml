@@ -27,7 +27,8 @@ points:
   G1:   {from: O,  position: [L1/2, 0, 0], frame: C}        # crank mass center
   A:    {from: O,  position: [L1, 0, 0], frame: C}          # crank pin, on the crank
   G2:   {from: O,  position: [x2, y2, 0], frame: N}         # rod mass center
-  B:    {from: G2, position: [L2/2, 0, 0], frame: R}        # rod end at the slider
+  Ar:   {from: G2, position: [-L2/2, 0, 0], frame: R}       # rod end at the crank pin (= A)
+  B:    {from: G2, position: [L2/2, 0, 0], frame: R}        # rod end at the slider (= S)
   S:    {from: O,  position: [x3, 0, 0], frame: N}          # slider
   Stop: {from: O,  position: [xs, 0, 0], frame: N}          # fixed: constant components
 
