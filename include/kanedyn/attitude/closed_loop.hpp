@@ -1,0 +1,52 @@
+// The closed loop plant + law as one ODE over a fixed-size state, evaluated without allocation.
+#pragma once
+
+#include "kanedyn/attitude/controllers.hpp"
+#include "kanedyn/attitude/plant.hpp"
+
+namespace kanedyn::attitude {
+
+// [η, ε (3), ω_BN_B (3), filter x (3), integral ξ (3)]; unused controller states stay zero.
+using StateVector = Eigen::Matrix<double, 13, 1>;
+namespace slot {
+constexpr int eta = 0, eps = 1, w = 4, x = 7, xi = 10;
+}
+
+inline Quaternion quaternion_of(const StateVector& s) { return {s[slot::eta], s.segment<3>(slot::eps)}; }
+inline ControllerState controller_state_of(const StateVector& s) {
+  return {s.segment<3>(slot::x), s.segment<3>(slot::xi)};
+}
+inline StateVector pack(const Quaternion& q_BN, const Eigen::Vector3d& w_BN_B, const ControllerState& c) {
+  StateVector s;
+  s << q_BN.eta, q_BN.eps, w_BN_B, c.x, c.xi;
+  return s;
+}
+// Plant at q0, ω0 with the law's initial controller state.
+inline StateVector initial_state(const Controller& law, const Quaternion& q0_BN, const Eigen::Vector3d& w0_BN_B) {
+  return pack(q0_BN, w0_BN_B, initial_controller_state(law, q0_BN));
+}
+
+struct Evaluation {
+  StateVector rate;
+  Eigen::Vector3d u_B;  // applied (saturated) control torque
+};
+
+template <class Law>
+Evaluation closed_loop(const Plant& plant, const Law& law, double t, const StateVector& s, PlantWorkspace& ws) {
+  const Quaternion q = quaternion_of(s);
+  const Eigen::Vector3d w = s.segment<3>(slot::w);
+  const ControllerOutput c = evaluate(law, measure<Law>(t, q, w), controller_state_of(s));
+  Evaluation e;
+  e.u_B = saturate(plant, c.u_B);
+  const Eigen::Vector3d d = plant.disturbance.is_constant() ? plant.disturbance.constant
+                                                            : disturbance_torque(plant.disturbance, t, ws);
+  const RigidBody& body = plant.body;
+  e.rate[slot::eta] = -0.5 * q.eps.dot(w);
+  e.rate.segment<3>(slot::eps) = 0.5 * (q.eta * w + q.eps.cross(w));
+  e.rate.segment<3>(slot::w) = body.J_B_inv * (e.u_B + d - w.cross(body.J_B * w));
+  e.rate.segment<3>(slot::x) = c.rate.x;
+  e.rate.segment<3>(slot::xi) = c.rate.xi;
+  return e;
+}
+
+}  // namespace kanedyn::attitude
