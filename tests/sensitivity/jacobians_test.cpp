@@ -1,0 +1,142 @@
+// Analytic Jacobians against central finite differences of the full pipeline (Newton for the
+// solved coordinates, dependent speeds before, impulse solve) on three mechanisms.
+#include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/kane/configuration.hpp"
+#include "kanedyn/sensitivity/move.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <optional>
+
+namespace kanedyn {
+namespace {
+
+struct Outputs {
+  Eigen::VectorXd u, lambda;
+  double ke_before, ke_after;
+};
+
+class Fixture {
+ public:
+  explicit Fixture(const std::string& path, std::optional<model::ImpulseMethod> method = {})
+      : d_(io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/" + path)),
+        system_(d_),
+        kws_(system_),
+        state_(kane::prepare_state(system_, kws_)),
+        spec_(*d_.impulse) {
+    if (method) spec_.method = *method;
+    for (const auto& name : d_.state->solve) solved_.push_back(static_cast<std::size_t>(d_.coordinate_index(name)));
+    problem_ = std::make_unique<impulse::Problem>(system_, spec_);
+    tangents_ = std::make_unique<sensitivity::Tangents>(system_, spec_, solved_);
+  }
+
+  Outputs evaluate(const sensitivity::Variable& v, double value) {
+    kane::State st = state_;
+    model::ImpulseSpec spec = spec_;
+    if (v.kind == sensitivity::VariableKind::restitution) {
+      spec.impacts[v.index].restitution = value;
+    } else if (v.kind == sensitivity::VariableKind::applied) {
+      // Applied impulses in these models are given in N: the variable is the component itself.
+      auto& comp = spec.applied[v.index].value.components[v.component].value;
+      comp = comp + (value - nominal(v));
+    } else {
+      const double x = value;
+      sensitivity::move_state(system_, kws_, st, *tangents_, {&v, 1}, {&x, 1});
+    }
+    const impulse::Problem problem(system_, spec);
+    impulse::Workspace ws(system_, problem);
+    const impulse::Result r = impulse::solve(system_, ws, st, problem);
+    return {r.u_after, r.impulses, r.kinetic_energy_before, r.kinetic_energy_after};
+  }
+
+  double nominal(const sensitivity::Variable& v) const {
+    switch (v.kind) {
+      case sensitivity::VariableKind::speed_before: return state_.u[static_cast<Eigen::Index>(v.index)];
+      case sensitivity::VariableKind::coordinate: return state_.q[static_cast<Eigen::Index>(v.index)];
+      case sensitivity::VariableKind::parameter: return state_.parameters[static_cast<Eigen::Index>(v.index)];
+      case sensitivity::VariableKind::restitution: return spec_.impacts[v.index].restitution;
+      case sensitivity::VariableKind::applied: {
+        // The N components at the state (the models give them in N).
+        GiNaC::exmap values;
+        for (std::size_t i = 0; i < d_.parameters.size(); ++i) values[d_.parameters[i]] = state_.parameters[static_cast<Eigen::Index>(i)];
+        for (std::size_t i = 0; i < d_.coordinates.size(); ++i) values[d_.coordinates[i]] = state_.q[static_cast<Eigen::Index>(i)];
+        return GiNaC::ex_to<GiNaC::numeric>(spec_.applied[v.index].value.components[v.component].value.subs(values).evalf()).to_double();
+      }
+    }
+    return 0;
+  }
+
+  // Central differences with one Richardson step: error O(h^4) in the truncation, so h = 1e-3
+  // leaves ~1e-12; round-off is at most (Newton tolerance 1e-13 + solve round-off 1e-15) / h ~ 1e-10.
+  void check_all(double tolerance = 1e-6) {
+    const auto vars = sensitivity::all_variables(system_, *problem_, *tangents_);
+    sensitivity::Workspace ws(system_, *problem_, *tangents_, vars.size());
+    sensitivity::Jacobians J;
+    sensitivity::jacobians(system_, ws, state_, *problem_, *tangents_, vars, J);
+    ASSERT_GT(vars.size(), 0u);
+    for (std::size_t j = 0; j < vars.size(); ++j) {
+      const auto& v = vars[j];
+      const double x0 = nominal(v), h = 1e-3 * std::max(1.0, std::abs(x0));
+      auto central = [&](double step, auto get) {
+        return (get(evaluate(v, x0 + step)) - get(evaluate(v, x0 - step))) / (2 * step);
+      };
+      auto fd = [&](auto get) { return (4 * central(h / 2, get) - central(h, get)) / 3; };
+      auto expect_near = [&](double analytic, double numeric, const std::string& what) {
+        // 1e-6 relative; the absolute floor 1e-8 sits above the finite-difference noise (~1e-10)
+        // for entries that vanish.
+        EXPECT_NEAR(analytic, numeric, tolerance * std::abs(numeric) + 1e-8) << what << " w.r.t. " << v.name;
+      };
+      const auto n = static_cast<Eigen::Index>(system_.nu());
+      for (Eigen::Index r = 0; r < n; ++r)
+        expect_near(J.d_speeds_after(r, static_cast<Eigen::Index>(j)), fd([&](const Outputs& o) { return o.u[r]; }),
+                    "d " + d_.speed_names[r]);
+      for (Eigen::Index c = 0; c < J.d_impulses.rows(); ++c)
+        expect_near(J.d_impulses(c, static_cast<Eigen::Index>(j)), fd([&](const Outputs& o) { return o.lambda[c]; }),
+                    "d lambda");
+      expect_near(J.d_kinetic_energy_before[static_cast<Eigen::Index>(j)], fd([](const Outputs& o) { return o.ke_before; }), "d KE before");
+      expect_near(J.d_kinetic_energy_after[static_cast<Eigen::Index>(j)], fd([](const Outputs& o) { return o.ke_after; }), "d KE after");
+    }
+    last_ = J;
+  }
+
+  model::Description d_;
+  kane::System system_;
+  kane::Workspace kws_;
+  kane::State state_;
+  model::ImpulseSpec spec_;
+  std::vector<std::size_t> solved_;
+  std::unique_ptr<impulse::Problem> problem_;
+  std::unique_ptr<sensitivity::Tangents> tangents_;
+  sensitivity::Jacobians last_;
+};
+
+TEST(Jacobians, FourBarAgreesWithFiniteDifferences) {
+  Fixture f("examples/fourbar.yaml");
+  f.check_all();
+  // The Note's point, and a derivative that is not trivially zero.
+  EXPECT_NEAR(f.last_.result.u_after[2], 1.62052, 1e-5);
+  EXPECT_GT(f.last_.d_speeds_after.cwiseAbs().maxCoeff(), 0.1);
+}
+
+TEST(Jacobians, FourBarMinimalMethodGivesTheSameJacobians) {
+  Fixture nonminimal("examples/fourbar.yaml"), minimal("examples/fourbar.yaml", model::ImpulseMethod::minimal);
+  nonminimal.check_all();
+  minimal.check_all();
+  // The two methods solve the same equations: Jacobians agree to round-off.
+  EXPECT_LT((nonminimal.last_.d_speeds_after - minimal.last_.d_speeds_after).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT((nonminimal.last_.d_impulses - minimal.last_.d_impulses).cwiseAbs().maxCoeff(), 1e-10);
+}
+
+TEST(Jacobians, RigidRodsAtAWallAgreeWithFiniteDifferences) {
+  Fixture f("tests/data/sensitivity_rods.yaml");
+  f.check_all();
+}
+
+TEST(Jacobians, SledWithActivatedKnifeEdgeAgreesWithFiniteDifferences) {
+  Fixture f("tests/data/sensitivity_sled.yaml");
+  f.check_all();
+}
+
+}  // namespace
+}  // namespace kanedyn
