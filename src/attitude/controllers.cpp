@@ -40,24 +40,24 @@ bool has_integral(const Controller& c) {
   return std::holds_alternative<FullStatePid>(c) || std::holds_alternative<VelocityFreePi>(c);
 }
 
-std::string gain_problem(const Controller& c) {
+std::optional<GainProblem> gain_problem(const Controller& c) {
   for (const auto& [name, value] : gains(c))
     if (!(value > 0) || !std::isfinite(value)) {
       std::ostringstream os;
       os << "gain " << name << " must be positive and finite, got " << value;
-      return os.str();
+      return GainProblem{name, os.str()};
     }
   if (const auto* g = std::get_if<VelocityFreePi>(&c); g && !(g->a * g->b * g->kd / 2 > g->ki)) {
     std::ostringstream os;
     os << "gain ki = " << g->ki << " must be below a b kd / 2 = " << g->a * g->b * g->kd / 2
        << " (otherwise the closed loop is unstable for every inertia)";
-    return os.str();
+    return GainProblem{"ki", os.str()};
   }
-  return "";
+  return std::nullopt;
 }
 
 void validate_gains(const Controller& c) {
-  if (const std::string p = gain_problem(c); !p.empty()) throw Error(type_name(c) + ": " + p);
+  if (const auto p = gain_problem(c)) throw Error(type_name(c) + ": " + p->message);
 }
 
 ControllerState initial_controller_state(const Controller& c, const Quaternion& q0) {

@@ -99,10 +99,14 @@ typename Law::Measurement measure(double t, const Quaternion& q_BN, const Eigen:
 std::string type_name(const Controller& c);
 bool has_filter(const Controller& c);
 bool has_integral(const Controller& c);
-// The first violated gain condition as a sentence naming the gain, or "" when the gains are valid:
-// every gain positive and finite; for the velocity-free PI also a b kd / 2 > ki.
-std::string gain_problem(const Controller& c);
-void validate_gains(const Controller& c);  // throws kanedyn::Error with gain_problem()
+// The first violated gain condition, or nullopt when the gains are valid: every gain positive and
+// finite; for the velocity-free PI also a b kd / 2 > ki.
+struct GainProblem {
+  std::string gain;     // the offending gain's name
+  std::string message;  // a sentence naming it and what was expected
+};
+std::optional<GainProblem> gain_problem(const Controller& c);
+void validate_gains(const Controller& c);  // throws kanedyn::Error with the problem's message
 
 // Controller state at t = 0: x(0) = -b ε(0), so that y(0) = 0; ξ(0) = 0.
 ControllerState initial_controller_state(const Controller& c, const Quaternion& q0_BN);

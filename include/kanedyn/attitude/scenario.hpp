@@ -1,0 +1,34 @@
+// Attitude scenario files (docs/attitude.md, "Scenario files"): one plant and initial state, the
+// laws to compare on it, integration settings and Monte Carlo ranges. Every error names the file,
+// line and column, the offending key and what was expected.
+#pragma once
+
+#include "kanedyn/attitude/integrate.hpp"
+#include "kanedyn/attitude/metrics.hpp"
+#include "kanedyn/attitude/monte_carlo.hpp"
+
+#include <string>
+#include <vector>
+
+namespace kanedyn::attitude {
+
+struct ControllerSpec {
+  std::string name;
+  Controller law;
+};
+
+struct Scenario {
+  std::string file, name;
+  Plant plant;
+  Quaternion q0_BN;
+  Eigen::Vector3d w0_BN_B = Eigen::Vector3d::Zero();
+  IntegratorOptions integrator;
+  SettlingThreshold settling;
+  MonteCarloSpec monte_carlo;  // ranges; runs and seed come from the command line
+  std::vector<ControllerSpec> controllers;
+};
+
+Scenario load_scenario(const std::string& path);
+Scenario load_scenario_from_string(const std::string& yaml, const std::string& name_for_errors);
+
+}  // namespace kanedyn::attitude

@@ -1,0 +1,120 @@
+#include "kanedyn/attitude/monte_carlo.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+#include <ostream>
+#include <thread>
+
+namespace kanedyn::attitude {
+
+namespace {
+// SplitMix64: a fixed, portable generator (std distributions differ between standard libraries).
+struct Random {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  double gaussian() {  // Box–Muller
+    const double u1 = 1 - uniform(), u2 = uniform();
+    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * std::numbers::pi * u2);
+  }
+  Quaternion rotation() {
+    Eigen::Vector4d g(gaussian(), gaussian(), gaussian(), gaussian());
+    g.normalize();
+    return {g[0], g.tail<3>()};
+  }
+};
+}  // namespace
+
+MonteCarloCase random_case(const MonteCarloSpec& spec, long index) {
+  Random r{spec.seed * 0x2545f4914f6cdd1dULL + static_cast<std::uint64_t>(index)};
+  r.next();
+  Eigen::Vector3d l;
+  do {  // a rigid body's principal moments satisfy the triangle inequality
+    for (int i = 0; i < 3; ++i) l[i] = r.uniform(spec.principal_moments[0], spec.principal_moments[1]);
+  } while (2 * l.maxCoeff() > l.sum());
+  MonteCarloCase c;
+  const Eigen::Matrix3d R = rotation_matrix(r.rotation());
+  c.J_B = R * l.asDiagonal() * R.transpose();
+  c.J_B = 0.5 * (c.J_B + c.J_B.transpose()).eval();
+  c.q0_BN = r.rotation();
+  for (int i = 0; i < 3; ++i) c.w0_BN_B[i] = r.uniform(-spec.max_rate, spec.max_rate);
+  for (int i = 0; i < 3; ++i) c.d_B[i] = r.uniform(-spec.max_disturbance, spec.max_disturbance);
+  return c;
+}
+
+std::vector<MonteCarloSample> monte_carlo(const Plant& base, const Controller& law, const IntegratorOptions& o,
+                                          const SettlingThreshold& th, const MonteCarloSpec& spec,
+                                          std::ostream* progress) {
+  std::vector<MonteCarloSample> out(static_cast<std::size_t>(std::max(0L, spec.runs)));
+  const std::optional<double> bound = inertia_bound_formula(law);
+  std::atomic<long> next{0}, done{0};
+  std::mutex io;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    try {
+      for (long k; (k = next++) < spec.runs;) {
+        const MonteCarloCase c = random_case(spec, k);
+        Plant plant{make_rigid_body(c.J_B), {}, base.torque_limit_B};
+        plant.disturbance.constant = c.d_B;
+        PlantWorkspace ws(plant);
+        const Run run = simulate(plant, law, initial_state(law, c.q0_BN, c.w0_BN_B), o, ws);
+        out[static_cast<std::size_t>(k)] = {plant.body.lambda_max, bound && plant.body.lambda_max >= *bound,
+                                            compute_metrics(run, th)};
+        const long d = ++done;
+        if (progress && (d % std::max(1L, spec.runs / 20) == 0 || d == spec.runs)) {
+          const std::lock_guard lock(io);
+          *progress << "\rmonte carlo " << type_name(law) << ": " << d << "/" << spec.runs
+                    << (d == spec.runs ? "\n" : "") << std::flush;
+        }
+      }
+    } catch (...) {
+      const std::lock_guard lock(io);
+      if (!failure) failure = std::current_exception();
+      next = spec.runs;
+    }
+  };
+  const int n = spec.threads > 0 ? spec.threads : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (int i = 0; i < n; ++i) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return out;
+}
+
+MonteCarloStats statistics(const std::vector<MonteCarloSample>& samples) {
+  MonteCarloStats s;
+  s.runs = static_cast<long>(samples.size());
+  std::vector<double> errors, settle;
+  for (const auto& m : samples) {
+    s.violations += m.violates_bound;
+    s.peak_torque_max = std::max(s.peak_torque_max, m.metrics.peak_torque);
+    if (!m.metrics.converged()) continue;
+    ++s.converged;
+    s.converged_despite_violation += m.violates_bound;
+    errors.push_back(m.metrics.steady_state_error_deg);
+    settle.push_back(*m.metrics.settling_time);
+  }
+  if (errors.empty()) return s;
+  std::sort(errors.begin(), errors.end());
+  const auto at = [&](double p) { return errors[static_cast<std::size_t>(std::round(p * double(errors.size() - 1)))]; };
+  for (double e : errors) s.error_mean_deg += e / double(errors.size());
+  s.error_median_deg = at(0.5);
+  s.error_p95_deg = at(0.95);
+  s.error_max_deg = errors.back();
+  double mean = 0;
+  for (double t : settle) mean += t / double(settle.size());
+  s.settling_mean = mean;
+  s.settling_max = *std::max_element(settle.begin(), settle.end());
+  return s;
+}
+
+}  // namespace kanedyn::attitude
