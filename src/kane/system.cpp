@@ -174,8 +174,13 @@ void assemble_mass_matrix(const System& s, Workspace& ws) {
     add_block(ws.kin.data() + pl.J, ws.kin[static_cast<Index>(b.mass)], pl.first_speed, pl.last_speed);
     Eigen::Map<const Eigen::Matrix3d> I(ws.kin.data() + b.inertia);
     Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Wb(ws.kin.data() + b.Wb, 3, nu);
-    const Index f = static_cast<Index>(b.first_speed), n = static_cast<Index>(b.last_speed - b.first_speed);
-    if (n > 0) ws.Q.block(f, f, n, n).noalias() += Wb.middleCols(f, n).transpose() * (I * Wb.middleCols(f, n));
+    // Column by column with fixed-size I w_r: the product I * Wb of a 3 x n block would be a
+    // heap temporary on every evaluation.
+    for (std::size_t r = b.first_speed; r < b.last_speed; ++r) {
+      const Eigen::Vector3d Iw = I * Wb.col(static_cast<Index>(r));
+      for (std::size_t k = b.first_speed; k < b.last_speed; ++k)
+        ws.Q(static_cast<Index>(k), static_cast<Index>(r)) += Wb.col(static_cast<Index>(k)).dot(Iw);
+    }
   }
 }
 
