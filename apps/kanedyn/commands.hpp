@@ -8,5 +8,6 @@ namespace kanedyn::app {
 
 void add_impulse_command(CLI::App& app);
 void add_equations_command(CLI::App& app);
+void add_attitude_command(CLI::App& app);
 
 }  // namespace kanedyn::app

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   kanedyn::app::add_impulse_command(app);
   kanedyn::app::add_equations_command(app);
+  kanedyn::app::add_attitude_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,77 @@
+#include "commands.hpp"
+
+#include "kanedyn/attitude/report.hpp"
+#include "kanedyn/attitude/scenario.hpp"
+#include "kanedyn/attitude/study.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace kanedyn::app {
+
+namespace {
+struct AttitudeOptions {
+  std::string scenario;
+  bool json = false;
+  std::string csv, plot;
+  long monte_carlo = 0;
+  std::uint64_t seed = 1;
+};
+
+void warn_inertia_bound(const attitude::Scenario& sc, const attitude::ControllerSpec& c) {
+  if (!attitude::outside_inertia_bound(sc.plant.body, c.law)) return;
+  std::cerr << "kanedyn: warning: controller '" << c.name << "' (" << attitude::type_name(c.law)
+            << "): lambda_max(J) = " << sc.plant.body.lambda_max << " kg m^2 is not below its inertia bound J_max = "
+            << *attitude::inertia_bound_formula(c.law)
+            << " kg m^2; the linearized closed loop is unstable (integral action bounds the admissible inertia)\n";
+}
+
+void run_attitude(const AttitudeOptions& o) {
+  const attitude::Scenario sc = attitude::load_scenario(o.scenario);
+  if (o.monte_carlo > 0) {
+    attitude::MonteCarloSpec spec = sc.monte_carlo;
+    spec.runs = o.monte_carlo;
+    spec.seed = o.seed;
+    std::vector<attitude::MonteCarloReport> reports;
+    for (const auto& c : sc.controllers) {
+      if (const auto bound = attitude::inertia_bound_formula(c.law); bound && spec.principal_moments[1] >= *bound)
+        std::cerr << "kanedyn: warning: controller '" << c.name << "' (" << attitude::type_name(c.law)
+                  << "): the sampled principal moments reach " << spec.principal_moments[1]
+                  << " kg m^2, beyond its inertia bound J_max = " << *bound << " kg m^2; those cases are expected to diverge\n";
+      attitude::IntegratorOptions io = sc.integrator;
+      io.output_step = std::max(io.output_step, sc.integrator.duration / 1000);  // settling resolution
+      auto samples = attitude::monte_carlo(sc.plant, c.law, io, sc.settling, spec, &std::cerr);
+      reports.push_back({c.name, c.law, samples, attitude::statistics(samples)});
+    }
+    if (o.json) std::cout << attitude::monte_carlo_json(spec, reports).dump(2) << "\n";
+    else attitude::print_monte_carlo(std::cout, spec, reports);
+    if (!o.plot.empty()) attitude::plot_monte_carlo(o.plot, reports);
+    if (!o.csv.empty()) throw Error("--csv writes time histories of single runs; omit it with --monte-carlo");
+    return;
+  }
+  std::vector<attitude::Study> studies;
+  for (const auto& c : sc.controllers) {
+    warn_inertia_bound(sc, c);
+    studies.push_back(attitude::run_study(sc, c));
+  }
+  if (o.json) std::cout << attitude::studies_json(sc, studies).dump(2) << "\n";
+  else attitude::print_studies(std::cout, sc, studies);
+  if (!o.csv.empty()) attitude::write_csv(o.csv, studies);
+  if (!o.plot.empty()) attitude::plot_studies(o.plot, sc, studies);
+}
+}  // namespace
+
+void add_attitude_command(CLI::App& app) {
+  auto o = std::make_shared<AttitudeOptions>();
+  CLI::App* cmd = app.add_subcommand("attitude", "Attitude stabilization without rate measurement: run and analyse the scenario's controllers");
+  cmd->add_option("scenario", o->scenario, "scenario file (YAML, docs/attitude.md)")->required();
+  cmd->add_flag("--json", o->json, "print the results as JSON (stable keys, docs/attitude.md)");
+  cmd->add_option("--csv", o->csv, "write the time histories to this CSV file");
+  cmd->add_option("--plot", o->plot, "plot to this file (.svg or .png, needs gnuplot)");
+  cmd->add_option("--monte-carlo", o->monte_carlo, "run N random cases per controller instead of the scenario's one")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "seed of the Monte Carlo cases (default 1)");
+  cmd->callback([o] { run_attitude(*o); });
+}
+
+}  // namespace kanedyn::app

@@ -1,0 +1,34 @@
+// Everything the program reports about one law on a scenario: the run, its metrics, the
+// linearization with J_max (formula and bisection), and V along the run for law 3.
+#pragma once
+
+#include "kanedyn/attitude/linearization.hpp"
+#include "kanedyn/attitude/lyapunov.hpp"
+#include "kanedyn/attitude/scenario.hpp"
+
+#include <optional>
+#include <string>
+
+namespace kanedyn::attitude {
+
+struct Study {
+  std::string name;
+  Controller law;
+  Run run;
+  Metrics metrics;
+  Linearization linearization;
+  std::optional<double> inertia_bound;            // J_max, formula (null: stable for every J)
+  std::optional<double> inertia_bound_bisection;  // J_max, eigenvalue bisection
+  std::optional<LyapunovCheck> lyapunov;          // law 3 only
+};
+
+// V may rise by at most this fraction of V(0) between samples and still count as nonincreasing
+// (RK4 at the scenario's step: see tests/attitude/test_lyapunov.cpp for the measured error).
+constexpr double kLyapunovRelativeTolerance = 1e-8;
+
+// True when the law has an inertia bound and λ_max(J) ≥ J_max.
+bool outside_inertia_bound(const RigidBody& body, const Controller& law);
+
+Study run_study(const Scenario& scenario, const ControllerSpec& spec);
+
+}  // namespace kanedyn::attitude
