@@ -117,6 +117,57 @@ TEST_F(JointLock, LockCannotEngageWhereItDoesNotHold) {
   }
 }
 
+// The same two bars, free in the plane (no pivot): the lock's impulse is internal, so the total
+// linear momentum and the angular momentum about any fixed point are conserved exactly.
+const char* kFreeBars = R"(
+kanedyn: 1
+name: two free bars whose joint locks
+parameters: {L1: 1.0, L2: 0.7, m1: 2.0, m2: 1.2, qlock: 0.5}
+coordinates: [x, y, q1, q2]            # speeds omitted: u1..u4 = x', y', q1', q2'
+frames:
+  N: inertial
+  A: {parent: N, rotation: {axis: [0, 0, 1], angle: q1}}
+  B: {parent: A, rotation: {axis: [0, 0, 1], angle: q2}}
+points:
+  O:  {fixed_in: N}
+  G1: {from: O, position: [x, y, 0], frame: N}
+  E:  {from: G1, position: [0, -L1/2, 0], frame: A}
+  G2: {from: E, position: [0, -L2/2, 0], frame: B}
+bodies:
+  bar1: {frame: A, mass_center: G1, mass: m1, inertia: [m1*L1^2/12, 1e-4, m1*L1^2/12, 0, 0, 0]}
+  bar2: {frame: B, mass_center: G2, mass: m2, inertia: [m2*L2^2/12, 1e-4, m2*L2^2/12, 0, 0, 0]}
+state:
+  coordinates: {x: 0.3, y: 0.2, q1: 0.2, q2: 0.5}
+  speeds: {u1: 0.4, u2: -0.7, u3: 1.0, u4: 3.0}
+impulse:
+  activate:
+    holonomic: [{name: lock, expr: "q2 - qlock"}]
+    dependent: [u4]
+)";
+
+TEST(FreeBars, LockConservesLinearAndAngularMomentum) {
+  Solved s(io::load_model_from_string(kFreeBars, "free-bars.yaml"));
+  const double L1 = s.p("L1"), L2 = s.p("L2"), m1 = s.p("m1"), m2 = s.p("m2");
+  const double I1 = m1 * L1 * L1 / 12, I2 = m2 * L2 * L2 / 12, q1 = s.q("q1"), q12 = q1 + s.q("q2");
+  const Eigen::Vector3d G1(s.q("x"), s.q("y"), 0);
+  const Eigen::Vector3d G2 = G1 + L1 / 2 * Eigen::Vector3d(std::sin(q1), -std::cos(q1), 0) +
+                             L2 / 2 * Eigen::Vector3d(std::sin(q12), -std::cos(q12), 0);
+  auto p = [&](const Eigen::VectorXd& u) { return Eigen::Vector3d(m1 * s.velocity("G1", u) + m2 * s.velocity("G2", u)); };
+  // About the fixed origin O of N; bar 1 turns at u3, bar 2 at u3 + u4.
+  auto H_O = [&](const Eigen::VectorXd& u) {
+    return I1 * u[2] + m1 * cross_z(G1, s.velocity("G1", u)) + I2 * (u[2] + u[3]) + m2 * cross_z(G2, s.velocity("G2", u));
+  };
+  const Eigen::VectorXd &u1 = s.result.u_before, &u2 = s.result.u_after;
+  EXPECT_LT((p(u2) - p(u1)).cwiseAbs().maxCoeff(), kRoundoff);
+  EXPECT_NEAR(H_O(u2), H_O(u1), kRoundoff);
+  EXPECT_NEAR(u2[3], 0, kRoundoff);  // locked
+  EXPECT_LT(s.result.constraint_residual, kRoundoff);
+  // The bars' own momenta did change (the conservation is not vacuous).
+  EXPECT_GT((m1 * (s.velocity("G1", u2) - s.velocity("G1", u1))).norm(), 0.1);
+  Solved mn(with_method(io::load_model_from_string(kFreeBars, "free-bars.yaml"), ImpulseMethod::minimal));
+  EXPECT_LT(max_diff(mn.result.u_after, u2), kMethods);
+}
+
 class Sled : public ::testing::Test {
  protected:
   Solved s{load_example("sled_knife_edge.yaml")};
