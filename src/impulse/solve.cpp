@@ -1,6 +1,7 @@
 #include "kanedyn/impulse/solve.hpp"
 
 #include "kanedyn/kane/constraints.hpp"
+#include "kanedyn/linalg.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -10,8 +11,6 @@ namespace kanedyn::impulse {
 using Eigen::Index;
 namespace {
 Index idx(std::size_t i) { return static_cast<Index>(i); }
-// Below this reciprocal condition number the system is singular to working precision.
-constexpr double kSingularRcond = 1e-13;
 }  // namespace
 
 Workspace::Workspace(const kane::System& s, const Problem& p) : kin(s), slots(p.tape().make_slots()) {
@@ -40,6 +39,9 @@ Workspace::Workspace(const kane::System& s, const Problem& p) : kin(s), slots(p.
   b0 = Eigen::VectorXd::Zero(nu);
   Jt = Eigen::MatrixXd::Zero(3, pdof);
   x = Eigen::VectorXd::Zero(n_sys);
+  momentum_residual = Eigen::VectorXd::Zero(nu);
+  r_dep = Eigen::VectorXd::Zero(m);
+  mu = Eigen::VectorXd::Zero(m);
 }
 
 namespace {
@@ -146,7 +148,10 @@ void build_minimal(const kane::System& s, Workspace& ws, const kane::State& st, 
     Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Wb(ws.kin.kin.data() + b.Wb, 3, nu);
     Eigen::Map<const Eigen::Vector3d> wt(ws.kin.kin.data() + b.w_t);
     ws.Jt.noalias() = Wb * ws.Nmat;  // w~_r in body components
-    ws.T.noalias() += ws.Jt.transpose() * I * ws.Jt;
+    for (Index j = 0; j < ws.Jt.cols(); ++j) {  // Jt^T I Jt without a heap temporary for I Jt
+      const Eigen::Vector3d Iw = I * ws.Jt.col(j);
+      for (Index i = 0; i < ws.Jt.cols(); ++i) ws.T(i, j) += ws.Jt.col(i).dot(Iw);
+    }
     const Eigen::Vector3d w1 = Wb * st.u + wt;
     const Eigen::Vector3d w2_fixed = Wb * ws.b0 + wt;
     ws.E0.noalias() += ws.Jt.transpose() * (I * (w1 - w2_fixed));
@@ -189,8 +194,7 @@ void solve(const kane::System& s, Workspace& ws, const kane::State& st, const Pr
     build_nonminimal(s, ws, st, p);
 
   ws.T_lu.compute(ws.T);
-  res.T_rcond = ws.T.size() ? ws.T_lu.rcond() : 1.0;
-  if (!(res.T_rcond > kSingularRcond)) throw Error(mass_diagnosis(s, ws, p));
+  if (!(pivot_ratio(ws.T_lu) > kSingularPivotRatio)) throw Error(mass_diagnosis(s, ws, p));
 
   // Impact magnitudes: restitution rows on u(t2) = T^-1 (E0 + H lambda) [+ mapped through N].
   const Index k = idx(p.impacts().size());
@@ -201,15 +205,22 @@ void solve(const kane::System& s, Workspace& ws, const kane::State& st, const Pr
       const double e = p.impacts()[static_cast<std::size_t>(c)].restitution;
       const double before = ws.Rr.row(c).dot(st.u) + ws.r0[c];
       if (minimal) {
-        ws.S.row(c).noalias() = (ws.Rr.row(c) * ws.Nmat) * ws.TinvH;
-        ws.s_rhs[c] = -e * before - ws.r0[c] - ws.Rr.row(c).dot(ws.Nmat * ws.TinvE + ws.b0);
+        // Scalar loops: (Rr N) and N x would be heap temporaries on every solve.
+        double rhs = -e * before - ws.r0[c];
+        for (Index r = 0; r < ws.Rr.cols(); ++r) rhs -= ws.Rr(c, r) * (ws.Nmat.row(r).dot(ws.TinvE) + ws.b0[r]);
+        ws.s_rhs[c] = rhs;
+        for (Index j = 0; j < k; ++j) {
+          double v = 0;
+          for (Index r = 0; r < ws.Rr.cols(); ++r) v += ws.Rr(c, r) * ws.Nmat.row(r).dot(ws.TinvH.col(j));
+          ws.S(c, j) = v;
+        }
       } else {
         ws.S.row(c).noalias() = ws.Rr.row(c) * ws.TinvH;
         ws.s_rhs[c] = -e * before - ws.r0[c] - ws.Rr.row(c).dot(ws.TinvE);
       }
     }
     ws.S_lu.compute(ws.S);
-    if (!(ws.S_lu.rcond() > kSingularRcond)) {
+    if (!(pivot_ratio(ws.S_lu) > kSingularPivotRatio)) {
       std::ostringstream os;
       os << "the impacts are redundant: their normal relative speeds are not independent at this configuration (";
       for (Index c = 0; c < k; ++c) os << (c ? ", " : "") << p.impacts()[static_cast<std::size_t>(c)].name;
@@ -241,16 +252,28 @@ void solve(const kane::System& s, Workspace& ws, const kane::State& st, const Pr
   const Index ma = idx(p.num_activated());
   res.constraint_impulses.resize(ma);
   if (ma > 0) {
-    Eigen::VectorXd r = ws.kin.Q * (res.u_after - res.u_before) - ws.I_applied - ws.G * ws.lambda;
-    Eigen::VectorXd rD(idx(p.after().dependent.size()));
-    for (std::size_t i = 0; i < p.after().dependent.size(); ++i) rD[idx(i)] = r[idx(p.after().dependent[i])];
-    const Eigen::VectorXd mu = ws.partition.lu.transpose().solve(rD);
-    res.constraint_impulses = mu.tail(ma);
+    // Two products, not Q * (u_after - u_before): the difference would be a heap temporary.
+    ws.momentum_residual.noalias() = ws.kin.Q * res.u_after;
+    ws.momentum_residual.noalias() -= ws.kin.Q * res.u_before;
+    ws.momentum_residual -= ws.I_applied;
+    ws.momentum_residual.noalias() -= ws.G * ws.lambda;
+    for (std::size_t i = 0; i < p.after().dependent.size(); ++i)
+      ws.r_dep[idx(i)] = ws.momentum_residual[idx(p.after().dependent[i])];
+    // C_D^T mu = r_D with P C_D = L U: U^T L^T (P mu) = r_D. Done by hand: Eigen's transposed
+    // solve permutes in place, which allocates a mask on every call.
+    const auto& LU = ws.partition.lu.matrixLU();
+    LU.triangularView<Eigen::Upper>().transpose().solveInPlace(ws.r_dep);
+    LU.triangularView<Eigen::UnitLower>().transpose().solveInPlace(ws.r_dep);
+    ws.mu.noalias() = ws.partition.lu.permutationP().transpose() * ws.r_dep;
+    res.constraint_impulses = ws.mu.tail(ma);
   }
 
   res.kinetic_energy_before = kane::kinetic_energy(s, ws.kin, res.u_before);
   res.kinetic_energy_after = kane::kinetic_energy(s, ws.kin, res.u_after);
-  res.constraint_residual = ws.C_all.rows() ? (ws.C_all * res.u_after + ws.c_all).cwiseAbs().maxCoeff() : 0.0;
+  // Row by row: (C u + c) as an expression would evaluate the product into a heap temporary.
+  res.constraint_residual = 0.0;
+  for (Index i = 0; i < ws.C_all.rows(); ++i)
+    res.constraint_residual = std::max(res.constraint_residual, std::abs(ws.C_all.row(i).dot(res.u_after) + ws.c_all[i]));
 
   res.warnings.clear();
   for (Index c = 0; c < k; ++c)

@@ -1,6 +1,7 @@
 #include "kanedyn/kane/configuration.hpp"
 
 #include "kanedyn/kane/constraints.hpp"
+#include "kanedyn/linalg.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -78,7 +79,7 @@ NewtonReport solve_configuration(const System& s, Workspace& ws, State& st, cons
     }
     if (!ws.F_s.allFinite()) break;  // a constraint is undefined here (e.g. sqrt of a negative)
     ws.F_s_lu.compute(ws.F_s);
-    if (!(ws.F_s_lu.rcond() > 1e-14)) 
+    if (!(pivot_ratio(ws.F_s_lu) > kSingularPivotRatio)) 
       throw Error(s.description().state ? s.description().state->where : Location{}, singular_jacobian(s, ws, solve));
     ws.dq.noalias() = ws.F_s_lu.solve(ws.f);
     // Backtracking on max |f|: halve the Newton step until the residual decreases.

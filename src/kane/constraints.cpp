@@ -1,5 +1,7 @@
 #include "kanedyn/kane/constraints.hpp"
 
+#include "kanedyn/linalg.hpp"
+
 #include <sstream>
 
 namespace kanedyn::kane {
@@ -10,9 +12,6 @@ std::string join(const std::vector<std::string>& names) {
   for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
   return s;
 }
-// Below this reciprocal condition number C_D is treated as singular: a well-posed partition of a
-// physical mechanism sits many orders above it, an exact dependence at the round-off level below.
-constexpr double kSingularRcond = 1e-12;
 }  // namespace
 
 std::string diagnose_singular_constraints(const Eigen::Ref<const Eigen::MatrixXd>& C, const ConstraintPartition& p,
@@ -51,7 +50,7 @@ void partition_constraints(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eig
   for (std::size_t k = 0; k < p.independent.size(); ++k)
     s.C_I.col(static_cast<Eigen::Index>(k)) = C.col(static_cast<Eigen::Index>(p.independent[k]));
   s.lu.compute(s.C_D);
-  if (!(s.lu.rcond() > kSingularRcond)) throw Error(diagnose_singular_constraints(C, p, speed_names));
+  if (!(pivot_ratio(s.lu) > kSingularPivotRatio)) throw Error(diagnose_singular_constraints(C, p, speed_names));
   s.A.noalias() = s.lu.solve(s.C_I);
   s.A *= -1.0;
   s.B.noalias() = s.lu.solve(c);

@@ -156,3 +156,18 @@ TEST(FourBarOverrides, SetChangesParametersAndState) {
 
 }  // namespace
 }  // namespace kanedyn
+
+namespace kanedyn {
+namespace {
+
+// The README's first model: a bob hanging straight down strikes a wall normal to its velocity.
+// Its speed reverses scaled by e (u1 = -0.5 * 2) and the wall takes the momentum change
+// m (|v1| + e |v1|) = 1 * (2 + 1) = 3.
+TEST(PendulumWall, ReadmeExample) {
+  Solved s(io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/examples/pendulum_wall.yaml"));
+  EXPECT_NEAR(s.result.u_after[0], -1.0, 1e-14);
+  EXPECT_NEAR(s.result.impulses[0], 3.0, 1e-14);
+}
+
+}  // namespace
+}  // namespace kanedyn

@@ -29,7 +29,6 @@ struct Result {
   // so T u_after = E. Minimal: Q~ (p x p) and its right-hand side.
   Eigen::MatrixXd T;
   Eigen::VectorXd E;
-  double T_rcond = 0;                  // LU estimate of 1 / cond_1(T)
   double constraint_residual = 0;      // max |C u_after + c| over the constraints after the instant
   std::vector<std::string> warnings;   // negative impact impulse, energy gain
 };
@@ -59,6 +58,8 @@ struct Workspace {
   Eigen::VectorXd b0;                  // nu: particular solution [0; B] (minimal)
   Eigen::MatrixXd Jt;                  // 3 x p scratch: v~ of one point (minimal)
   Eigen::VectorXd x;                   // solution of the T system
+  Eigen::VectorXd momentum_residual;   // nu: Q du - I_applied - G lambda (constraint impulses)
+  Eigen::VectorXd r_dep, mu;           // m: its dependent rows; the multipliers
 };
 
 // Solves the problem at `state` (q, t, parameters, and the speeds before the instant, which must
