@@ -9,5 +9,8 @@ namespace kanedyn::app {
 void add_impulse_command(CLI::App& app);
 void add_equations_command(CLI::App& app);
 void add_attitude_command(CLI::App& app);
+void add_sensitivity_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
+void add_optimize_command(CLI::App& app);
 
 }  // namespace kanedyn::app

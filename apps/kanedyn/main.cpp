@@ -10,6 +10,9 @@ int main(int argc, char** argv) {
   kanedyn::app::add_impulse_command(app);
   kanedyn::app::add_equations_command(app);
   kanedyn::app::add_attitude_command(app);
+  kanedyn::app::add_sensitivity_command(app);
+  kanedyn::app::add_sweep_command(app);
+  kanedyn::app::add_optimize_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

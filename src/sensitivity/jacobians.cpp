@@ -119,6 +119,8 @@ Workspace::Workspace(const kane::System& s, const impulse::Problem& p, const Tan
   tmp_nu = Eigen::VectorXd::Zero(nu);
   tmp_m0 = Eigen::VectorXd::Zero(idx(s.num_constraints()));
   dG = Eigen::MatrixXd::Zero(nu, k);
+  q_saved = Eigen::VectorXd::Zero(idx(s.nq()));
+  from.reserve(max_variables);
 }
 
 void jacobians(const kane::System& s, Workspace& ws, const kane::State& st, const impulse::Problem& p,

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <memory>
 #include <optional>
 
@@ -29,6 +31,7 @@ class Fixture {
     for (const auto& name : d_.state->solve) solved_.push_back(static_cast<std::size_t>(d_.coordinate_index(name)));
     problem_ = std::make_unique<impulse::Problem>(system_, spec_);
     tangents_ = std::make_unique<sensitivity::Tangents>(system_, spec_, solved_);
+    sws_ = std::make_unique<sensitivity::Workspace>(system_, *problem_, *tangents_, 1);
   }
 
   Outputs evaluate(const sensitivity::Variable& v, double value) {
@@ -42,7 +45,7 @@ class Fixture {
       comp = comp + (value - nominal(v));
     } else {
       const double x = value;
-      sensitivity::move_state(system_, kws_, st, *tangents_, {&v, 1}, {&x, 1});
+      sensitivity::move_state(system_, *sws_, st, *tangents_, {&v, 1}, {&x, 1});
     }
     const impulse::Problem problem(system_, spec);
     impulse::Workspace ws(system_, problem);
@@ -108,6 +111,7 @@ class Fixture {
   std::vector<std::size_t> solved_;
   std::unique_ptr<impulse::Problem> problem_;
   std::unique_ptr<sensitivity::Tangents> tangents_;
+  std::unique_ptr<sensitivity::Workspace> sws_;
   sensitivity::Jacobians last_;
 };
 
@@ -136,6 +140,30 @@ TEST(Jacobians, RigidRodsAtAWallAgreeWithFiniteDifferences) {
 TEST(Jacobians, SledWithActivatedKnifeEdgeAgreesWithFiniteDifferences) {
   Fixture f("tests/data/sensitivity_sled.yaml");
   f.check_all();
+  // d u2/d I (generalized impulse) maps an applied impulse P at H through I = J_H^T P: its
+  // product with J_H^T e_x must equal the column of the (finite-difference checked) variable
+  // impulse:H:x.
+  const auto vars = sensitivity::all_variables(f.system_, *f.problem_, *f.tangents_);
+  const auto& v = sensitivity::find_variable(vars, "impulse:H:x", "test");
+  const auto j = std::find_if(vars.begin(), vars.end(), [&](const auto& x) { return x.name == v.name; }) - vars.begin();
+  kane::Workspace kw(f.system_);
+  kane::evaluate_kinematics(f.system_, kw, f.state_);
+  const Eigen::VectorXd I = kane::J(f.system_, kw, static_cast<std::size_t>(f.d_.point_index("H"))).row(0).transpose();
+  const Eigen::VectorXd via_I = f.last_.d_speeds_d_generalized_impulse * I;
+  EXPECT_LT((via_I - f.last_.d_speeds_after.col(j)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT(via_I.norm(), 0.1);
+}
+
+TEST(Jacobians, UnknownVariableNamesTheNearest) {
+  Fixture f("examples/fourbar.yaml");
+  const auto vars = sensitivity::all_variables(f.system_, *f.problem_, *f.tangents_);
+  try {
+    sensitivity::find_variable(vars, "L5", "--vary");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--vary: unknown variable 'L5'; did you mean 'L1'?"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("restitution:R"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -68,6 +68,8 @@ struct Workspace {
   Eigen::MatrixXd dC;            // m x nu
   Eigen::VectorXd dc, mu, r, rD, v, tmp_nu, tmp_m0;
   Eigen::MatrixXd dG;            // nu x k
+  Eigen::VectorXd q_saved;       // move_state: configuration to fall back to
+  std::vector<double> from;      // move_state: variables' previous values
 };
 
 // Solves the problem at `state` (as impulse::solve) and differentiates the result with respect to

@@ -1,0 +1,166 @@
+#include "kanedyn/sensitivity/sweep.hpp"
+
+#include "kanedyn/sensitivity/move.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <ostream>
+#include <sstream>
+#include <thread>
+
+namespace kanedyn::sensitivity {
+
+using Eigen::Index;
+
+Range parse_range(const std::string& text, const std::string& option, bool with_count) {
+  const std::string form = with_count ? "NAME=FROM:TO:COUNT (e.g. q1=0:1.2:200)" : "NAME=FROM:TO (e.g. q1=0:1.2)";
+  const auto fail = [&](const std::string& why) -> Range {
+    throw Error(option + " " + text + ": " + why + "; expected " + form);
+  };
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) return fail("no variable name before '='");
+  Range r;
+  r.name = text.substr(0, eq);
+  std::vector<std::string> parts;
+  std::stringstream ss(text.substr(eq + 1));
+  for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
+  if (parts.size() != (with_count ? 3u : 2u)) return fail("wrong number of ':'-separated fields");
+  auto number = [&](const std::string& s, const char* what) {
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || !std::isfinite(v)) fail(std::string(what) + " '" + s + "' is not a finite number");
+    return v;
+  };
+  r.from = number(parts[0], "FROM");
+  r.to = number(parts[1], "TO");
+  if (!(r.from < r.to)) return fail("FROM must be less than TO");
+  if (with_count) {
+    const double n = number(parts[2], "COUNT");
+    if (n < 2 || n != std::floor(n) || n > 1e7) return fail("COUNT must be a whole number of grid points, at least 2");
+    r.count = static_cast<std::size_t>(n);
+  }
+  return r;
+}
+
+const Variable& state_variable(const kane::System& s, const Tangents& t, const std::vector<Variable>& vars,
+                               const std::string& name, const std::string& option) {
+  const model::Description& d = s.description();
+  const int q = d.coordinate_index(name);
+  if (q >= 0 && std::find(t.solved().begin(), t.solved().end(), static_cast<std::size_t>(q)) != t.solved().end())
+    throw Error(option + ": '" + name + "' is solved from the holonomic constraints (state: solve:); vary an independent coordinate instead");
+  const int u = d.speed_index(name);
+  if (u >= 0 && std::find(s.independent().begin(), s.independent().end(), static_cast<std::size_t>(u)) == s.independent().end())
+    throw Error(option + ": speed '" + name + "' is dependent (it follows from the constraints); vary an independent speed instead");
+  std::vector<Variable> movable;
+  for (const auto& v : vars)
+    if (v.kind == VariableKind::coordinate || v.kind == VariableKind::parameter || v.kind == VariableKind::speed_before)
+      movable.push_back(v);
+  if (name.rfind("restitution:", 0) == 0 || name.find("impulse:") != std::string::npos)
+    throw Error(option + ": '" + name + "' belongs to the impulse problem; use --set or the model file to change it");
+  const Variable& found = find_variable(movable, name, option);
+  return *std::find_if(vars.begin(), vars.end(), [&](const Variable& v) { return v.name == found.name; });
+}
+
+namespace {
+double state_value(const kane::State& st, const Variable& v) {
+  const auto i = static_cast<Index>(v.index);
+  return v.kind == VariableKind::coordinate ? st.q[i] : v.kind == VariableKind::parameter ? st.parameters[i] : st.u[i];
+}
+}  // namespace
+
+SweepResult sweep(const kane::System& s, const impulse::Problem& p, const Tangents& t, const kane::State& state,
+                  const Variable& var, const Range& range, std::size_t threads, bool derivatives) {
+  const Index n = static_cast<Index>(range.count), k = static_cast<Index>(p.impacts().size());
+  const Index nu = static_cast<Index>(s.nu()), nq = static_cast<Index>(s.nq());
+  SweepResult r;
+  r.variable = var;
+  r.values = Eigen::VectorXd::LinSpaced(n, range.from, range.to);
+  r.q.resize(n, nq);
+  r.u_after.resize(n, nu);
+  r.impulses.resize(n, k);
+  r.energy.resize(n, 2);
+  if (derivatives) r.d_u_after.resize(n, nu), r.d_impulses.resize(n, k);
+  const double step = (range.to - range.from) / static_cast<double>(n - 1);
+  threads = std::clamp<std::size_t>(threads, 1, static_cast<std::size_t>(n));
+  std::vector<std::exception_ptr> errors(threads);
+
+  auto run = [&](std::size_t chunk) {
+    const Index first = n * static_cast<Index>(chunk) / static_cast<Index>(threads);
+    const Index last = n * static_cast<Index>(chunk + 1) / static_cast<Index>(threads);
+    Workspace ws(s, p, t, 1);
+    Jacobians J;
+    kane::State st = state;
+    double at = state_value(st, var);
+    try {
+      // Continuation from the state to the chunk's first point in steps no longer than the grid's.
+      const double x0 = r.values[first];
+      const int steps = static_cast<int>(std::ceil(std::abs(x0 - at) / step));
+      for (int i = 1; i <= steps; ++i) {
+        const double x = at + (x0 - at) * i / steps;
+        move_state(s, ws, st, t, {&var, 1}, {&x, 1});
+      }
+      for (Index i = first; i < last; ++i) {
+        at = r.values[i];
+        move_state(s, ws, st, t, {&var, 1}, {&at, 1});
+        if (derivatives) {
+          jacobians(s, ws, st, p, t, {&var, 1}, J);
+          r.d_u_after.row(i) = J.d_speeds_after.col(0).transpose();
+          if (k > 0) r.d_impulses.row(i) = J.d_impulses.col(0).transpose();
+        } else {
+          impulse::solve(s, ws.impulse, st, p, J.result);
+        }
+        r.q.row(i) = st.q.transpose();
+        r.u_after.row(i) = J.result.u_after.transpose();
+        r.impulses.row(i) = J.result.impulses.transpose();
+        r.energy(i, 0) = J.result.kinetic_energy_before;
+        r.energy(i, 1) = J.result.kinetic_energy_after;
+      }
+    } catch (const Error& e) {
+      std::ostringstream os;
+      os << "sweep at " << var.name << " = " << at << ": " << e.message();
+      errors[chunk] = std::make_exception_ptr(Error(e.where(), os.str()));
+    } catch (...) {
+      errors[chunk] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t c = 1; c < threads; ++c) pool.emplace_back(run, c);
+  run(0);
+  for (auto& th : pool) th.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return r;
+}
+
+void write_csv(std::ostream& os, const kane::System& s, const impulse::Problem& p, const SweepResult& r) {
+  const model::Description& d = s.description();
+  std::vector<std::string> outputs;
+  for (const auto& u : d.speed_names) outputs.push_back(u + "_after");
+  for (const auto& im : p.impacts()) outputs.push_back(im.name);
+  os << r.variable.name;
+  for (const auto& q : d.coordinate_names)
+    if (q != r.variable.name) os << ',' << q;
+  for (const auto& o : outputs) os << ',' << o;
+  os << ",KE_before,KE_after,energy_lost";
+  const bool derivatives = r.d_u_after.size() > 0;
+  if (derivatives)
+    for (const auto& o : outputs) os << ",d(" << o << ")/d(" << r.variable.name << ")";
+  os << '\n';
+  os.precision(10);
+  for (Index i = 0; i < r.values.size(); ++i) {
+    os << r.values[i];
+    for (Index j = 0; j < r.q.cols(); ++j)
+      if (d.coordinate_names[static_cast<std::size_t>(j)] != r.variable.name) os << ',' << r.q(i, j);
+    for (Index j = 0; j < r.u_after.cols(); ++j) os << ',' << r.u_after(i, j);
+    for (Index j = 0; j < r.impulses.cols(); ++j) os << ',' << r.impulses(i, j);
+    os << ',' << r.energy(i, 0) << ',' << r.energy(i, 1) << ',' << r.energy(i, 0) - r.energy(i, 1);
+    if (derivatives) {
+      for (Index j = 0; j < r.d_u_after.cols(); ++j) os << ',' << r.d_u_after(i, j);
+      for (Index j = 0; j < r.d_impulses.cols(); ++j) os << ',' << r.d_impulses(i, j);
+    }
+    os << '\n';
+  }
+}
+
+}  // namespace kanedyn::sensitivity
