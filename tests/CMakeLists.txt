@@ -14,7 +14,8 @@ foreach(dir ${KANEDYN_TEST_DIRS})
         KANEDYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
         KANEDYN_CLI="$<TARGET_FILE:kanedyn_cli>")
       add_dependencies(test_${module} kanedyn_cli)
-      gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+      # Test names carry the module (ctest -R mechanisms), as DEVELOPERS.md documents.
+      gtest_discover_tests(test_${module} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
     endif()
   endif()
 endforeach()
