@@ -1,5 +1,7 @@
 #include "kanedyn/io/equations_report.hpp"
 
+#include "kanedyn/dynamics/generalized_forces.hpp"
+
 #include <sstream>
 
 namespace kanedyn::io {
@@ -26,7 +28,8 @@ ex tidy(const kane::System& s, const ex& e) {
   return r.normal();
 }
 
-void print_equations(std::ostream& os, const kane::System& s, EquationStyle style) {
+// Kinematics, partial velocities, Q and the constraint matrices (the impulse relations' terms).
+static void print_engine_quantities(std::ostream& os, const kane::System& s, EquationStyle style) {
   const auto& d = s.description();
   const auto& der = s.derivation();
   const bool tex = style == EquationStyle::latex;
@@ -147,6 +150,41 @@ void print_equations(std::ostream& os, const kane::System& s, EquationStyle styl
        << render(B(i, 0).normal(), style) << end;
   end_block();
   os << (tex ? "% " : "") << "Impulse relations (Eq. 29-32): T = [A1; A2 Q], A1 = [-A I], A2 = [I A^T], E = [A1 u(t1); A2 (Q u(t1) + I)]\n";
+}
+
+// Continuous motion: F from the loads, L of F* = -Q u' - L, and the nonminimal equations.
+static void print_dynamics(std::ostream& os, const kane::System& s, EquationStyle style) {
+  const auto& d = s.description();
+  const bool tex = style == EquationStyle::latex;
+  const std::string c = tex ? "% " : "";
+  os << "\n" << c << "Equations of motion (nonminimal form): [A1; A2 Q] u' = [B' - A1' u; A2 (F - L)], q' = W u + X\n"
+     << c << "  F* = -Q u' - L (generalized inertia forces); F: generalized active forces of the loads\n";
+  if (s.num_constraints() > 0)
+    os << c << "  B' - A1' u = -C_D^-1 g on the constraint manifold, g = C' u + c' (the constraints differentiated once more)\n";
+  if (s.nu() > kMaxSymbolicSize) {
+    os << c << "  F, L: " << s.nu() << " each, evaluated from compiled intermediates\n";
+    return;
+  }
+  kane::Derivation der = s.derivation();
+  const dynamics::GeneralizedForces f = dynamics::derive_generalized_forces(d, der);
+  auto show = [&](const ex& e) { return render(der.graph.inline_all(e).expand().normal(), style); };
+  const std::string eq = tex ? " &= " : " = ";
+  const std::string end = tex ? " \\\\\n" : "\n";
+  for (const auto* part : {&f.F, &f.L}) {
+    const bool is_F = part == &f.F;
+    os << "\n" << c << (is_F ? "Generalized active forces F_r" : "Inertia remainder L_r (F*_r = -(Q u')_r - L_r)") << "\n";
+    if (tex) os << "\\begin{align*}\n";
+    for (std::size_t r = 0; r < s.nu(); ++r)
+      os << "  " << (is_F ? "F" : "L") << (tex ? "_{" + std::to_string(r + 1) + "}" : "[" + d.speed_names[r] + "]") << eq
+         << show((*part)[r]) << end;
+    if (tex) os << "\\end{align*}\n";
+  }
+  if (!f.V.is_zero()) os << "\n" << c << "Potential energy (gravity, springs): V = " << show(f.V) << "\n";
+}
+
+void print_equations(std::ostream& os, const kane::System& s, EquationStyle style) {
+  print_engine_quantities(os, s, style);
+  print_dynamics(os, s, style);
 }
 
 }  // namespace kanedyn::io

@@ -160,9 +160,10 @@ struct Loads {
 
 enum class IntegratorMethod { bdf, adams, rk4 };
 
-// A unilateral contact: gap(q, t) >= 0. Closing at gap = 0 is an impact of point_a on point_b (a
-// point fixed in the inertial frame unless given) along `normal`; below `rest_speed` after the
-// impact the contact becomes the holonomic constraint gap = 0 until its force would pull.
+// A unilateral contact: gap(q, t) >= 0. Closing at gap = 0 is an impact between point_a and
+// point_b (the inertial origin unless given); `normal` is the direction in which A leaves B (the
+// gap grows), A receives +lambda n. Below `rest_speed` after the impact the contact becomes the
+// holonomic constraint gap = 0 until its force would pull.
 struct Contact {
   std::string name;
   std::string point_a, point_b;
@@ -193,7 +194,7 @@ struct SimulateSpec {
   IntegratorMethod method = IntegratorMethod::bdf;
   double rtol = 1e-8, atol = 1e-10;
   double step = 0;    // rk4 step; 0: output / 10
-  ConstraintSet active;  // switchable constraints in force at the start (deactivated by events)
+  std::vector<std::string> active;  // names of events' constraints that are in force at the start
   std::vector<Contact> contacts;
   std::vector<Event> events;
   Location where;

@@ -1,0 +1,79 @@
+#include "commands.hpp"
+
+#include "kanedyn/dynamics/simulate.hpp"
+#include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/io/simulate_report.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace kanedyn::app {
+
+namespace {
+struct SimulateOptions {
+  std::string model;
+  std::vector<std::string> sets;
+  bool json = false;
+  std::string csv, plot;
+  std::vector<std::string> signals;
+};
+
+void run_simulate(const SimulateOptions& o) {
+  const model::Description d = io::load_model(o.model, io::parse_overrides(o.sets));
+  if (!d.simulate) throw Error(Location{o.model, 0, 0}, "the model has no 'simulate:' section (duration:, integrator:, contacts:, events:)");
+  const kane::System system(d);
+  const dynamics::Equations eq(system, *d.simulate);
+  dynamics::Workspace ws(eq);
+  const kane::State start = dynamics::initial_state(eq, ws);
+
+  // Progress on stderr, only once a run has taken more than a second.
+  const auto t_start = std::chrono::steady_clock::now();
+  bool shown = false;
+  double next_report = 1.0;  // s of wall time; then every half second
+  dynamics::Options options;
+  options.progress = [&](double t) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    if (elapsed < next_report) return;
+    next_report = elapsed + 0.5;
+    shown = true;
+    std::cerr << "\rkanedyn simulate: t = " << t << " of " << start.t + d.simulate->duration << " ("
+              << static_cast<int>(100 * (t - start.t) / d.simulate->duration) << "%)" << std::flush;
+  };
+  const dynamics::Result result = dynamics::simulate(eq, start, options);
+  if (shown) std::cerr << "\n";
+
+  if (!o.csv.empty()) {
+    std::ofstream out(o.csv);
+    if (!out) throw Error("--csv: cannot write '" + o.csv + "'");
+    io::write_csv(out, eq, result);
+  }
+  if (!o.plot.empty()) io::plot_signals(eq, result, o.signals, o.plot);
+  if (o.json) {
+    std::cout << io::simulate_json(eq, result).dump(2) << "\n";
+    return;
+  }
+  const auto j = io::simulate_json(eq, result);
+  std::cout << d.name << "\n"
+            << "  final time " << result.final.t << ", " << result.steps << " steps, " << result.projections
+            << " projections\n  energy " << result.energy_initial << " -> " << result.energy_final
+            << "\n  max constraint residual " << result.max_constraint_residual << "\n  final coordinates "
+            << j["final"]["coordinates"].dump() << "\n  final speeds " << j["final"]["speeds"].dump() << "\n";
+  io::print_event_log(std::cout, eq, result);
+}
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Run the model's simulate section: motion, events, impacts, latches");
+  cmd->add_option("model", o->model, "model file (YAML)")->required();
+  cmd->add_option("--set", o->sets, "override a parameter or state value: NAME=VALUE (repeatable)");
+  cmd->add_flag("--json", o->json, "print the summary as JSON (stable keys, see docs/dynamics.md)");
+  cmd->add_option("--csv", o->csv, "write the time series (t, q, u, energy, residuals) to FILE");
+  cmd->add_option("--plot", o->plot, "plot signals to FILE.svg or FILE.png (gnuplot)");
+  cmd->add_option("--signals", o->signals, "signals to plot (CSV column names; default: the coordinates)")->delimiter(',');
+  cmd->callback([o] { run_simulate(*o); });
+}
+
+}  // namespace kanedyn::app

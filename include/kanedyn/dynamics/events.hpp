@@ -1,0 +1,53 @@
+// Stage: events. The root functions the integrator watches (each event's `when`, each open
+// contact's gap, each resting contact's normal force) and what happens at a crossing: a record,
+// the activation of constraints (with the impulse of their sudden activation, Eq. 29-32),
+// deactivation, an impact through the impulse solver, a contact coming to rest (activated
+// plastically as the constraint gap = 0) or releasing (its force would pull).
+#pragma once
+
+#include "kanedyn/dynamics/equations_of_motion.hpp"
+#include "kanedyn/impulse/solve.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kanedyn::dynamics {
+
+struct EventRecord {
+  std::string name;
+  std::string kind;  // crossing, activate, deactivate, impact, rest, release
+  double time = 0;
+  Eigen::VectorXd q, u_before, u_after;
+  double impulse = 0;  // impact: the impulse magnitude lambda
+  double energy_before = 0, energy_after = 0;
+};
+
+// Root functions: events [0, ne), contact gaps [ne, ne + nc), resting-contact forces [ne + nc, ne + 2 nc).
+std::size_t num_roots(const Equations& eq);
+std::vector<int> root_directions(const Equations& eq);
+// Disarmed roots (an event whose constraints are all in force, a gap of a resting contact, the
+// force of an open contact) read 1 and never cross.
+void evaluate_roots(const Equations& eq, Workspace& ws, double t, const double* y, double* g);
+
+// Impulse problems compiled on first use, per combination of constraints in force and impact.
+class ImpulseCache {
+ public:
+  struct Entry {
+    std::unique_ptr<impulse::Problem> problem;
+    std::unique_ptr<impulse::Workspace> workspace;
+  };
+  Entry& get(const Equations& eq, const Mode& after, int impact_contact);
+
+ private:
+  std::map<std::string, Entry> entries_;
+};
+
+// Applies the crossings flagged in roots (from Integrator::advance) at time t to y and ws.mode.
+// Returns true when y or the mode changed (the integrator must restart); sets stop for a terminal
+// event.
+bool handle_roots(const Equations& eq, Workspace& ws, ImpulseCache& cache, double t, Eigen::VectorXd& y,
+                  const std::vector<int>& roots, std::vector<EventRecord>& log, bool& stop);
+
+}  // namespace kanedyn::dynamics

@@ -1,0 +1,40 @@
+// dynamics::simulate — a run through time from a model's state: continuous motion by the
+// nonminimal equations, integrated by CVODE (BDF, Adams) or RK4; events, impacts, resting
+// contacts and latches handled at the integrator's root crossings; constraint drift projected
+// after each output interval.
+#pragma once
+
+#include "kanedyn/dynamics/events.hpp"
+#include "kanedyn/dynamics/projection.hpp"
+
+#include <functional>
+
+namespace kanedyn::dynamics {
+
+struct Sample {
+  double t = 0;
+  Eigen::VectorXd q, u;
+  double energy = 0;
+  Residual residual;  // before any projection at this sample: the drift the integrator left
+};
+
+struct Result {
+  std::vector<Sample> samples;   // every output interval, the start and the end
+  std::vector<EventRecord> events;
+  Sample final;
+  double energy_initial = 0, energy_final = 0;
+  double max_constraint_residual = 0;  // over the samples, before projection
+  long steps = 0, projections = 0;
+};
+
+struct Options {
+  std::function<void(double t)> progress;  // called after each output sample
+};
+
+// The state that starts the run: the model's prepared state with `simulate.active` in force (its
+// dependent speeds completed). Throws kanedyn::Error if an active holonomic constraint is violated.
+kane::State initial_state(const Equations& eq, Workspace& ws);
+
+Result simulate(const Equations& eq, const kane::State& initial, const Options& options = {});
+
+}  // namespace kanedyn::dynamics

@@ -1,0 +1,138 @@
+#include "kanedyn/dynamics/equations_of_motion.hpp"
+
+#include "kanedyn/kane/constraints.hpp"
+
+#include <algorithm>
+
+namespace kanedyn::dynamics {
+
+using Eigen::Index;
+namespace {
+Index idx(std::size_t i) { return static_cast<Index>(i); }
+// C_D counts as singular when its LU pivots span more than this ratio: far below any usable choice
+// of dependent speeds, far above round-off of an exact dependence.
+constexpr double kSingularPivotRatio = 1e-13;
+}  // namespace
+
+Workspace::Workspace(const Equations& eq)
+    : kin(eq.system()),
+      state(kane::make_state(eq.system())),
+      inputs(Eigen::VectorXd::Zero(idx(eq.num_inputs()))),
+      slots(eq.tape().make_slots()),
+      out(Eigen::VectorXd::Zero(idx(eq.tape().num_outputs()))),
+      event_slots(eq.event_tape().make_slots()),
+      event_out(Eigen::VectorXd::Zero(idx(eq.event_tape().num_outputs()))),
+      Fnet(Eigen::VectorXd::Zero(idx(eq.nu()))),
+      T(Eigen::MatrixXd::Zero(idx(eq.nu()), idx(eq.nu()))),
+      rhs(Eigen::VectorXd::Zero(idx(eq.nu()))),
+      T_lu(idx(eq.nu())),
+      udot(Eigen::VectorXd::Zero(idx(eq.nu()))),
+      ydot(Eigen::VectorXd::Zero(idx(eq.state_size()))),
+      residual(Eigen::VectorXd::Zero(idx(eq.nu()))) {
+  set_mode(eq, *this, Mode{});
+}
+
+void set_mode(const Equations& eq, Workspace& ws, Mode mode) {
+  const kane::System& s = eq.system();
+  ws.mode = std::move(mode);
+  ws.partition = s.partition();
+  for (std::size_t i = 0; i < ws.mode.rows.size(); ++i) {
+    ws.partition.dependent.push_back(ws.mode.dependent[i]);
+    ws.partition.row_names.push_back(eq.rows()[ws.mode.rows[i]].constraint.name);
+  }
+  ws.partition.independent.clear();
+  for (std::size_t r = 0; r < s.nu(); ++r)
+    if (std::find(ws.partition.dependent.begin(), ws.partition.dependent.end(), r) == ws.partition.dependent.end())
+      ws.partition.independent.push_back(r);
+  const Index m = idx(ws.partition.dependent.size()), nu = idx(s.nu());
+  ws.C_all = Eigen::MatrixXd::Zero(m, nu);
+  ws.c_all = Eigen::VectorXd::Zero(m);
+  ws.g_all = Eigen::VectorXd::Zero(m);
+  ws.constraints.resize(m, nu);
+  ws.top = Eigen::VectorXd::Zero(m);
+  ws.residual_D = Eigen::VectorXd::Zero(m);
+  ws.mu = Eigen::VectorXd::Zero(m);
+}
+
+void evaluate_rhs(const Equations& eq, Workspace& ws, double t, const double* y, double* ydot) {
+  const kane::System& s = eq.system();
+  const Index nq = idx(s.nq()), nu = idx(s.nu());
+  ws.state.q = Eigen::Map<const Eigen::VectorXd>(y, nq);
+  ws.state.t = t;
+  kane::evaluate_kinematics(s, ws.kin, ws.state);
+  kane::assemble_mass_matrix(s, ws.kin);
+  const Eigen::Map<const Eigen::VectorXd> u(y + nq, nu);
+  const Index n0 = ws.kin.inputs.size();
+  ws.inputs.head(n0) = ws.kin.inputs;
+  ws.inputs.tail(nu) = u;
+  eq.tape().evaluate({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.slots,
+                     {ws.out.data(), static_cast<std::size_t>(ws.out.size())});
+
+  Eigen::Map<Eigen::VectorXd>(ydot, nq).noalias() = kane::W(s, ws.kin) * u + kane::X(s, ws.kin);
+  ws.Fnet = ws.out.segment(idx(eq.F_offset()), nu) - ws.out.segment(idx(eq.L_offset()), nu);
+
+  const auto& dep = ws.partition.dependent;
+  const auto& ind = ws.partition.independent;
+  const Index m0 = idx(s.num_constraints()), m = idx(dep.size());
+  kane::PartitionScratch& p = ws.constraints;
+  if (m > 0) {
+    ws.C_all.topRows(m0) = kane::C(s, ws.kin);
+    ws.c_all.head(m0) = kane::c(s, ws.kin);
+    ws.g_all.head(m0) = ws.out.segment(idx(eq.g_offset()), m0);
+    for (std::size_t i = 0; i < ws.mode.rows.size(); ++i) {
+      const Index at = idx(eq.rows()[ws.mode.rows[i]].C);
+      ws.C_all.row(m0 + idx(i)) = ws.out.segment(at, nu).transpose();
+      ws.c_all[m0 + idx(i)] = ws.out[at + nu];
+      ws.g_all[m0 + idx(i)] = ws.out[at + nu + 1];
+    }
+    for (Index i = 0; i < m; ++i) p.C_D.col(i) = ws.C_all.col(idx(dep[i]));
+    for (std::size_t k = 0; k < ind.size(); ++k) p.C_I.col(idx(k)) = ws.C_all.col(idx(ind[k]));
+    p.lu.compute(p.C_D);
+    const auto pivots = p.lu.matrixLU().diagonal().cwiseAbs();
+    if (!(pivots.minCoeff() > kSingularPivotRatio * pivots.maxCoeff()))
+      throw Error("at t = " + std::to_string(t) + ": " +
+                  kane::diagnose_singular_constraints(ws.C_all, ws.partition, s.description().speed_names));
+    p.A.noalias() = p.lu.solve(p.C_I);
+    p.A *= -1.0;
+    ws.top.noalias() = p.lu.solve(ws.g_all);
+  }
+  // Rows of A1 (dependent speeds), then of A2 Q: row k of A2 is e_ind(k) + sum_i A(i, k) e_dep(i).
+  const auto& Q = ws.kin.Q;
+  for (Index i = 0; i < m; ++i) {
+    ws.T.row(i).setZero();
+    for (std::size_t k = 0; k < ind.size(); ++k) ws.T(i, idx(ind[k])) = -p.A(i, idx(k));
+    ws.T(i, idx(dep[i])) = 1.0;
+    ws.rhs[i] = -ws.top[i];
+  }
+  for (std::size_t k = 0; k < ind.size(); ++k) {
+    const Index row = m + idx(k);
+    ws.T.row(row) = Q.row(idx(ind[k]));
+    double f = ws.Fnet[idx(ind[k])];
+    for (Index i = 0; i < m; ++i) {
+      const double a = p.A(i, idx(k));
+      if (a == 0.0) continue;
+      ws.T.row(row) += a * Q.row(idx(dep[i]));
+      f += a * ws.Fnet[idx(dep[i])];
+    }
+    ws.rhs[row] = f;
+  }
+  ws.T_lu.compute(ws.T);
+  ws.udot.noalias() = ws.T_lu.solve(ws.rhs);
+  Eigen::Map<Eigen::VectorXd>(ydot + nq, nu) = ws.udot;
+}
+
+void constraint_multipliers(const Equations& eq, Workspace& ws) {
+  const auto& dep = ws.partition.dependent;
+  if (dep.empty()) return;
+  ws.residual.noalias() = ws.kin.Q * ws.udot;
+  ws.residual -= ws.Fnet;
+  for (std::size_t i = 0; i < dep.size(); ++i) ws.residual_D[idx(i)] = ws.residual[idx(dep[i])];
+  // C^T mu = Q u' - F + L; its dependent rows give C_D^T mu.
+  ws.mu.noalias() = ws.constraints.lu.transpose().solve(ws.residual_D);
+}
+
+double energy(const Equations& eq, const Workspace& ws, const Eigen::VectorXd& u) {
+  return kane::kinetic_energy(eq.system(), ws.kin, u) + ws.out[idx(eq.V_offset())];
+}
+
+}  // namespace kanedyn::dynamics

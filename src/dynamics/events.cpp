@@ -1,0 +1,213 @@
+#include "kanedyn/dynamics/events.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kanedyn::dynamics {
+
+using Eigen::Index;
+namespace {
+Index idx(std::size_t i) { return static_cast<Index>(i); }
+
+// Position of switchable row r in the mode, or -1.
+int position(const Mode& m, std::size_t r) {
+  auto it = std::find(m.rows.begin(), m.rows.end(), r);
+  return it == m.rows.end() ? -1 : static_cast<int>(it - m.rows.begin());
+}
+
+void insert(Mode& m, std::size_t row, std::size_t dependent) {
+  const auto at = std::lower_bound(m.rows.begin(), m.rows.end(), row) - m.rows.begin();
+  m.rows.insert(m.rows.begin() + at, row);
+  m.dependent.insert(m.dependent.begin() + at, dependent);
+}
+
+void erase(Mode& m, std::size_t at) {
+  m.rows.erase(m.rows.begin() + static_cast<std::ptrdiff_t>(at));
+  m.dependent.erase(m.dependent.begin() + static_cast<std::ptrdiff_t>(at));
+}
+
+std::size_t contact_row(const Equations& eq, std::size_t c) {
+  for (std::size_t r = 0; r < eq.rows().size(); ++r)
+    if (eq.rows()[r].contact == static_cast<int>(c)) return r;
+  throw Error("internal: no row for contact " + std::to_string(c));
+}
+
+bool event_armed(const Equations& eq, const Mode& m, std::size_t e) {
+  bool has_rows = false, all_active = true;
+  for (std::size_t r = 0; r < eq.rows().size(); ++r)
+    if (eq.rows()[r].event == static_cast<int>(e)) has_rows = true, all_active = all_active && position(m, r) >= 0;
+  return !(has_rows && all_active);
+}
+}  // namespace
+
+std::size_t num_roots(const Equations& eq) { return eq.spec().events.size() + 2 * eq.spec().contacts.size(); }
+
+std::vector<int> root_directions(const Equations& eq) {
+  std::vector<int> dir;
+  for (const auto& e : eq.spec().events)
+    dir.push_back(e.direction == model::EventDirection::rising ? 1 : e.direction == model::EventDirection::falling ? -1 : 0);
+  dir.insert(dir.end(), 2 * eq.spec().contacts.size(), -1);  // gaps close, forces turn to pulling
+  return dir;
+}
+
+void evaluate_roots(const Equations& eq, Workspace& ws, double t, const double* y, double* g) {
+  evaluate_rhs(eq, ws, t, y, ws.ydot.data());
+  eq.event_tape().evaluate({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.event_slots,
+                           {ws.event_out.data(), static_cast<std::size_t>(ws.event_out.size())});
+  const std::size_t ne = eq.spec().events.size(), nc = eq.spec().contacts.size();
+  for (std::size_t e = 0; e < ne; ++e) g[e] = event_armed(eq, ws.mode, e) ? ws.event_out[idx(e)] : 1.0;
+  bool resting = false;
+  for (std::size_t c = 0; c < nc; ++c) {
+    const bool rest = position(ws.mode, contact_row(eq, c)) >= 0;
+    resting = resting || rest;
+    g[ne + c] = rest ? 1.0 : ws.event_out[idx(ne + c)];
+    g[ne + nc + c] = 1.0;
+  }
+  if (!resting) return;
+  constraint_multipliers(eq, ws);
+  const std::size_t m0 = eq.system().num_constraints();
+  for (std::size_t c = 0; c < nc; ++c) {
+    const int at = position(ws.mode, contact_row(eq, c));
+    if (at >= 0) g[ne + nc + c] = ws.mu[idx(m0 + static_cast<std::size_t>(at))];
+  }
+}
+
+ImpulseCache::Entry& ImpulseCache::get(const Equations& eq, const Mode& after, int impact_contact) {
+  std::string key = std::to_string(impact_contact);
+  for (std::size_t i = 0; i < after.rows.size(); ++i) key += ":" + std::to_string(after.rows[i]) + "/" + std::to_string(after.dependent[i]);
+  auto it = entries_.find(key);
+  if (it != entries_.end()) return it->second;
+  const model::Description& d = eq.system().description();
+  model::ImpulseSpec spec;
+  // Rows are ordered holonomic first, as constraint_rows builds them; the dependent speeds follow.
+  for (bool holonomic : {true, false})
+    for (std::size_t i = 0; i < after.rows.size(); ++i) {
+      const SwitchRow& row = eq.rows()[after.rows[i]];
+      if (row.holonomic != holonomic) continue;
+      (holonomic ? spec.activate.holonomic : spec.activate.nonholonomic).push_back(row.constraint);
+      spec.activate.dependent.push_back(d.speed_names[after.dependent[i]]);
+    }
+  if (impact_contact >= 0) {
+    const model::Contact& c = eq.spec().contacts[static_cast<std::size_t>(impact_contact)];
+    // The normal points the way A leaves B (the gap grows): B strikes A along it, A receives +lambda n.
+    spec.impacts.push_back(model::Impact{c.name, c.point_b, c.point_a, c.normal, c.restitution, c.where});
+  }
+  Entry e;
+  e.problem = std::make_unique<impulse::Problem>(eq.system(), spec);
+  e.workspace = std::make_unique<impulse::Workspace>(eq.system(), *e.problem);
+  return entries_.emplace(key, std::move(e)).first->second;
+}
+
+bool handle_roots(const Equations& eq, Workspace& ws, ImpulseCache& cache, double t, Eigen::VectorXd& y,
+                  const std::vector<int>& roots, std::vector<EventRecord>& log, bool& stop) {
+  const kane::System& s = eq.system();
+  const Index nq = idx(s.nq()), nu = idx(s.nu());
+  const std::size_t ne = eq.spec().events.size(), nc = eq.spec().contacts.size();
+  bool changed = false;
+
+  auto current_energy = [&] {
+    evaluate_rhs(eq, ws, t, y.data(), ws.ydot.data());
+    return energy(eq, ws, Eigen::VectorXd(y.tail(nu)));
+  };
+  auto record = [&](const std::string& name, const std::string& kind) -> EventRecord& {
+    EventRecord r;
+    r.name = name;
+    r.kind = kind;
+    r.time = t;
+    r.q = y.head(nq);
+    r.u_before = r.u_after = y.tail(nu);
+    r.energy_before = r.energy_after = current_energy();
+    log.push_back(std::move(r));
+    return log.back();
+  };
+  auto switch_mode = [&](Mode after, EventRecord& rec) {
+    set_mode(eq, ws, std::move(after));
+    rec.energy_after = current_energy();
+    changed = true;
+  };
+  // The impulse of an impact and/or of constraints that start to hold; `after` is the mode beyond it.
+  auto jump = [&](Mode after, int contact, EventRecord& rec) {
+    ImpulseCache::Entry& entry = cache.get(eq, after, contact);
+    kane::State st = ws.state;
+    st.q = y.head(nq);
+    st.t = t;
+    st.u = y.tail(nu);
+    const impulse::Result res = impulse::solve(s, *entry.workspace, st, *entry.problem);
+    y.tail(nu) = res.u_after;
+    rec.u_after = res.u_after;
+    if (res.impulses.size()) rec.impulse = res.impulses[0];
+    switch_mode(std::move(after), rec);
+  };
+
+  for (std::size_t e = 0; e < ne; ++e) {
+    if (!roots[e]) continue;
+    const model::Event& ev = eq.spec().events[e];
+    Mode m = ws.mode;
+    bool removed = false, added = false;
+    for (const auto& name : ev.deactivate)
+      for (std::size_t i = m.rows.size(); i-- > 0;)
+        if (eq.rows()[m.rows[i]].constraint.name == name) erase(m, i), removed = true;
+    for (std::size_t r = 0; r < eq.rows().size(); ++r)
+      if (eq.rows()[r].event == static_cast<int>(e) && position(m, r) < 0)
+        insert(m, r, static_cast<std::size_t>(eq.rows()[r].dependent)), added = true;
+    EventRecord& rec = record(ev.name, added ? "activate" : removed ? "deactivate" : "crossing");
+    if (added)
+      jump(std::move(m), -1, rec);
+    else if (removed)
+      switch_mode(std::move(m), rec);
+    if (ev.terminal) stop = true;
+  }
+
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (!roots[ne + c]) continue;
+    const model::Contact& contact = eq.spec().contacts[c];
+    const std::size_t r = contact_row(eq, c);
+    evaluate_rhs(eq, ws, t, y.data(), ws.ydot.data());
+    const Index at = idx(eq.rows()[r].C);
+    const Eigen::VectorXd Crow = ws.out.segment(at, nu);
+    const double rate = Crow.dot(y.tail(nu)) + ws.out[at + nu];
+    if (rate >= 0) continue;  // grazing: the gap touches zero without closing
+    if (contact.restitution * -rate >= contact.rest_speed) {
+      jump(ws.mode, static_cast<int>(c), record(contact.name, "impact"));
+      continue;
+    }
+    // At rest: gap = 0 becomes a constraint; it eliminates the independent speed it moves most.
+    const auto& dep = ws.partition.dependent;
+    const auto& ind = ws.partition.independent;
+    std::size_t best = ind.size();
+    double best_value = 0;
+    for (std::size_t k = 0; k < ind.size(); ++k) {
+      double v = Crow[idx(ind[k])];
+      for (std::size_t i = 0; i < dep.size(); ++i) v += Crow[idx(dep[i])] * ws.constraints.A(idx(i), idx(k));
+      if (std::abs(v) > best_value) best = k, best_value = std::abs(v);
+    }
+    if (best == ind.size())
+      throw Error(contact.where, "contact '" + contact.name + "' cannot come to rest at t = " + std::to_string(t) +
+                                     ": its gap does not move with any independent speed (the constraints in force already fix it)");
+    Mode m = ws.mode;
+    insert(m, r, ind[best]);
+    EventRecord& rec = record(contact.name, "rest");
+    jump(std::move(m), -1, rec);
+    // A contact that would pull at once releases at once (it is only ever compressive).
+    evaluate_rhs(eq, ws, t, y.data(), ws.ydot.data());
+    constraint_multipliers(eq, ws);
+    const int p = position(ws.mode, r);
+    if (ws.mu[idx(s.num_constraints() + static_cast<std::size_t>(p))] < 0) {
+      Mode open = ws.mode;
+      erase(open, static_cast<std::size_t>(p));
+      switch_mode(std::move(open), record(contact.name, "release"));
+    }
+  }
+
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (!roots[ne + nc + c]) continue;
+    const int p = position(ws.mode, contact_row(eq, c));
+    if (p < 0) continue;
+    Mode open = ws.mode;
+    erase(open, static_cast<std::size_t>(p));
+    switch_mode(std::move(open), record(eq.spec().contacts[c].name, "release"));
+  }
+  return changed;
+}
+
+}  // namespace kanedyn::dynamics

@@ -1,0 +1,134 @@
+#include "kanedyn/dynamics/simulate.hpp"
+
+#include "kanedyn/dynamics/integrate.hpp"
+#include "kanedyn/kane/configuration.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace kanedyn::dynamics {
+
+using Eigen::Index;
+
+namespace {
+Mode active_mode(const Equations& eq) {
+  Mode m;
+  for (std::size_t r = 0; r < eq.rows().size(); ++r)
+    if (eq.rows()[r].event >= 0 &&
+        std::find(eq.spec().active.begin(), eq.spec().active.end(), eq.rows()[r].constraint.name) != eq.spec().active.end()) {
+      m.rows.push_back(r);
+      m.dependent.push_back(static_cast<std::size_t>(eq.rows()[r].dependent));
+    }
+  return m;
+}
+
+Eigen::VectorXd stack(const kane::State& st) {
+  Eigen::VectorXd y(st.q.size() + st.u.size());
+  y << st.q, st.u;
+  return y;
+}
+}  // namespace
+
+kane::State initial_state(const Equations& eq, Workspace& ws) {
+  const kane::System& s = eq.system();
+  kane::State st = kane::prepare_state(s, ws.kin);
+  set_mode(eq, ws, active_mode(eq));
+  ws.state.parameters = st.parameters;
+  if (ws.mode.rows.empty()) return st;
+  Eigen::VectorXd y = stack(st);
+  const Residual r = constraint_residual(eq, ws, st.t, y);
+  if (r.position > 1e-9) {
+    std::ostringstream os;
+    os << "the state violates a holonomic constraint of simulate active: (residual " << r.position
+       << "); a constraint in force at the start must hold there";
+    throw Error(eq.spec().where, os.str());
+  }
+  project(eq, ws, st.t, y);  // completes the dependent speeds of the active rows
+  st.u = y.tail(static_cast<Index>(s.nu()));
+  return st;
+}
+
+Result simulate(const Equations& eq, const kane::State& initial, const Options& options) {
+  const kane::System& s = eq.system();
+  const model::SimulateSpec& spec = eq.spec();
+  const Index nq = static_cast<Index>(s.nq()), nu = static_cast<Index>(s.nu());
+  Workspace ws(eq);
+  ws.state.parameters = initial.parameters;
+  set_mode(eq, ws, active_mode(eq));
+
+  IntegratorSettings settings;
+  settings.method = spec.method;
+  settings.rtol = spec.rtol;
+  settings.atol = spec.atol;
+  settings.step = spec.step > 0 ? spec.step : spec.output / 10;
+  const double t0 = initial.t, t_end = initial.t + spec.duration;
+  settings.t_end = t_end;
+  Eigen::VectorXd projected(static_cast<Index>(eq.state_size()));
+  if (s.num_constraints() > 0 || !eq.rows().empty())
+    settings.project = [&](double t, double* y) {
+      projected = Eigen::Map<const Eigen::VectorXd>(y, projected.size());
+      project(eq, ws, t, projected);
+      std::copy(projected.data(), projected.data() + projected.size(), y);
+    };
+  RootFunctions roots;
+  roots.count = num_roots(eq);
+  roots.direction = root_directions(eq);
+  roots.evaluate = [&](double t, const double* y, double* g) { evaluate_roots(eq, ws, t, y, g); };
+  auto integrator = make_integrator(
+      settings, eq.state_size(), [&](double t, const double* y, double* yd) { evaluate_rhs(eq, ws, t, y, yd); }, roots);
+
+  Result res;
+  Eigen::VectorXd y = stack(initial);
+  double t = t0;
+  auto sample = [&](bool allow_projection) {
+    Sample smp;
+    smp.t = t;
+    smp.residual = constraint_residual(eq, ws, t, y);
+    smp.q = y.head(nq);
+    smp.u = y.tail(nu);
+    smp.energy = energy(eq, ws, smp.u);
+    res.max_constraint_residual = std::max(res.max_constraint_residual, smp.residual.max());
+    res.samples.push_back(smp);
+    // Project once the drift exceeds what the integrator was asked to resolve.
+    if (allow_projection && smp.residual.max() > spec.atol) {
+      project(eq, ws, t, y);
+      ++res.projections;
+      return true;
+    }
+    return false;
+  };
+
+  integrator->reset(t, y);
+  sample(false);
+  res.energy_initial = res.samples.front().energy;
+  ImpulseCache cache;
+  std::vector<int> crossed;
+  // Output times as multiples of the interval from t0, so long runs do not accumulate round-off.
+  long k = 1;
+  bool stop = false;
+  while (!stop && t < t_end) {
+    const double t_out = std::min(t0 + static_cast<double>(k) * spec.output, t_end);
+    t = integrator->advance(t_out, y, crossed);
+    bool restart = false;
+    if (std::any_of(crossed.begin(), crossed.end(), [](int c) { return c != 0; })) {
+      if (handle_roots(eq, ws, cache, t, y, crossed, res.events, stop)) {
+        project(eq, ws, t, y);
+        restart = true;
+      }
+    }
+    if (t >= t_out) {
+      restart = sample(true) || restart;
+      ++k;
+      if (options.progress) options.progress(t);
+    }
+    if (restart) integrator->reset(t, y);
+  }
+  if (res.samples.back().t != t) sample(false);
+  res.final = res.samples.back();
+  res.energy_final = res.final.energy;
+  res.steps = integrator->steps;
+  return res;
+}
+
+}  // namespace kanedyn::dynamics
