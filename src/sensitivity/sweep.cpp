@@ -96,9 +96,10 @@ SweepResult sweep(const kane::System& s, const impulse::Problem& p, const Tangen
       // Continuation from the state to the chunk's first point in steps no longer than the grid's.
       const double x0 = r.values[first];
       const int steps = static_cast<int>(std::ceil(std::abs(x0 - at) / step));
+      const double start = at;
       for (int i = 1; i <= steps; ++i) {
-        const double x = at + (x0 - at) * i / steps;
-        move_state(s, ws, st, t, {&var, 1}, {&x, 1});
+        at = start + (x0 - start) * i / steps;
+        move_state(s, ws, st, t, {&var, 1}, {&at, 1});
       }
       for (Index i = first; i < last; ++i) {
         at = r.values[i];
