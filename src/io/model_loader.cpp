@@ -967,7 +967,7 @@ class Loader {
         if (std::find(known.begin(), known.end(), name) == known.end()) {
           std::string near = symbolic::nearest_of(name, known);
           throw Error(at(n), what + ": cannot deactivate '" + name +
-                                 "': it is not a named constraint of simulate active: or of an event's activate: (the model's own constraints always hold)" +
+                                 "': it is not a named constraint of an event's activate: (the model's own constraints always hold)" +
                                  (near.empty() ? "" : "; did you mean '" + near + "'?"));
         }
         e.deactivate.push_back(name);

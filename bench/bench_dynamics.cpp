@@ -1,0 +1,107 @@
+// Continuous dynamics: right-hand side of the nonminimal equations (kinematic tape, mass matrix,
+// force tape, LU of [A1; A2 Q]) and a 10 s simulation, for an N-link planar chain under gravity
+// (relative joint angles, point masses) and for the four-bar under gravity. Baseline in the same
+// run: the kinematic tape plus mass-matrix assembly alone, the part the impulse solver also pays.
+#include "kanedyn/dynamics/simulate.hpp"
+#include "kanedyn/io/model_loader.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace {
+
+using namespace kanedyn;
+
+// Planar chain of n links of length 1 / n, point masses at the joints, released horizontally.
+std::string chain_yaml(int n) {
+  std::ostringstream y;
+  y << "kanedyn: 1\nname: chain " << n << "\nparameters: {l: " << 1.0 / n << ", m: " << 1.0 / n << ", g: 9.81}\ncoordinates: [";
+  for (int i = 1; i <= n; ++i) y << (i > 1 ? ", " : "") << "q" << i;
+  y << "]\nframes:\n  N: inertial\n";
+  for (int i = 1; i <= n; ++i)
+    y << "  F" << i << ": {parent: " << (i == 1 ? std::string("N") : "F" + std::to_string(i - 1))
+      << ", rotation: {axis: [0, 0, 1], angle: q" << i << "}}\n";
+  y << "points:\n  P0: {fixed_in: N}\n";
+  for (int i = 1; i <= n; ++i) y << "  P" << i << ": {from: P" << i - 1 << ", position: [l, 0, 0], frame: F" << i << "}\n";
+  y << "particles:\n";
+  for (int i = 1; i <= n; ++i) y << "  P" << i << ": {mass: m}\n";
+  y << "loads: {gravity: [0, -g, 0]}\nstate:\n  coordinates: {";
+  for (int i = 1; i <= n; ++i) y << (i > 1 ? ", " : "") << "q" << i << ": " << (i == 1 ? -0.5 : 0.1);
+  y << "}\nsimulate: {duration: 10, output: 0.01, integrator: {method: bdf, rtol: 1e-8, atol: 1e-10}}\n";
+  return y.str();
+}
+
+struct Model {
+  std::unique_ptr<kane::System> system;
+  std::unique_ptr<dynamics::Equations> eq;
+  kane::State start;
+};
+
+Model& model(const std::string& key) {
+  static std::map<std::string, Model> cache;
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  const model::Description d = key == "fourbar" ? io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar_gravity.yaml")
+                                                : io::load_model_from_string(chain_yaml(std::stoi(key)), "chain.yaml");
+  Model m;
+  m.system = std::make_unique<kane::System>(d);
+  m.eq = std::make_unique<dynamics::Equations>(*m.system, *d.simulate);
+  dynamics::Workspace ws(*m.eq);
+  m.start = dynamics::initial_state(*m.eq, ws);
+  return cache.emplace(key, std::move(m)).first->second;
+}
+
+void rhs(benchmark::State& bs, const std::string& key) {
+  Model& m = model(key);
+  dynamics::Workspace ws(*m.eq);
+  ws.state.parameters = m.start.parameters;
+  Eigen::VectorXd y(m.eq->state_size()), yd(m.eq->state_size());
+  y << m.start.q, m.start.u;
+  y.tail(m.eq->nu()).setConstant(0.3);
+  for (auto _ : bs) {
+    dynamics::evaluate_rhs(*m.eq, ws, 0.0, y.data(), yd.data());
+    benchmark::DoNotOptimize(yd.data());
+  }
+}
+
+void baseline(benchmark::State& bs, const std::string& key) {
+  Model& m = model(key);
+  kane::Workspace ws(*m.system);
+  for (auto _ : bs) {
+    kane::evaluate_kinematics(*m.system, ws, m.start);
+    kane::assemble_mass_matrix(*m.system, ws);
+    benchmark::DoNotOptimize(ws.Q.data());
+  }
+}
+
+void simulate10(benchmark::State& bs, const std::string& key) {
+  Model& m = model(key);
+  long steps = 0;
+  for (auto _ : bs) {
+    const dynamics::Result r = dynamics::simulate(*m.eq, m.start);
+    steps = r.steps;
+    benchmark::DoNotOptimize(r.final.q.data());
+  }
+  bs.counters["steps"] = static_cast<double>(steps);
+}
+
+void BM_FourbarRhs(benchmark::State& s) { rhs(s, "fourbar"); }
+void BM_FourbarBaseline(benchmark::State& s) { baseline(s, "fourbar"); }
+void BM_FourbarSimulate10s(benchmark::State& s) { simulate10(s, "fourbar"); }
+void BM_ChainRhs(benchmark::State& s) { rhs(s, std::to_string(s.range(0))); }
+void BM_ChainBaseline(benchmark::State& s) { baseline(s, std::to_string(s.range(0))); }
+void BM_ChainSimulate10s(benchmark::State& s) { simulate10(s, std::to_string(s.range(0))); }
+
+BENCHMARK(BM_FourbarBaseline);
+BENCHMARK(BM_FourbarRhs);
+BENCHMARK(BM_FourbarSimulate10s)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ChainBaseline)->RangeMultiplier(2)->Range(2, 32);
+BENCHMARK(BM_ChainRhs)->RangeMultiplier(2)->Range(2, 32);
+BENCHMARK(BM_ChainSimulate10s)->RangeMultiplier(2)->Range(2, 32)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
