@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <regex>
 #include <string>
 #include <sys/wait.h>
 
@@ -59,13 +60,16 @@ TEST(Cli, SetAndMethodOptions) {
 TEST(Cli, EquationsPrintTheConstraintMatrices) {
   CliRun r = run("equations " + kFourbar);
   ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("q1' = L1^(-1)*u1"), std::string::npos) << r.out;
+  const std::regex kinematics("q1' = (L1\\^\\(-1\\)\\*u1|u1\\*L1\\^\\(-1\\))");  // Eq. (33), either order
+  EXPECT_TRUE(std::regex_search(r.out, kinematics)) << r.out;
   EXPECT_NE(r.out.find("Q[u1,u1] = m1"), std::string::npos) << r.out;  // Eq. (41): Q = diag(m1, m2, m2)
   EXPECT_NE(r.out.find("Q[u2,u2] = m2"), std::string::npos) << r.out;
-  // Eq. (44) differentiated: 2 q2 u2 + 2 q3 u3 = 0 (GiNaC chooses the order of the terms).
+  // Eq. (44) differentiated: 2 q2 u2 + 2 q3 u3 = 0. GiNaC orders factors and terms by hashes
+  // that vary from run to run, so accept any order.
   const std::string row = r.out.substr(r.out.find("holonomic[1]:"), r.out.find('\n', r.out.find("holonomic[1]:")) - r.out.find("holonomic[1]:"));
-  EXPECT_NE(row.find("2*u2*q2"), std::string::npos) << row;
-  EXPECT_NE(row.find("2*u3*q3"), std::string::npos) << row;
+  const std::regex term2("2\\*(u2\\*q2|q2\\*u2)"), term3("2\\*(u3\\*q3|q3\\*u3)");
+  EXPECT_TRUE(std::regex_search(row, term2)) << row;
+  EXPECT_TRUE(std::regex_search(row, term3)) << row;
   EXPECT_NE(r.out.find("A[u2,u1] = "), std::string::npos) << r.out;
   CliRun tex = run("equations " + kFourbar + " --latex");
   ASSERT_EQ(tex.status, 0);
