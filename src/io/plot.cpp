@@ -72,7 +72,7 @@ void write_plot(const Figure& fig, const std::string& output, const PlotOptions&
                        : "set terminal pngcairo enhanced font 'sans,10' size ")
      << width << "," << height << "\n";
   gp << "set output " << quoted(fs::absolute(output).string()) << "\n";
-  gp << "set grid\nset key top right\nset datafile missing 'NaN'\nset style fill solid 0.5\n";
+  gp << "set format y '%g'\nset grid\nset key top right\nset datafile missing 'NaN'\nset style fill solid 0.5\n";
   gp << "set multiplot layout " << std::max(1, rows) << "," << std::max(1, fig.columns);
   if (!fig.title.empty()) gp << " title " << quoted(fig.title) << " font 'sans,12'";
   gp << "\n";

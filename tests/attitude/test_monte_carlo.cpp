@@ -68,9 +68,10 @@ TEST(MonteCarlo, ReproducibleWhateverTheThreadCount) {
   EXPECT_EQ(s.violations, violations);
   EXPECT_GT(s.violations, 0);             // the range was chosen to cross the bound
   EXPECT_LT(s.violations, 24);
-  // Below the bound the PI converges (the closest case to the bound decays slowest; 200 s is
-  // enough for these gains, whose modes have time constants of at most a few tens of seconds).
-  EXPECT_GE(s.converged, s.runs - s.violations - 1);
+  // Beyond the bound the equilibrium is unstable (linearization with a right-half-plane pole), so
+  // no case with λ_max ≥ J_max may settle. (Below it convergence is only local: large initial
+  // errors can wind the integrator up, so no claim is made about those cases here.)
+  EXPECT_EQ(s.converged_despite_violation, 0);
   EXPECT_LE(s.error_median_deg, s.error_p95_deg);
   EXPECT_LE(s.error_p95_deg, s.error_max_deg);
 }
