@@ -14,6 +14,12 @@ using MapV3 = Eigen::Map<const Eigen::Vector3d>;
 using MapM3 = Eigen::Map<const Eigen::Matrix3d>;
 constexpr const char* kAxes[3] = {"x", "y", "z"};
 
+// x = A^-1 b from A's LU, column by column: Eigen's blocked solve with a matrix right-hand side
+// allocates its panels on the heap, the vector solve does not.
+void solve_columns(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const Eigen::MatrixXd& b, Eigen::MatrixXd& x) {
+  for (Index j = 0; j < b.cols(); ++j) x.col(j).noalias() = lu.solve(b.col(j));
+}
+
 bool is_configuration(const Variable& v) {
   return v.kind == VariableKind::coordinate || v.kind == VariableKind::parameter;
 }
@@ -116,8 +122,12 @@ Workspace::Workspace(const kane::System& s, const impulse::Problem& p, const Tan
   r = Eigen::VectorXd::Zero(nu);
   rD = Eigen::VectorXd::Zero(m);
   v = Eigen::VectorXd::Zero(nu);
-  tmp_nu = Eigen::VectorXd::Zero(nu);
   tmp_m0 = Eigen::VectorXd::Zero(idx(s.num_constraints()));
+  tmp_m0_sol = tmp_m0;
+  F_sol = Eigen::MatrixXd::Zero(mh, nv);
+  b_sol = Eigen::MatrixXd::Zero(m, ncol);
+  z = Eigen::MatrixXd::Zero(nu, ncol);
+  dlambda = Eigen::MatrixXd::Zero(k, ncol);
   dG = Eigen::MatrixXd::Zero(nu, k);
   q_saved = Eigen::VectorXd::Zero(idx(s.nq()));
   from.reserve(max_variables);
@@ -157,18 +167,22 @@ void jacobians(const kane::System& s, Workspace& ws, const kane::State& st, cons
       for (Index l = 0; l < mh; ++l)
         ws.F_s(i, l) = ws.D(idx(t.holonomic(static_cast<std::size_t>(i))), idx(t.solved()[static_cast<std::size_t>(l)]));
     ws.F_lu.compute(ws.F_s);
-    ws.F_rhs = ws.F_lu.solve(ws.F_rhs);  // dq_s/dtheta = -F_s^-1 df/dtheta
-    for (Index l = 0; l < mh; ++l) ws.chain.row(idx(t.solved()[static_cast<std::size_t>(l)])) -= ws.F_rhs.row(l);
+    // dq_s/dtheta = -F_s^-1 df/dtheta (solves go into separate buffers: Eigen's in-place
+    // permutation allocates)
+    ws.F_sol.resize(mh, nv);
+    solve_columns(ws.F_lu, ws.F_rhs, ws.F_sol);
+    for (Index l = 0; l < mh; ++l) ws.chain.row(idx(t.solved()[static_cast<std::size_t>(l)])) -= ws.F_sol.row(l);
   }
   ws.dK.resize(rows, nv);
   ws.dK.noalias() = ws.D * ws.chain;
 
   // Multipliers of the constraints after the instant: C_D^T mu = [Q (u2 - u1) - I - G lambda]_D.
-  ws.r.noalias() = kw.Q * (u2 - u1);
+  ws.v = u2 - u1;
+  ws.r.noalias() = kw.Q * ws.v;
   ws.r -= iw.I_applied;
   ws.r.noalias() -= iw.G * lambda;
   for (std::size_t i = 0; i < dep.size(); ++i) ws.rD[idx(i)] = ws.r[idx(dep[i])];
-  if (m > 0) ws.mu = iw.partition.lu.transpose().solve(ws.rD);
+  if (m > 0) ws.mu.noalias() = iw.partition.lu.transpose().solve(ws.rD);
 
   // The constraints in force before the instant fix the dependent speeds before.
   if (m0 > 0) kane::partition_constraints(s, kw);
@@ -196,8 +210,8 @@ void jacobians(const kane::System& s, Workspace& ws, const kane::State& st, cons
       Eigen::Map<const Eigen::VectorXd> dc0(q.tan + t.kinematic(s.c_offset()), m0);
       ws.tmp_m0.noalias() = dC0 * u1;
       ws.tmp_m0 += dc0;
-      ws.tmp_m0 = kw.constraints.lu.solve(ws.tmp_m0);
-      for (std::size_t i = 0; i < dep0.size(); ++i) du1[idx(dep0[i])] = -ws.tmp_m0[idx(i)];
+      ws.tmp_m0_sol.noalias() = kw.constraints.lu.solve(ws.tmp_m0);
+      for (std::size_t i = 0; i < dep0.size(); ++i) du1[idx(dep0[i])] = -ws.tmp_m0_sol[idx(i)];
     }
 
     auto a = ws.a.col(j);
@@ -250,8 +264,9 @@ void jacobians(const kane::System& s, Workspace& ws, const kane::State& st, cons
       ws.dC.bottomRows(ma) = Eigen::Map<const Eigen::MatrixXd>(q.tan + t.problem(p.C_offset()), ma, nu);
       ws.dc.tail(ma) = Eigen::Map<const Eigen::VectorXd>(q.tan + t.problem(p.c_offset()), ma);
       a.noalias() += ws.dC.transpose() * ws.mu;
-      ws.b.col(j).noalias() = -(ws.dC * u2);
-      ws.b.col(j) -= ws.dc;
+      ws.b.col(j).noalias() = ws.dC * u2;
+      ws.b.col(j) += ws.dc;
+      ws.b.col(j) *= -1.0;
     } else {
       ws.b.col(j).setZero();
     }
@@ -289,22 +304,24 @@ void jacobians(const kane::System& s, Workspace& ws, const kane::State& st, cons
   const Eigen::MatrixXd& A = iw.partition.A;
   ws.y.resize(iw.T.rows(), ncol);
   ws.w.resize(nu, ncol);
-  if (m > 0) ws.b = iw.partition.lu.solve(ws.b);  // C_D^-1 b
+  ws.b_sol.resize(m, ncol);
+  if (m > 0) solve_columns(iw.partition.lu, ws.b, ws.b_sol);  // C_D^-1 b
   if (minimal) {
     ws.w.setZero();  // the particular solution du_p
-    for (std::size_t i = 0; i < dep.size(); ++i) ws.w.row(idx(dep[i])) = ws.b.row(idx(i));
+    for (std::size_t i = 0; i < dep.size(); ++i) ws.w.row(idx(dep[i])) = ws.b_sol.row(idx(i));
     ws.a.noalias() -= kw.Q * ws.w;
     ws.y.noalias() = iw.Nmat.transpose() * ws.a;
-    ws.y = iw.T_lu.solve(ws.y);
-    ws.w.noalias() += iw.Nmat * ws.y;
+    ws.z.resize(ws.y.rows(), ncol);
+    solve_columns(iw.T_lu, ws.y, ws.z);
+    ws.w.noalias() += iw.Nmat * ws.z;
   } else {
-    for (std::size_t i = 0; i < dep.size(); ++i) ws.y.row(idx(i)) = ws.b.row(idx(i));
+    for (std::size_t i = 0; i < dep.size(); ++i) ws.y.row(idx(i)) = ws.b_sol.row(idx(i));
     for (std::size_t kk = 0; kk < ind.size(); ++kk) {
       auto row = ws.y.row(m + idx(kk));
       row = ws.a.row(idx(ind[kk]));
       for (std::size_t i = 0; i < dep.size(); ++i) row += A(idx(i), idx(kk)) * ws.a.row(idx(dep[i]));
     }
-    ws.w = iw.T_lu.solve(ws.y);
+    solve_columns(iw.T_lu, ws.y, ws.w);
   }
   out.d_impulses.resize(k, nv);
   out.d_impulses_d_generalized_impulse.resize(k, nu);
@@ -312,13 +329,16 @@ void jacobians(const kane::System& s, Workspace& ws, const kane::State& st, cons
     ws.Sw.resize(k, ncol);
     ws.Sw = ws.cc;
     ws.Sw.noalias() -= iw.Rr * ws.w;
-    ws.Sw = iw.S_lu.solve(ws.Sw);  // d lambda
-    if (minimal)
-      ws.w.noalias() += iw.Nmat * (iw.TinvH * ws.Sw);
-    else
-      ws.w.noalias() += iw.TinvH * ws.Sw;
-    out.d_impulses = ws.Sw.leftCols(nv);
-    out.d_impulses_d_generalized_impulse = ws.Sw.rightCols(nu);
+    ws.dlambda.resize(k, ncol);
+    solve_columns(iw.S_lu, ws.Sw, ws.dlambda);
+    if (minimal) {
+      ws.y.noalias() = iw.TinvH * ws.dlambda;
+      ws.w.noalias() += iw.Nmat * ws.y;
+    } else {
+      ws.w.noalias() += iw.TinvH * ws.dlambda;
+    }
+    out.d_impulses = ws.dlambda.leftCols(nv);
+    out.d_impulses_d_generalized_impulse = ws.dlambda.rightCols(nu);
   }
   out.d_speeds_after = ws.w.leftCols(nv);
   out.d_speeds_d_generalized_impulse = ws.w.rightCols(nu);

@@ -65,8 +65,9 @@ struct Workspace {
   Eigen::MatrixXd du1;           // nu x nv: speeds before
   Eigen::MatrixXd a, b, cc;      // right-hand sides: nu x nv, m x nv, k x nv
   Eigen::MatrixXd y, w, Sw;      // reduced solve scratch
+  Eigen::MatrixXd F_sol, b_sol, z, dlambda;  // solutions (never in place)
   Eigen::MatrixXd dC;            // m x nu
-  Eigen::VectorXd dc, mu, r, rD, v, tmp_nu, tmp_m0;
+  Eigen::VectorXd dc, mu, r, rD, v, tmp_m0, tmp_m0_sol;
   Eigen::MatrixXd dG;            // nu x k
   Eigen::VectorXd q_saved;       // move_state: configuration to fall back to
   std::vector<double> from;      // move_state: variables' previous values
