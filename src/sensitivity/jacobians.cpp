@@ -182,7 +182,13 @@ void jacobians(const kane::System& s, Workspace& ws, const kane::State& st, cons
   ws.r -= iw.I_applied;
   ws.r.noalias() -= iw.G * lambda;
   for (std::size_t i = 0; i < dep.size(); ++i) ws.rD[idx(i)] = ws.r[idx(dep[i])];
-  if (m > 0) ws.mu.noalias() = iw.partition.lu.transpose().solve(ws.rD);
+  if (m > 0) {
+    // (P^T L U)^T mu = rD by hand: Eigen's lu.transpose() copies the factorization.
+    const auto& lu = iw.partition.lu;
+    lu.matrixLU().triangularView<Eigen::Upper>().transpose().solveInPlace(ws.rD);
+    lu.matrixLU().triangularView<Eigen::UnitLower>().transpose().solveInPlace(ws.rD);
+    ws.mu.noalias() = lu.permutationP().transpose() * ws.rD;
+  }
 
   // The constraints in force before the instant fix the dependent speeds before.
   if (m0 > 0) kane::partition_constraints(s, kw);

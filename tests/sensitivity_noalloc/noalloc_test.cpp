@@ -1,5 +1,6 @@
-// A sweep point (move_state: Newton from the previous point and the dependent speeds, then the
-// impulse solve) allocates no heap memory after warm-up. The allocation counting is the interposition of
+// The sensitivity hot paths allocate no heap memory after warm-up: a sweep point (move_state:
+// Newton from the previous point and the dependent speeds, then the impulse solve) and a full
+// Jacobian evaluation. The allocation counting is the interposition of
 // tests/noalloc (global new/delete and malloc replaced); alone in its test program for that reason.
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/sensitivity/move.hpp"
@@ -112,7 +113,7 @@ Counts count(F&& f) {
 
 class NoAllocSensitivity : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 
-TEST_P(NoAllocSensitivity, SweepPointAfterWarmUp) {
+TEST_P(NoAllocSensitivity, SweepPointAndJacobiansAfterWarmUp) {
   const auto [file, name] = GetParam();
   const sensitivity::Study s(io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/" + file));
   const auto* v = &sensitivity::state_variable(s.system, s.tangents, s.variables, name, "test");
@@ -121,13 +122,14 @@ TEST_P(NoAllocSensitivity, SweepPointAfterWarmUp) {
   sensitivity::Jacobians J;
   double x = st.q[static_cast<Eigen::Index>(v->index)];
   sensitivity::move_state(s.system, ws, st, s.tangents, {v, 1}, {&x, 1});
-  impulse::solve(s.system, ws.impulse, st, s.problem, J.result);  // warm-up: sizes the result
+  sensitivity::jacobians(s.system, ws, st, s.problem, s.tangents, s.variables, J);  // warm-up: sizes J
   const Eigen::VectorXd first = J.result.u_after;
   const Counts c = count([&] {
     for (int i = 0; i < 20; ++i) {
       x += 1e-3;
       sensitivity::move_state(s.system, ws, st, s.tangents, {v, 1}, {&x, 1});
       impulse::solve(s.system, ws.impulse, st, s.problem, J.result);
+      sensitivity::jacobians(s.system, ws, st, s.problem, s.tangents, s.variables, J);
     }
   });
   EXPECT_EQ(c.news, 0) << file;
