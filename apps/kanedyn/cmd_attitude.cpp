@@ -29,6 +29,7 @@ void warn_inertia_bound(const attitude::Scenario& sc, const attitude::Controller
 void run_attitude(const AttitudeOptions& o) {
   const attitude::Scenario sc = attitude::load_scenario(o.scenario);
   if (o.monte_carlo > 0) {
+    if (!o.csv.empty()) throw Error("--csv writes time histories of single runs; omit it with --monte-carlo");
     attitude::MonteCarloSpec spec = sc.monte_carlo;
     spec.runs = o.monte_carlo;
     spec.seed = o.seed;
@@ -46,7 +47,6 @@ void run_attitude(const AttitudeOptions& o) {
     if (o.json) std::cout << attitude::monte_carlo_json(spec, reports).dump(2) << "\n";
     else attitude::print_monte_carlo(std::cout, spec, reports);
     if (!o.plot.empty()) attitude::plot_monte_carlo(o.plot, reports);
-    if (!o.csv.empty()) throw Error("--csv writes time histories of single runs; omit it with --monte-carlo");
     return;
   }
   std::vector<attitude::Study> studies;

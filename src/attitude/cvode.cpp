@@ -75,7 +75,7 @@ struct Sundials {
 };
 
 template <class Law>
-Run cvode(const Plant& plant, const Law& law, const StateVector& s0, const IntegratorOptions& o, PlantWorkspace& ws) {
+Trajectory cvode(const Plant& plant, const Law& law, const StateVector& s0, const IntegratorOptions& o, PlantWorkspace& ws) {
   KANEDYN_THROW_UNLESS(o.tolerance > 0 && o.duration > 0, "tolerance ", o.tolerance, " duration ", o.duration);
   Problem<Law> p{plant, law, ws};
   Sundials sd;
@@ -94,7 +94,7 @@ Run cvode(const Plant& plant, const Law& law, const StateVector& s0, const Integ
   check(CVodeSetStopTime(sd.mem, o.duration), "CVodeSetStopTime");
   check(CVodeSetMaxNumSteps(sd.mem, 10000000), "CVodeSetMaxNumSteps");
 
-  Run run;
+  Trajectory run;
   const double out_dt = o.output_step > 0 ? o.output_step : o.duration / 1000;
   auto record = [&](double t, const StateVector& s) {
     StateVector sn = s;
@@ -131,7 +131,7 @@ Run cvode(const Plant& plant, const Law& law, const StateVector& s0, const Integ
 
 }  // namespace
 
-Run simulate_cvode(const Plant& plant, const Controller& law, const StateVector& s0, const IntegratorOptions& o,
+Trajectory simulate_cvode(const Plant& plant, const Controller& law, const StateVector& s0, const IntegratorOptions& o,
                    PlantWorkspace& ws) {
   return std::visit([&](const auto& l) { return cvode(plant, l, s0, o, ws); }, law);
 }

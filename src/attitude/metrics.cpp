@@ -4,7 +4,7 @@
 
 namespace kanedyn::attitude {
 
-Metrics compute_metrics(const Run& run, const SettlingThreshold& th) {
+Metrics compute_metrics(const Trajectory& run, const SettlingThreshold& th) {
   KANEDYN_THROW_UNLESS(run.samples.size() >= 2, "a run has at least two samples");
   constexpr double deg = 180 / std::numbers::pi;
   const Sample& last = run.samples.back();

@@ -66,7 +66,7 @@ std::vector<MonteCarloSample> monte_carlo(const Plant& base, const Controller& l
         Plant plant{make_rigid_body(c.J_B), {}, base.torque_limit_B};
         plant.disturbance.constant = c.d_B;
         PlantWorkspace ws(plant);
-        const Run run = simulate(plant, law, initial_state(law, c.q0_BN, c.w0_BN_B), o, ws);
+        const Trajectory run = simulate(plant, law, initial_state(law, c.q0_BN, c.w0_BN_B), o, ws);
         out[static_cast<std::size_t>(k)] = {plant.body.lambda_max, bound && plant.body.lambda_max >= *bound,
                                             compute_metrics(run, th)};
         const long d = ++done;

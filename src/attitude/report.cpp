@@ -2,6 +2,7 @@
 
 #include "kanedyn/io/plot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -96,6 +97,9 @@ void print_studies(std::ostream& os, const Scenario& sc, const std::vector<Study
        << (st.lyapunov ? (st.lyapunov->nonincreasing ? "yes" : "NO") : "-") << std::setw(12)
        << fixed(st.run.max_norm_drift, 2) << "\n";
   }
+  const bool has_vfpd = std::any_of(studies.begin(), studies.end(), [](const Study& st) { return st.lyapunov.has_value(); });
+  if (has_vfpd && !(sc.plant.disturbance.is_constant() && sc.plant.disturbance.constant.isZero()))
+    os << "(V nonincr: V is a Lyapunov function of the velocity-free PD only for d = 0; with this disturbance it need not decrease)\n";
   for (const Study& st : studies) {
     const Linearization& lin = st.linearization;
     os << "\nLinearization of '" << st.name << "' at rest (" << lin.A.rows() << " states): "

@@ -6,12 +6,12 @@ namespace kanedyn::attitude {
 
 namespace {
 template <class Law>
-Run rk4(const Plant& plant, const Law& law, const StateVector& s0, const IntegratorOptions& o, PlantWorkspace& ws) {
+Trajectory rk4(const Plant& plant, const Law& law, const StateVector& s0, const IntegratorOptions& o, PlantWorkspace& ws) {
   KANEDYN_THROW_UNLESS(o.step > 0 && o.duration >= 0, "step ", o.step, " duration ", o.duration);
   // The last step is shortened so that the run ends exactly at `duration`.
   const long n = std::max(1L, static_cast<long>(std::ceil(o.duration / o.step - 1e-9)));
   const long every = o.output_step > 0 ? std::max(1L, std::lround(o.output_step / o.step)) : 1;
-  Run run;
+  Trajectory run;
   run.samples.reserve(static_cast<std::size_t>(n / every + 2));
   StateVector s = s0;
   double t = 0, u_prev = 0;
@@ -46,7 +46,7 @@ Run rk4(const Plant& plant, const Law& law, const StateVector& s0, const Integra
 }
 }  // namespace
 
-Run simulate_rk4(const Plant& plant, const Controller& law, const StateVector& s0, const IntegratorOptions& o,
+Trajectory simulate_rk4(const Plant& plant, const Controller& law, const StateVector& s0, const IntegratorOptions& o,
                  PlantWorkspace& ws) {
   return std::visit([&](const auto& l) { return rk4(plant, l, s0, o, ws); }, law);
 }

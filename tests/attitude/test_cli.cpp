@@ -95,7 +95,10 @@ TEST(AttitudeCli, WarnsOutsideTheInertiaBound) {
   EXPECT_NE(r.err.find("warning: controller 'pi'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("J_max = 51.975"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("'pd'"), std::string::npos) << r.err;  // law 3 has no bound
-  EXPECT_EQ(nlohmann::json::parse(r.out)["runs"][0]["within_inertia_bound"], false);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["runs"][0]["within_inertia_bound"], false);
+  // No disturbance: V of the velocity-free PD is a Lyapunov function and the check says so.
+  EXPECT_EQ(j["runs"][1]["lyapunov_nonincreasing"], true);
 }
 
 TEST(AttitudeCli, BadInputIsAnErrorWithLocation) {
@@ -108,6 +111,10 @@ TEST(AttitudeCli, BadInputIsAnErrorWithLocation) {
   const Result missing = run("attitude /nonexistent/scenario.yaml");
   EXPECT_EQ(missing.code, 1);
   EXPECT_NE(missing.err.find("cannot open scenario file"), std::string::npos) << missing.err;
+  const Result both = run("attitude " + kExample + " --monte-carlo 2 --csv x.csv");
+  EXPECT_EQ(both.code, 1);
+  EXPECT_NE(both.err.find("--csv"), std::string::npos) << both.err;
+  EXPECT_EQ(both.err.find("monte carlo"), std::string::npos) << "checked before running: " << both.err;
   const Result ext = run("attitude " + kExample + " --plot out.pdf");
   EXPECT_EQ(ext.code, 1);
   EXPECT_NE(ext.err.find(".svg or .png"), std::string::npos) << ext.err;

@@ -24,7 +24,7 @@ struct Sample {
   Eigen::Vector3d u_B;  // applied torque
 };
 
-struct Run {
+struct Trajectory {
   std::vector<Sample> samples;  // t = 0, every output_step, and t = duration
   double peak_torque = 0;       // max over steps of max_i |u_i|, N m
   double effort = 0;            // ∫ |u| dt (trapezoid over integrator steps), N m s
@@ -33,12 +33,12 @@ struct Run {
   long rhs_evaluations = 0;
 };
 
-Run simulate_rk4(const Plant& plant, const Controller& law, const StateVector& s0, const IntegratorOptions& o,
+Trajectory simulate_rk4(const Plant& plant, const Controller& law, const StateVector& s0, const IntegratorOptions& o,
                  PlantWorkspace& ws);
-Run simulate_cvode(const Plant& plant, const Controller& law, const StateVector& s0, const IntegratorOptions& o,
+Trajectory simulate_cvode(const Plant& plant, const Controller& law, const StateVector& s0, const IntegratorOptions& o,
                    PlantWorkspace& ws);
 
-inline Run simulate(const Plant& plant, const Controller& law, const StateVector& s0, const IntegratorOptions& o,
+inline Trajectory simulate(const Plant& plant, const Controller& law, const StateVector& s0, const IntegratorOptions& o,
                     PlantWorkspace& ws) {
   return o.method == Method::rk4 ? simulate_rk4(plant, law, s0, o, ws) : simulate_cvode(plant, law, s0, o, ws);
 }

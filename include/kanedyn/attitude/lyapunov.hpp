@@ -19,6 +19,6 @@ struct LyapunovCheck {
   bool nonincreasing;        // max_increase ≤ tolerance
 };
 // tolerance: the integration error allowed per sample interval, in the units of V.
-LyapunovCheck check_lyapunov(const RigidBody& body, const VelocityFreePd& law, const Run& run, double tolerance);
+LyapunovCheck check_lyapunov(const RigidBody& body, const VelocityFreePd& law, const Trajectory& run, double tolerance);
 
 }  // namespace kanedyn::attitude

@@ -23,6 +23,6 @@ struct Metrics {
   bool converged() const { return settling_time.has_value(); }
 };
 
-Metrics compute_metrics(const Run& run, const SettlingThreshold& threshold);
+Metrics compute_metrics(const Trajectory& run, const SettlingThreshold& threshold);
 
 }  // namespace kanedyn::attitude

@@ -14,7 +14,7 @@ namespace kanedyn::attitude {
 struct Study {
   std::string name;
   Controller law;
-  Run run;
+  Trajectory run;
   Metrics metrics;
   Linearization linearization;
   std::optional<double> inertia_bound;            // J_max, formula (null: stable for every J)
