@@ -63,6 +63,11 @@ const Variable& state_variable(const kane::System& s, const Tangents& t, const s
 }
 
 namespace {
+// Grid steps per continuation step on the way to a chunk's first point: short enough to stay on
+// the assembly branch of the state (the sweep tests compare one and two threads), long enough that
+// reaching the second chunk costs a fraction of its points.
+constexpr double kSeedStride = 8;
+
 double state_value(const kane::State& st, const Variable& v) {
   const auto i = static_cast<Index>(v.index);
   return v.kind == VariableKind::coordinate ? st.q[i] : v.kind == VariableKind::parameter ? st.parameters[i] : st.u[i];
@@ -93,9 +98,10 @@ SweepResult sweep(const kane::System& s, const impulse::Problem& p, const Tangen
     kane::State st = state;
     double at = state_value(st, var);
     try {
-      // Continuation from the state to the chunk's first point in steps no longer than the grid's.
+      // Continuation from the state to the chunk's first point in steps of at most kSeedStride
+      // grid steps (move_state halves a step Newton cannot make).
       const double x0 = r.values[first];
-      const int steps = static_cast<int>(std::ceil(std::abs(x0 - at) / step));
+      const int steps = static_cast<int>(std::ceil(std::abs(x0 - at) / (kSeedStride * step)));
       const double start = at;
       for (int i = 1; i <= steps; ++i) {
         at = start + (x0 - start) * i / steps;
