@@ -3,6 +3,7 @@
 #include "kanedyn/attitude/report.hpp"
 #include "kanedyn/attitude/scenario.hpp"
 #include "kanedyn/attitude/study.hpp"
+#include "kanedyn/io/plot.hpp"
 
 #include <iostream>
 #include <memory>
@@ -27,6 +28,7 @@ void warn_inertia_bound(const attitude::Scenario& sc, const attitude::Controller
 }
 
 void run_attitude(const AttitudeOptions& o) {
+  if (!o.plot.empty()) io::check_plot_path(o.plot);
   const attitude::Scenario sc = attitude::load_scenario(o.scenario);
   if (o.monte_carlo > 0) {
     if (!o.csv.empty()) throw Error("--csv writes time histories of single runs; omit it with --monte-carlo");

@@ -58,10 +58,15 @@ struct TempDir {
 };
 }  // namespace
 
-void write_plot(const Figure& fig, const std::string& output, const PlotOptions& options) {
+void check_plot_path(const std::string& output) {
   const std::string ext = fs::path(output).extension().string();
   if (ext != ".svg" && ext != ".png")
     throw Error("plot file '" + output + "' must end in .svg or .png (the extension selects the format)");
+}
+
+void write_plot(const Figure& fig, const std::string& output, const PlotOptions& options) {
+  check_plot_path(output);
+  const std::string ext = fs::path(output).extension().string();
   const int rows = (static_cast<int>(fig.panels.size()) + fig.columns - 1) / std::max(1, fig.columns);
   const int width = fig.width > 0 ? fig.width : 560 * fig.columns;
   const int height = fig.height > 0 ? fig.height : 320 * std::max(1, rows) + (fig.title.empty() ? 0 : 30);

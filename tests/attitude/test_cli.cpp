@@ -118,6 +118,7 @@ TEST(AttitudeCli, BadInputIsAnErrorWithLocation) {
   const Result ext = run("attitude " + kExample + " --plot out.pdf");
   EXPECT_EQ(ext.code, 1);
   EXPECT_NE(ext.err.find(".svg or .png"), std::string::npos) << ext.err;
+  EXPECT_TRUE(ext.out.empty()) << "checked before running: " << ext.out;
 }
 
 TEST(AttitudeCli, MonteCarlo) {

@@ -35,6 +35,9 @@ struct PlotOptions {
   std::string keep_script;          // if not empty, a copy of the gnuplot script goes there
 };
 
+// Throws kanedyn::Error unless `output` ends in .svg or .png (call it before long work).
+void check_plot_path(const std::string& output);
+
 // Throws kanedyn::Error for an output that is not .svg/.png, when gnuplot is not installed (with
 // the package to install), or when gnuplot fails (with its message).
 void write_plot(const Figure& figure, const std::string& output, const PlotOptions& options = {});
