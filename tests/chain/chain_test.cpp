@@ -1,6 +1,7 @@
 // The N-link chain of the benchmarks: its impulse in relative and in absolute joint angles (two
 // coordinate choices, different partial velocities and Q) gives the same physical motion.
 #include "../support/chain_model.hpp"
+#include "../support/mechanics.hpp"
 
 #include "kanedyn/impulse/solve.hpp"
 #include "kanedyn/io/model_loader.hpp"
@@ -14,18 +15,9 @@ namespace {
 using testing_support::chain_model;
 using testing_support::ChainAngles;
 
-struct Chain {
-  kane::System system;
-  kane::Workspace kws;
-  kane::State state;
-  impulse::Problem problem;
-  impulse::Workspace ws;
-  impulse::Result result;
-  Chain(int n, ChainAngles a, double e)
-      : system(io::load_model_from_string(chain_model(n, a, e), "chain.yaml")), kws(system),
-        state(kane::prepare_state(system, kws)), problem(system, *system.description().impulse), ws(system, problem),
-        result(impulse::solve(system, ws, state, problem)) {}
-};
+mech::Solved chain(int n, ChainAngles a, double e) {
+  return mech::Solved(io::load_model_from_string(chain_model(n, a, e), "chain.yaml"));
+}
 
 class ChainSizes : public ::testing::TestWithParam<int> {};
 
@@ -33,7 +25,7 @@ TEST_P(ChainSizes, RelativeAndAbsoluteAnglesAgree) {
   const int n = GetParam();
   // Relative entry speeds u = (1, 0, ..., 0) turn the whole chain rigidly at 1 rad/s; in absolute
   // angles that is every link at 1 rad/s. Build the absolute model's entry speeds to match.
-  Chain rel(n, ChainAngles::relative, 0.5);
+  const mech::Solved rel = chain(n, ChainAngles::relative, 0.5);
   model::Description abs_d = io::load_model_from_string(chain_model(n, ChainAngles::absolute, 0.5), "chain-abs.yaml");
   for (int i = 2; i <= n; ++i) abs_d.state->speeds["u" + std::to_string(i)] = 1.0;
   kane::System abs_s(abs_d);
@@ -56,17 +48,17 @@ TEST_P(ChainSizes, RelativeAndAbsoluteAnglesAgree) {
 
 TEST_P(ChainSizes, ElasticImpactConservesEnergyAndObeysNewtonsLaw) {
   const int n = GetParam();
-  Chain c(n, ChainAngles::relative, 1.0);
+  const mech::Solved c = chain(n, ChainAngles::relative, 1.0);
   EXPECT_NEAR(c.result.kinetic_energy_after, c.result.kinetic_energy_before, 1e-10 * c.result.kinetic_energy_before);
   // Tip normal speed reverses exactly (e = 1): n . v_tip after = - n . v_tip before.
-  const std::size_t tip = static_cast<std::size_t>(c.system.description().point_index("P" + std::to_string(n)));
-  const double before = (kane::J(c.system, c.ws.kin, tip) * c.result.u_before)[0];
-  const double after = (kane::J(c.system, c.ws.kin, tip) * c.result.u_after)[0];
+  const std::size_t tip = static_cast<std::size_t>(c.system->description().point_index("P" + std::to_string(n)));
+  const double before = (kane::J(*c.system, c.ws->kin, tip) * c.result.u_before)[0];
+  const double after = (kane::J(*c.system, c.ws->kin, tip) * c.result.u_after)[0];
   EXPECT_GT(before, 0);
   EXPECT_NEAR(after, -before, 1e-12 * std::abs(before));
   // Impulse-momentum: Q (u2 - u1) = J_tip^T (-lambda n) (the tip, point A, receives -lambda n).
-  const Eigen::VectorXd lhs = c.ws.kin.Q * (c.result.u_after - c.result.u_before);
-  const Eigen::VectorXd rhs = -c.result.impulses[0] * kane::J(c.system, c.ws.kin, tip).row(0).transpose();
+  const Eigen::VectorXd lhs = c.ws->kin.Q * (c.result.u_after - c.result.u_before);
+  const Eigen::VectorXd rhs = -c.result.impulses[0] * kane::J(*c.system, c.ws->kin, tip).row(0).transpose();
   EXPECT_LT((lhs - rhs).cwiseAbs().maxCoeff(), 1e-10 * (1 + rhs.cwiseAbs().maxCoeff()));
 }
 

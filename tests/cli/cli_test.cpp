@@ -1,31 +1,17 @@
 // End to end through the kanedyn program: exit codes, stderr messages, JSON keys.
+#include "../support/run_cli.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <regex>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out;
-};
-
-// Runs the CLI with stderr folded into the captured output.
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(KANEDYN_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using kanedyn::testing_support::CliRun;
+CliRun run(const std::string& args) { return kanedyn::testing_support::run_cli(args); }
 
 const std::string kFourbar = std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar.yaml";
 

@@ -1,5 +1,6 @@
 // loads: and simulate: in model files: what they parse to, and the errors a user gets (file:line,
 // the offending name, what was expected), also end to end through `kanedyn simulate`.
+#include "../support/run_cli.hpp"
 #include "kanedyn/io/model_loader.hpp"
 
 #include <gtest/gtest.h>
@@ -87,20 +88,8 @@ TEST(DynamicsLoader, ErrorsNameTheLineTheItemAndWhatWasExpected) {
   for (const auto& c : cases) EXPECT_NE(error_of(kBall + c.tail).find(c.expected), std::string::npos) << c.tail << "\n got: " << error_of(kBall + c.tail);
 }
 
-struct CliRun {
-  int status;
-  std::string out;
-};
-
-CliRun cli(const std::string& args) {
-  const std::string cmd = std::string(KANEDYN_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using kanedyn::testing_support::CliRun;
+CliRun cli(const std::string& args) { return kanedyn::testing_support::run_cli(args); }
 
 const std::string kExamples = std::string(KANEDYN_SOURCE_DIR) + "/examples/";
 

@@ -1,5 +1,7 @@
 // The acceptance example: the four-bar linkage struck by a particle, Bajodah, Hodges & Chen,
 // "Nonminimal Generalized Kane's Impulse-Momentum Relations", JGCD 27(6), 2004, Eq. (44)-(72).
+#include "../support/mechanics.hpp"
+
 #include "kanedyn/impulse/solve.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
@@ -22,17 +24,7 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-struct Solved {
-  kane::System system;
-  kane::Workspace kws;
-  kane::State state;
-  impulse::Problem problem;
-  impulse::Workspace ws;
-  impulse::Result result;
-  explicit Solved(const model::Description& d)
-      : system(d), kws(system), state(kane::prepare_state(system, kws)), problem(system, *d.impulse), ws(system, problem),
-        result(impulse::solve(system, ws, state, problem)) {}
-};
+using mech::Solved;
 
 class FourBar : public ::testing::Test {
  protected:
@@ -45,7 +37,7 @@ constexpr double kNoteDigits = 1e-7;
 TEST_F(FourBar, ConfigurationMatchesEq49And50) {
   EXPECT_NEAR(s.state.q[1], -1.9331973, kNoteDigits);
   EXPECT_NEAR(s.state.q[2], -1.5851649, kNoteDigits);
-  auto [residual, which] = kane::holonomic_residual(s.system, s.kws, s.state);
+  auto [residual, which] = kane::holonomic_residual(*s.system, *s.kws, s.state);
   EXPECT_LT(residual, 1e-13);  // Newton stops at 1e-13
 }
 
@@ -57,7 +49,7 @@ TEST_F(FourBar, ConstraintMatrixMatchesEq46To51) {
   // Eq. (46): A = (cos q1 - X sin q1) / (q2 - X q3) [-q3; q2], derived by hand in the Note; the
   // engine differentiates the constraints itself, so agreement to round-off checks both.
   const double k = (std::cos(q1) - X * std::sin(q1)) / (q2 - X * q3);
-  const Eigen::MatrixXd& A = s.ws.partition.A;  // rows u2, u3; columns u1, u4
+  const Eigen::MatrixXd& A = s.ws->partition.A;  // rows u2, u3; columns u1, u4
   ASSERT_EQ(A.rows(), 2);
   ASSERT_EQ(A.cols(), 2);
   EXPECT_NEAR(A(0, 0), -k * q3, 1e-13);
@@ -67,7 +59,7 @@ TEST_F(FourBar, ConstraintMatrixMatchesEq46To51) {
   // Eq. (51)
   EXPECT_NEAR(A(0, 0), -0.3382039, kNoteDigits);
   EXPECT_NEAR(A(1, 0), 0.4124586, kNoteDigits);
-  EXPECT_NEAR(s.ws.partition.B.norm(), 0.0, 1e-15);  // Eq. (47): scleronomic
+  EXPECT_NEAR(s.ws->partition.B.norm(), 0.0, 1e-15);  // Eq. (47): scleronomic
 }
 
 TEST_F(FourBar, LinkageBlockOfTMatchesEq56) {
@@ -93,7 +85,7 @@ TEST_F(FourBar, ExitSpeedsAndImpulseMatchTheNote) {
   EXPECT_NEAR(s.result.impulses[0], 5.14938, 1e-5);
   // Closed form from Eq. (61) and (72): R = (1 + e) 5 - cos(q1) u1 and Q~ u1 = cos(q1) R with
   // Q~ = m1 + m2 |A|^2 (Eq. 70), so u1 = 9 cos q1 / (Q~ + cos^2 q1). Exact arithmetic: 1e-12.
-  const double c = std::cos(0.2), A1 = s.ws.partition.A(0, 0), A2 = s.ws.partition.A(1, 0);
+  const double c = std::cos(0.2), A1 = s.ws->partition.A(0, 0), A2 = s.ws->partition.A(1, 0);
   const double Qt = 1 + A1 * A1 + A2 * A2;
   const double u1 = 9 * c / (Qt + c * c);
   EXPECT_NEAR(s.result.u_after[0], u1, 1e-12);
@@ -146,7 +138,7 @@ TEST(FourBarOverrides, SetChangesParametersAndState) {
   // R = m3 (5 - u4), u4 = cos q1 u1 - 4  =>  R = m3 (9 - cos q1 u1); Q~ u1 = cos q1 R.
   model::Description d = io::load_model(kFourbar, {{"m3", 2.0}});
   Solved s(d);
-  const double c = std::cos(0.2), A1 = s.ws.partition.A(0, 0), A2 = s.ws.partition.A(1, 0);
+  const double c = std::cos(0.2), A1 = s.ws->partition.A(0, 0), A2 = s.ws->partition.A(1, 0);
   const double Qt = 1 + A1 * A1 + A2 * A2;
   EXPECT_NEAR(s.result.u_after[0], 2 * 9 * c / (Qt + 2 * c * c), 1e-12);
   model::Description moved = io::load_model(kFourbar, {{"u4", 3.0}});

@@ -1,7 +1,7 @@
 // Sudden activation of constraints: the elbow of examples/joint_lock.yaml locks (holonomic
 // q2 - qlock, or its velocity form u2 = 0 as a nonholonomic constraint), and the knife edge of the
 // Chaplygin sled of examples/sled_knife_edge.yaml bites (nonholonomic u2 + a u3 = 0).
-#include "support.hpp"
+#include "../support/mechanics.hpp"
 
 namespace kanedyn::mech {
 namespace {

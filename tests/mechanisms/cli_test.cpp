@@ -1,6 +1,6 @@
 // End to end: `kanedyn impulse FILE --json` on every example mechanism, its JSON (the stable keys of
 // docs/model-format.md) checked against the public API's solve of the same file.
-#include "support.hpp"
+#include "../support/mechanics.hpp"
 
 #include <nlohmann/json.hpp>
 

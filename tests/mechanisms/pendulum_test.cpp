@@ -2,7 +2,7 @@
 // examples/double_pendulum_wall.yaml (relative angles, closed form from its hand-derived mass
 // matrix) and the same pendulum in Cartesian coordinates with two rod constraints
 // (examples/double_pendulum_cartesian.yaml), which must give the bobs the same velocities.
-#include "support.hpp"
+#include "../support/mechanics.hpp"
 
 namespace kanedyn::mech {
 namespace {

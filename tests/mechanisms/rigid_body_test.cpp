@@ -2,7 +2,7 @@
 // velocity components as speeds, full non-diagonal central inertia) whose corner K strikes the
 // ground: closed-form solution, momentum invariants computed by hand, the same body described with
 // a quaternion and `kinematics:`, and a free rod struck at its end (textbook figures).
-#include "support.hpp"
+#include "../support/mechanics.hpp"
 
 namespace kanedyn::mech {
 namespace {

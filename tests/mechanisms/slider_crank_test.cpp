@@ -1,7 +1,7 @@
 // The slider-crank of examples/slider_crank.yaml: crank and connecting rod are rigid bodies with
 // central inertia, the rod described by absolute coordinates (x2, y2, q2) and closed by four pin
 // constraints; the slider strikes a stop.
-#include "support.hpp"
+#include "../support/mechanics.hpp"
 
 namespace kanedyn::mech {
 namespace {

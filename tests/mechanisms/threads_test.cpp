@@ -1,6 +1,6 @@
 // One compiled System and Problem shared by two threads, each with its own Workspace: the results
 // are bit-identical to a serial run (the System is immutable; evaluation writes only workspaces).
-#include "support.hpp"
+#include "../support/mechanics.hpp"
 
 #include <thread>
 

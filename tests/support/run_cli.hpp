@@ -1,0 +1,26 @@
+// Runs the built kanedyn program (KANEDYN_CLI) for end-to-end tests.
+#pragma once
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+namespace kanedyn::testing_support {
+
+struct CliRun {
+  int status;       // exit status; -1 if the program did not exit normally (a crash)
+  std::string out;  // standard output and standard error, merged
+};
+
+inline CliRun run_cli(const std::string& args) {
+  const std::string cmd = std::string(KANEDYN_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+}  // namespace kanedyn::testing_support
