@@ -11,6 +11,10 @@ namespace kanedyn::kane {
 namespace {
 using Eigen::Index;
 
+// Accepted when Newton can make no further progress: the state check demands 1e-9, and a
+// residual this far below it is round-off, not an unsolved constraint.
+constexpr double kRoundOffResidual = 1e-11;
+
 void evaluate_holonomic(const System& s, Workspace& ws, const Eigen::VectorXd& q, const State& st) {
   const Index nq = static_cast<Index>(s.nq());
   ws.inputs.head(nq) = q;
@@ -18,6 +22,21 @@ void evaluate_holonomic(const System& s, Workspace& ws, const Eigen::VectorXd& q
   ws.inputs.tail(st.parameters.size()) = st.parameters;
   s.holonomic_tape().evaluate({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.hol_slots,
                               {ws.hol.data(), static_cast<std::size_t>(ws.hol.size())});
+}
+
+// max_i |f_i| / (1 + sum_j |df_i/dq_j q_j|): the residual relative to the size of the constraint's
+// terms (for a constraint homogeneous in q, sum_j q_j df/dq_j is its degree times its terms), so
+// that a mechanism measured in millimetres converges like one measured in metres.
+double relative_residual(const System& s, const Workspace& ws, const Eigen::VectorXd& q) {
+  const Index m = static_cast<Index>(s.num_holonomic()), nq = static_cast<Index>(s.nq());
+  double worst = 0;
+  for (Index i = 0; i < m; ++i) {
+    double scale = 1;
+    for (Index j = 0; j < nq; ++j) scale += std::abs(ws.hol[m + j * m + i] * q[j]);
+    const double v = std::abs(ws.hol[i]) / scale;
+    worst = std::isnan(v) ? INFINITY : std::max(worst, v);
+  }
+  return worst;
 }
 
 double max_abs_f(const System& s, const Workspace& ws) {
@@ -71,8 +90,9 @@ NewtonReport solve_configuration(const System& s, Workspace& ws, State& st, cons
   const Index nq = static_cast<Index>(s.nq());
   evaluate_holonomic(s, ws, st.q, st);
   double r = max_abs_f(s, ws);
+  bool at_round_off = false;
   for (report.iterations = 0; report.iterations < opt.max_iterations; ++report.iterations) {
-    if (r <= opt.tolerance) break;
+    if (relative_residual(s, ws, st.q) <= opt.tolerance) break;
     for (Index i = 0; i < m; ++i) {
       ws.f[i] = ws.hol[i];
       for (Index k = 0; k < m; ++k) ws.F_s(i, k) = ws.hol[m + static_cast<Index>(solve[k]) * m + i];
@@ -82,6 +102,12 @@ NewtonReport solve_configuration(const System& s, Workspace& ws, State& st, cons
     if (!(pivot_ratio(ws.F_s_lu) > kSingularPivotRatio)) 
       throw Error(s.description().state ? s.description().state->where : Location{}, singular_jacobian(s, ws, solve));
     ws.dq.noalias() = ws.F_s_lu.solve(ws.f);
+    // A Newton step at the round-off level of q: the residual cannot fall further (large
+    // mechanisms have terms well above 1, so their floor sits above an absolute tolerance).
+    if (ws.dq.cwiseAbs().maxCoeff() <= 1e-14 * (1 + st.q.cwiseAbs().maxCoeff())) {
+      at_round_off = true;
+      break;
+    }
     // Backtracking on max |f|: halve the Newton step until the residual decreases.
     double alpha = 1.0, trial = INFINITY;
     for (int k = 0; k < 40; ++k, alpha *= 0.5) {
@@ -89,14 +115,16 @@ NewtonReport solve_configuration(const System& s, Workspace& ws, State& st, cons
       for (Index i = 0; i < m; ++i) ws.q_trial[static_cast<Index>(solve[i])] -= alpha * ws.dq[i];
       evaluate_holonomic(s, ws, ws.q_trial, st);
       trial = max_abs_f(s, ws);
-      if (trial < r * (1 - 1e-4 * alpha) || trial <= opt.tolerance) break;
+      if (trial < r * (1 - 1e-4 * alpha) || relative_residual(s, ws, ws.q_trial) <= opt.tolerance) break;
     }
-    if (!(trial < r)) break;
+    if (!(trial < r) && !(relative_residual(s, ws, ws.q_trial) <= opt.tolerance)) break;
     st.q.head(nq) = ws.q_trial;
     r = trial;
   }
+  evaluate_holonomic(s, ws, st.q, st);
+  const double relative = relative_residual(s, ws, st.q);
   report.residual = r;
-  if (!(r <= opt.tolerance)) {
+  if (!(relative <= opt.tolerance) && !(at_round_off && relative <= kRoundOffResidual)) {
     std::ostringstream os;
     os << "the holonomic constraints could not be solved for [";
     const auto& names = s.description().coordinate_names;
@@ -126,8 +154,8 @@ State prepare_state(const System& s, Workspace& ws) {
   }
   if (!solve.empty()) solve_configuration(s, ws, st, solve);
   auto [residual, worst] = holonomic_residual(s, ws, st);
-  // A state is on the constraint manifold when the residual is at round-off level of its terms.
-  if (s.num_holonomic() > 0 && residual > 1e-9) {
+  // On the constraint manifold: the residual small against the size of the constraints' terms.
+  if (s.num_holonomic() > 0 && relative_residual(s, ws, st.q) > 1e-9) {
     std::ostringstream os;
     os << "state violates holonomic constraint '" << d.constraints.holonomic[worst].name << "' (residual " << residual
        << "); correct the coordinates or list the dependent ones under solve:";

@@ -163,3 +163,20 @@ TEST(PendulumWall, ReadmeExample) {
 
 }  // namespace
 }  // namespace kanedyn
+
+namespace kanedyn {
+namespace {
+
+// Newton on a mechanism 1000 times larger: the configuration scales with the lengths (the
+// constraints are homogeneous in L and q2, q3), though the residual's round-off floor rises with
+// the squared lengths, above the absolute tolerance.
+TEST(FourBarScaled, NewtonConvergesAtTheRoundOffFloorOfLargeMechanisms) {
+  const double k = 1000;
+  const mech::Solved s(io::load_model(kFourbar, {{"L1", k}, {"L2", 3 * k}, {"L3", 2.5 * k}, {"L4", 2.5 * k},
+                                                 {"q2", -1.9 * k}, {"q3", -1.6 * k}}));
+  EXPECT_NEAR(s.state.q[1] / k, -1.9331973485199516, 1e-12);
+  EXPECT_NEAR(s.state.q[2] / k, -1.585164979324054, 1e-12);
+}
+
+}  // namespace
+}  // namespace kanedyn

@@ -8,7 +8,7 @@
 namespace kanedyn::kane {
 
 struct NewtonOptions {
-  double tolerance = 1e-13;  // on max |f|, relative to the scale of the constraint's terms
+  double tolerance = 1e-13;  // on max |f|; also stops when the Newton step reaches round-off of q
   int max_iterations = 50;
 };
 
