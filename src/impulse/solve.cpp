@@ -94,7 +94,7 @@ void build_nonminimal(const kane::System& s, Workspace& ws, const kane::State& s
   const auto& A = ws.partition.A;
   ws.T.setZero();
   for (Index i = 0; i < m; ++i) {
-    for (std::size_t k = 0; k < ind.size(); ++k) ws.T(i, idx(ind[k])) = -A(i, idx(k));
+    for (std::size_t k = 0; k < ind.size(); ++k) ws.T(i, idx(ind[k])) = 0.0 - A(i, idx(k));  // no -0 in reports
     ws.T(i, idx(dep[i])) = 1.0;
     ws.E0[i] = ws.partition.B[i];
     ws.H.row(i).setZero();
