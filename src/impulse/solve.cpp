@@ -200,7 +200,9 @@ void solve(const kane::System& s, Workspace& ws, const kane::State& st, const Pr
   const Index k = idx(p.impacts().size());
   ws.TinvE.noalias() = ws.T_lu.solve(ws.E0);
   if (k > 0) {
-    ws.TinvH.noalias() = ws.T_lu.solve(ws.H);
+    // Column by column: Eigen's multi-column triangular solve packs and blocks, which costs more
+    // than the arithmetic for the few impacts of a real problem.
+    for (Index c = 0; c < k; ++c) ws.TinvH.col(c).noalias() = ws.T_lu.solve(ws.H.col(c));
     for (Index c = 0; c < k; ++c) {
       const double e = p.impacts()[static_cast<std::size_t>(c)].restitution;
       const double before = ws.Rr.row(c).dot(st.u) + ws.r0[c];

@@ -51,7 +51,8 @@ void partition_constraints(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eig
     s.C_I.col(static_cast<Eigen::Index>(k)) = C.col(static_cast<Eigen::Index>(p.independent[k]));
   s.lu.compute(s.C_D);
   if (!(pivot_ratio(s.lu) > kSingularPivotRatio)) throw Error(diagnose_singular_constraints(C, p, speed_names));
-  s.A.noalias() = s.lu.solve(s.C_I);
+  // Column by column (vector solves): cheaper than Eigen's blocked multi-column path at these sizes.
+  for (Eigen::Index k = 0; k < s.C_I.cols(); ++k) s.A.col(k).noalias() = s.lu.solve(s.C_I.col(k));
   s.A *= -1.0;
   s.B.noalias() = s.lu.solve(c);
   s.B *= -1.0;
