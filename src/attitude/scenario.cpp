@@ -251,12 +251,7 @@ class Reader {
 }  // namespace
 
 Scenario load_scenario_from_string(const std::string& yaml, const std::string& name_for_errors) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    throw Error(Location{name_for_errors, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
-  }
+  const YAML::Node root = io::parse_yaml(yaml, name_for_errors);
   try {
     return Reader(name_for_errors).load(root);
   } catch (const YAML::Exception& e) {

@@ -180,36 +180,25 @@ class Loader {
     return a;
   }
 
-  std::string frame_name(const YAML::Node& node, const std::string& what) {
+  // The name in `node`, which must be one of `names`; otherwise an error with the nearest one.
+  std::string known_name(const YAML::Node& node, const std::vector<std::string>& names, const std::string& kind,
+                         const std::string& what) {
     const std::string name = node.as<std::string>();
-    if (d_.frame_index(name) < 0) {
-      std::vector<std::string> names;
-      for (const auto& f : d_.frames) names.push_back(f.name);
-      std::string near = symbolic::nearest_of(name, names);
-      throw Error(at(node), what + ": unknown frame '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
-    }
-    return name;
+    if (std::find(names.begin(), names.end(), name) != names.end()) return name;
+    const std::string near = symbolic::nearest_of(name, names);
+    throw Error(at(node), what + ": unknown " + kind + " '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
   }
 
-  std::string point_name(const YAML::Node& node, const std::string& what) {
-    const std::string name = node.as<std::string>();
-    if (d_.point_index(name) < 0) {
-      std::vector<std::string> names;
-      for (const auto& p : d_.points) names.push_back(p.name);
-      std::string near = symbolic::nearest_of(name, names);
-      throw Error(at(node), what + ": unknown point '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
-    }
-    return name;
+  template <typename Item>
+  static std::vector<std::string> names_of(const std::vector<Item>& items) {
+    std::vector<std::string> names;
+    for (const auto& item : items) names.push_back(item.name);
+    return names;
   }
 
-  std::string speed_name(const YAML::Node& node, const std::string& what) {
-    const std::string name = node.as<std::string>();
-    if (d_.speed_index(name) < 0) {
-      std::string near = symbolic::nearest_of(name, d_.speed_names);
-      throw Error(at(node), what + ": '" + name + "' is not a speed" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
-    }
-    return name;
-  }
+  std::string frame_name(const YAML::Node& node, const std::string& what) { return known_name(node, names_of(d_.frames), "frame", what); }
+  std::string point_name(const YAML::Node& node, const std::string& what) { return known_name(node, names_of(d_.points), "point", what); }
+  std::string speed_name(const YAML::Node& node, const std::string& what) { return known_name(node, d_.speed_names, "speed", what); }
 
   void parameters(const YAML::Node& node) {
     if (!node) return;
@@ -642,11 +631,7 @@ class Loader {
     if (const YAML::Node c = node["coordinates"]) {
       if (!c.IsMap()) throw Error(at(c), "state coordinates must be a mapping name: value");
       for (const auto& kv : c) {
-        const std::string name = kv.first.as<std::string>();
-        if (d_.coordinate_index(name) < 0) {
-          std::string near = symbolic::nearest_of(name, d_.coordinate_names);
-          throw Error(at(kv.first), "state: '" + name + "' is not a coordinate" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
-        }
+        const std::string name = known_name(kv.first, d_.coordinate_names, "coordinate", "state");
         s.coordinates[name] = read_number(kv.second, "state coordinate '" + name + "'", file_);
       }
     }
@@ -655,12 +640,7 @@ class Loader {
     if (const YAML::Node v = node["solve"]) {
       if (!v.IsSequence()) throw Error(at(v), "state solve must be a list of coordinates");
       for (const auto& c : v) {
-        const std::string name = c.as<std::string>();
-        if (d_.coordinate_index(name) < 0) {
-          std::string near = symbolic::nearest_of(name, d_.coordinate_names);
-          throw Error(at(c), "state solve: '" + name + "' is not a coordinate" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
-        }
-        s.solve.push_back(name);
+        s.solve.push_back(known_name(c, d_.coordinate_names, "coordinate", "state solve"));
       }
       if (s.solve.size() != d_.constraints.holonomic.size())
         throw Error(at(v), "state solve lists " + std::to_string(s.solve.size()) + " coordinate(s) but there are " +
@@ -727,13 +707,7 @@ class Loader {
           a.point = point_name(v["point"], "applied impulse");
           a.value = vector(v["impulse"], v["frame"], kGeometry, "applied impulse on '" + a.point + "'");
         } else if (v["body"] && v["angular_impulse"]) {
-          a.body = v["body"].as<std::string>();
-          if (d_.body_index(a.body) < 0) {
-            std::vector<std::string> names;
-            for (const auto& b : d_.bodies) names.push_back(b.name);
-            std::string near = symbolic::nearest_of(a.body, names);
-            throw Error(at(v["body"]), "applied angular impulse: unknown body '" + a.body + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
-          }
+          a.body = known_name(v["body"], names_of(d_.bodies), "body", "applied angular impulse");
           a.value = vector(v["angular_impulse"], v["frame"], kGeometry, "angular impulse on '" + a.body + "'");
         } else {
           throw Error(at(v), "applied impulse must be {point: P, impulse: [..]} or {body: B, angular_impulse: [..]}");
@@ -980,14 +954,17 @@ class Loader {
 
 }  // namespace
 
+YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(Location{file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
+  }
+}
+
 model::Description load_model_from_string(const std::string& yaml, const std::string& name_for_errors,
                                           const Overrides& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    throw Error(Location{name_for_errors, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
-  }
+  const YAML::Node root = parse_yaml(yaml, name_for_errors);
   try {
     return Loader(name_for_errors, overrides).load(root);
   } catch (const YAML::Exception& e) {

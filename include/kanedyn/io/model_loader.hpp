@@ -22,6 +22,8 @@ model::Description load_model_from_string(const std::string& yaml, const std::st
                                           const Overrides& overrides = {});
 
 // Building blocks shared with the loaders of other sections (simulate, attitude scenarios).
+// Parses YAML text; a syntax error becomes a kanedyn::Error at its line and column.
+YAML::Node parse_yaml(const std::string& text, const std::string& file);
 Location location_of(const YAML::Node& node, const std::string& file);
 // Keys of `node` not in `allowed` are errors naming the nearest allowed key.
 void check_keys(const YAML::Node& node, const std::vector<std::string>& allowed, const std::string& what,
