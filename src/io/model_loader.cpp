@@ -199,6 +199,7 @@ class Loader {
   std::string frame_name(const YAML::Node& node, const std::string& what) { return known_name(node, names_of(d_.frames), "frame", what); }
   std::string point_name(const YAML::Node& node, const std::string& what) { return known_name(node, names_of(d_.points), "point", what); }
   std::string speed_name(const YAML::Node& node, const std::string& what) { return known_name(node, d_.speed_names, "speed", what); }
+  std::string body_name(const YAML::Node& node, const std::string& what) { return known_name(node, names_of(d_.bodies), "body", what); }
 
   void parameters(const YAML::Node& node) {
     if (!node) return;
@@ -707,7 +708,7 @@ class Loader {
           a.point = point_name(v["point"], "applied impulse");
           a.value = vector(v["impulse"], v["frame"], kGeometry, "applied impulse on '" + a.point + "'");
         } else if (v["body"] && v["angular_impulse"]) {
-          a.body = known_name(v["body"], names_of(d_.bodies), "body", "applied angular impulse");
+          a.body = body_name(v["body"], "applied angular impulse");
           a.value = vector(v["angular_impulse"], v["frame"], kGeometry, "angular impulse on '" + a.body + "'");
         } else {
           throw Error(at(v), "applied impulse must be {point: P, impulse: [..]} or {body: B, angular_impulse: [..]}");
@@ -723,16 +724,6 @@ class Loader {
 
   // ---- loads: and simulate: (continuous motion, issue 3) ----
 
-  std::string body_name(const YAML::Node& node, const std::string& what) {
-    const std::string name = node.as<std::string>();
-    if (d_.body_index(name) < 0) {
-      std::vector<std::string> names;
-      for (const auto& b : d_.bodies) names.push_back(b.name);
-      std::string near = symbolic::nearest_of(name, names);
-      throw Error(at(node), what + ": unknown body '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
-    }
-    return name;
-  }
 
   void required(const YAML::Node& map, const char* key, const std::string& what, const std::string& form) {
     if (!map[key]) throw Error(at(map), what + " needs '" + key + ":' (expected " + form + ")");
