@@ -2,6 +2,7 @@
 // force tape, LU of [A1; A2 Q]) and a 10 s simulation, for an N-link planar chain under gravity
 // (relative joint angles, point masses) and for the four-bar under gravity. Baseline in the same
 // run: the kinematic tape plus mass-matrix assembly alone, the part the impulse solver also pays.
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/io/model_loader.hpp"
 
@@ -35,8 +36,8 @@ std::string chain_yaml(int n) {
 }
 
 struct Model {
-  std::unique_ptr<kane::System> system;
-  std::unique_ptr<dynamics::Equations> eq;
+  CompiledModel compiled;
+  const dynamics::Equations* eq;
   kane::State start;
 };
 
@@ -46,9 +47,8 @@ Model& model(const std::string& key) {
   if (it != cache.end()) return it->second;
   const model::Description d = key == "fourbar" ? io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar_gravity.yaml")
                                                 : io::load_model_from_string(chain_yaml(std::stoi(key)), "chain.yaml");
-  Model m;
-  m.system = std::make_unique<kane::System>(d);
-  m.eq = std::make_unique<dynamics::Equations>(*m.system, *d.simulate);
+  Model m{compile_model(d), nullptr, {}};
+  m.eq = &m.compiled.equations();
   dynamics::Workspace ws(*m.eq);
   m.start = dynamics::initial_state(*m.eq, ws);
   return cache.emplace(key, std::move(m)).first->second;
@@ -69,10 +69,10 @@ void rhs(benchmark::State& bs, const std::string& key) {
 
 void baseline(benchmark::State& bs, const std::string& key) {
   Model& m = model(key);
-  kane::Workspace ws(*m.system);
+  kane::Workspace ws(m.compiled.system());
   for (auto _ : bs) {
-    kane::evaluate_kinematics(*m.system, ws, m.start);
-    kane::assemble_mass_matrix(*m.system, ws);
+    kane::evaluate_kinematics(m.compiled.system(), ws, m.start);
+    kane::assemble_mass_matrix(m.compiled.system(), ws);
     benchmark::DoNotOptimize(ws.Q.data());
   }
 }

@@ -3,9 +3,9 @@
 // dense LU of an N x N matrix (the floor of any method that factors the chain's mass matrix).
 #include "../tests/support/chain_model.hpp"
 
-#include "kanedyn/impulse/solve.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
+#include "kanedyn/kanedyn.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -17,17 +17,14 @@ namespace {
 using namespace kanedyn;
 
 struct Prepared {
-  std::unique_ptr<kane::System> system;
-  std::unique_ptr<kane::Workspace> kws;
+  CompiledModel model;
+  const kane::System* system;
   kane::State state;
-  std::unique_ptr<impulse::Problem> problem;
+  const impulse::Problem* problem;
   std::unique_ptr<impulse::Workspace> ws;
   impulse::Result result;
-  explicit Prepared(const model::Description& d) {
-    system = std::make_unique<kane::System>(d);
-    kws = std::make_unique<kane::Workspace>(*system);
-    state = kane::prepare_state(*system, *kws);
-    problem = std::make_unique<impulse::Problem>(*system, *d.impulse);
+  explicit Prepared(model::Description d)
+      : model(compile_model(std::move(d))), system(&model.system()), state(file_state(model)), problem(&model.impulse()) {
     ws = std::make_unique<impulse::Workspace>(*system, *problem);
     impulse::solve(*system, *ws, state, *problem, result);
   }
@@ -82,10 +79,8 @@ void BM_ChainDerive(benchmark::State& bs) {
   const int n = static_cast<int>(bs.range(0));
   const std::string text = testing_support::chain_model(n, testing_support::ChainAngles::relative);
   for (auto _ : bs) {
-    model::Description d = io::load_model_from_string(text, "chain.yaml");
-    kane::System system(d);
-    impulse::Problem problem(system, *d.impulse);
-    benchmark::DoNotOptimize(&problem);
+    const CompiledModel m = loads(text, "chain.yaml");
+    benchmark::DoNotOptimize(&m);
   }
   bs.SetLabel("load + derive + compile");
 }

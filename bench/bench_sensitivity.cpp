@@ -4,7 +4,7 @@
 // 200 points on one and two threads.
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/sensitivity/move.hpp"
-#include "kanedyn/sensitivity/study.hpp"
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/sensitivity/sweep.hpp"
 
 #include <benchmark/benchmark.h>
@@ -13,8 +13,8 @@ namespace {
 
 using namespace kanedyn;
 
-const sensitivity::Study& fourbar() {
-  static const sensitivity::Study s(io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar.yaml"));
+const DesignStudy& fourbar() {
+  static const DesignStudy s = design_study(std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar.yaml");
   return s;
 }
 

@@ -36,6 +36,6 @@ state:
 impulse:
   impacts:
     - name: wall
-      points: [P2, W]                # P2 strikes the wall point W along +x; P2 receives -lambda n
-      normal: [1, 0, 0]
+      points: [P2, W]                # P2 strikes the wall point W moving along +x
+      normal: [-1, 0, 0]             # from the wall towards P2: P2 receives +lambda n
       restitution: 0.7

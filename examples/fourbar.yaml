@@ -37,6 +37,6 @@ state:
 impulse:
   impacts:
     - name: R
-      points: [P3, P1]               # P3 strikes P1
-      normal: [0, 1, 0]              # components in N
+      points: [P1, P3]               # P3 strikes P1 from below
+      normal: [0, 1, 0]              # components in N, from P3 towards P1: P1 receives +R j
       restitution: 0.8

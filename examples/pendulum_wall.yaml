@@ -16,4 +16,4 @@ state:
   speeds: {u1: 2}
 impulse:
   impacts:
-    - {name: wall, points: [P, W], normal: [1, 0, 0], restitution: 0.5}
+    - {name: wall, points: [P, W], normal: [-1, 0, 0], restitution: 0.5}

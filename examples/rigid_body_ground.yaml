@@ -41,5 +41,5 @@ impulse:
   impacts:
     - name: ground
       points: [K, Ground]            # K strikes the ground moving along -z; K receives +lambda k
-      normal: [0, 0, -1]
+      normal: [0, 0, 1]              # from the ground towards K
       restitution: 0.8

@@ -57,6 +57,6 @@ state:
 impulse:
   impacts:
     - name: stop
-      points: [S, Stop]              # the slider strikes the stop along +x
-      normal: [1, 0, 0]
+      points: [S, Stop]              # the slider strikes the stop moving along +x
+      normal: [-1, 0, 0]             # from the stop towards the slider
       restitution: 0.5

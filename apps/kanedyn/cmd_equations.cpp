@@ -2,6 +2,7 @@
 
 #include "kanedyn/io/equations_report.hpp"
 #include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/kanedyn.hpp"
 
 #include <iostream>
 #include <memory>
@@ -20,8 +21,8 @@ void add_equations_command(CLI::App& app) {
   cmd->add_option("--set", o->sets, "override a parameter value: NAME=VALUE (repeatable)");
   cmd->add_flag("--latex", o->latex, "print LaTeX (align* blocks) instead of plain text");
   cmd->callback([o] {
-    const kane::System system(io::load_model(o->model, io::parse_overrides(o->sets)));
-    io::print_equations(std::cout, system, o->latex ? io::EquationStyle::latex : io::EquationStyle::plain);
+    const CompiledModel compiled = kanedyn::load(o->model, io::parse_overrides(o->sets));
+    io::print_equations(std::cout, compiled, o->latex ? io::EquationStyle::latex : io::EquationStyle::plain);
   });
 }
 

@@ -1,9 +1,8 @@
 #include "commands.hpp"
 
-#include "kanedyn/impulse/solve.hpp"
 #include "kanedyn/io/impulse_report.hpp"
 #include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/kane/configuration.hpp"
+#include "kanedyn/kanedyn.hpp"
 
 #include <iostream>
 #include <memory>
@@ -19,15 +18,12 @@ struct ImpulseOptions {
 };
 
 void run_impulse(const ImpulseOptions& o) {
-  model::Description d = io::load_model(o.model, io::parse_overrides(o.sets));
-  if (!d.impulse) throw Error(Location{o.model, 0, 0}, "the model has no 'impulse:' section; add impacts:, applied: or activate:");
-  if (!d.state) throw Error(Location{o.model, 0, 0}, "the model has no 'state:' section giving the configuration at the impulse");
-  if (o.method == "minimal") d.impulse->method = model::ImpulseMethod::minimal;
-  if (o.method == "nonminimal") d.impulse->method = model::ImpulseMethod::nonminimal;
-  const kane::System system(d);
-  kane::Workspace kws(system);
-  const kane::State state = kane::prepare_state(system, kws);
-  const impulse::Problem problem(system, *d.impulse);
+  const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets));
+  const impulse::Problem problem =
+      o.method.empty() ? compiled.impulse()
+                       : compiled.impulse().with_method(o.method == "minimal" ? impulse::Method::minimal : impulse::Method::nonminimal);
+  const kane::State state = kanedyn::file_state(compiled);
+  const kane::System& system = compiled.system();
   impulse::Workspace ws(system, problem);
   const impulse::Result result = impulse::solve(system, ws, state, problem);
   if (o.json) {

@@ -3,7 +3,7 @@
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/io/plot.hpp"
 #include "kanedyn/sensitivity/optimize.hpp"
-#include "kanedyn/sensitivity/study.hpp"
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/sensitivity/sweep.hpp"
 
 #include <nlohmann/json.hpp>
@@ -26,13 +26,15 @@ struct OptimizeCliOptions {
 void run_optimize(const OptimizeCliOptions& o) {
   if (o.maximize.empty() == o.minimize.empty())
     throw Error("optimize: give exactly one of --maximize EXPR or --minimize EXPR");
-  const sensitivity::Study study(io::load_model(o.model, io::parse_overrides(o.sets)));
+  const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets), {.tangents = true});
+  const kane::State state = kanedyn::file_state(compiled);
+  const std::vector<sensitivity::Variable> variables = kanedyn::sensitivity_variables(compiled);
   const std::string option = o.maximize.empty() ? "--minimize" : "--maximize";
-  const sensitivity::Objective objective(study.system, study.problem, o.maximize.empty() ? o.minimize : o.maximize, option);
+  const sensitivity::Objective objective(compiled.system(), compiled.impulse(), o.maximize.empty() ? o.minimize : o.maximize, option);
   std::vector<sensitivity::Bound> bounds;
   for (const auto& text : o.over) {
     const sensitivity::Range range = sensitivity::parse_range(text, "--over", false);
-    const auto& var = sensitivity::state_variable(study.system, study.tangents, study.variables, range.name, "--over");
+    const auto& var = sensitivity::state_variable(compiled.system(), compiled.tangents(), variables, range.name, "--over");
     for (const auto& b : bounds)
       if (b.variable.name == var.name) throw Error("--over " + text + ": '" + var.name + "' is given twice");
     bounds.push_back({var, range.from, range.to});
@@ -41,7 +43,7 @@ void run_optimize(const OptimizeCliOptions& o) {
   opt.maximize = !o.maximize.empty();
   opt.algorithm = o.algorithm;
   const sensitivity::OptimizeResult r =
-      sensitivity::optimize(study.system, study.problem, study.tangents, study.state, objective, bounds, opt);
+      sensitivity::optimize(compiled.system(), compiled.impulse(), compiled.tangents(), state, objective, bounds, opt);
 
   if (o.json) {
     nlohmann::json out;
@@ -73,7 +75,7 @@ void run_optimize(const OptimizeCliOptions& o) {
   sensitivity::ObjectiveScratch scratch(objective);
   for (std::size_t i = 0; i < bounds.size(); ++i) {
     const sensitivity::Range range{bounds[i].variable.name, bounds[i].lower, bounds[i].upper, o.plot_points};
-    const auto s = sensitivity::sweep(study.system, study.problem, study.tangents, r.state, bounds[i].variable, range, 2, false);
+    const auto s = sensitivity::sweep(compiled.system(), compiled.impulse(), compiled.tangents(), r.state, bounds[i].variable, range, 2, false);
     io::Series curve{objective.text(), {}, {}};
     for (Eigen::Index p = 0; p < s.values.size(); ++p) {
       curve.x.push_back(s.values[p]);

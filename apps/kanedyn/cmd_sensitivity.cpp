@@ -1,7 +1,7 @@
 #include "commands.hpp"
 
 #include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/sensitivity/study.hpp"
+#include "kanedyn/kanedyn.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -19,13 +19,12 @@ struct SensitivityOptions {
 };
 
 void run_sensitivity(const SensitivityOptions& o) {
-  const sensitivity::Study study(io::load_model(o.model, io::parse_overrides(o.sets)));
-  const auto& vars = study.variables;
-  sensitivity::Workspace ws(study.system, study.problem, study.tangents, vars.size());
-  sensitivity::Jacobians J;
-  sensitivity::jacobians(study.system, ws, study.state, study.problem, study.tangents, vars, J);
-  const auto& speeds = study.system.description().speed_names;
-  const auto& impacts = study.problem.impacts();
+  const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets), {.tangents = true});
+  const kane::State state = kanedyn::file_state(compiled);
+  const std::vector<sensitivity::Variable> vars = kanedyn::sensitivity_variables(compiled);
+  const sensitivity::Jacobians J = kanedyn::jacobians(compiled, state, vars);
+  const auto& speeds = compiled.system().description().speed_names;
+  const auto& impacts = compiled.impulse().impacts();
   auto row = [&](auto value) {
     nlohmann::json r = nlohmann::json::object();
     for (std::size_t j = 0; j < vars.size(); ++j) r[vars[j].name] = value(static_cast<Eigen::Index>(j)) + 0.0;  // no -0
@@ -44,7 +43,7 @@ void run_sensitivity(const SensitivityOptions& o) {
     std::cout << out.dump(2) << "\n";
     return;
   }
-  std::cout << "Jacobians of the impulse problem of " << study.system.description().name << "\n"
+  std::cout << "Jacobians of the impulse problem of " << compiled.system().description().name << "\n"
             << "(rows: quantities after the instant; columns: variables; dependent coordinates follow the holonomic\n"
             << " constraints, dependent speeds before follow the constraints in force before the instant)\n\n";
   std::cout << std::setw(14) << "";

@@ -1,7 +1,7 @@
 #include "commands.hpp"
 
-#include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/io/simulate_report.hpp"
 
 #include <chrono>
@@ -21,10 +21,9 @@ struct SimulateOptions {
 };
 
 void run_simulate(const SimulateOptions& o) {
-  const model::Description d = io::load_model(o.model, io::parse_overrides(o.sets));
-  if (!d.simulate) throw Error(Location{o.model, 0, 0}, "the model has no 'simulate:' section (duration:, integrator:, contacts:, events:)");
-  const kane::System system(d);
-  const dynamics::Equations eq(system, *d.simulate);
+  const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets));
+  const dynamics::Equations& eq = compiled.equations();
+  const model::Description& d = compiled.description();
   dynamics::Workspace ws(eq);
   const kane::State start = dynamics::initial_state(eq, ws);
 

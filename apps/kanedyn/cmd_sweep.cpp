@@ -2,7 +2,7 @@
 
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/io/plot.hpp"
-#include "kanedyn/sensitivity/study.hpp"
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/sensitivity/sweep.hpp"
 
 #include <chrono>
@@ -25,35 +25,37 @@ std::vector<double> column(const Eigen::MatrixXd& m, Eigen::Index j) {
 }
 
 void run_sweep(const SweepOptions& o) {
-  const sensitivity::Study study(io::load_model(o.model, io::parse_overrides(o.sets)));
+  const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets), {.tangents = true});
+  const kane::State state = kanedyn::file_state(compiled);
+  const std::vector<sensitivity::Variable> variables = kanedyn::sensitivity_variables(compiled);
   const sensitivity::Range range = sensitivity::parse_range(o.vary, "--vary", true);
   const sensitivity::Variable& var =
-      sensitivity::state_variable(study.system, study.tangents, study.variables, range.name, "--vary");
+      sensitivity::state_variable(compiled.system(), compiled.tangents(), variables, range.name, "--vary");
   const auto start = std::chrono::steady_clock::now();
   const sensitivity::SweepResult r =
-      sensitivity::sweep(study.system, study.problem, study.tangents, study.state, var, range, o.threads, o.derivatives);
+      sensitivity::sweep(compiled.system(), compiled.impulse(), compiled.tangents(), state, var, range, o.threads, o.derivatives);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "kanedyn: sweep of " << var.name << " over " << range.count << " points in " << seconds * 1e3 << " ms on "
             << o.threads << " thread(s)\n";
   if (o.csv.empty()) {
-    sensitivity::write_csv(std::cout, study.system, study.problem, r);
+    sensitivity::write_csv(std::cout, compiled.system(), compiled.impulse(), r);
   } else {
     std::ofstream f(o.csv);
     if (!f) throw Error("--csv: cannot write '" + o.csv + "'");
-    sensitivity::write_csv(f, study.system, study.problem, r);
+    sensitivity::write_csv(f, compiled.system(), compiled.impulse(), r);
   }
   if (o.plot.empty()) return;
   const std::vector<double> x(r.values.data(), r.values.data() + r.values.size());
   io::Figure fig;
-  fig.title = study.system.description().name;
+  fig.title = compiled.system().description().name;
   io::Panel speeds{"exit speeds", var.name, "speed after", {}};
   for (Eigen::Index j = 0; j < r.u_after.cols(); ++j)
-    speeds.series.push_back({study.system.description().speed_names[static_cast<std::size_t>(j)], x, column(r.u_after, j)});
+    speeds.series.push_back({compiled.system().description().speed_names[static_cast<std::size_t>(j)], x, column(r.u_after, j)});
   fig.panels.push_back(speeds);
   if (r.impulses.cols() > 0) {
     io::Panel impulses{"impact impulses", var.name, "impulse", {}};
     for (Eigen::Index j = 0; j < r.impulses.cols(); ++j)
-      impulses.series.push_back({study.problem.impacts()[static_cast<std::size_t>(j)].name, x, column(r.impulses, j)});
+      impulses.series.push_back({compiled.impulse().impacts()[static_cast<std::size_t>(j)].name, x, column(r.impulses, j)});
     fig.panels.push_back(impulses);
   }
   const Eigen::VectorXd lost = r.energy.col(0) - r.energy.col(1);

@@ -1,4 +1,5 @@
 #include "kanedyn/attitude/plant.hpp"
+#include "kanedyn/compile/tape_builder.hpp"
 
 #include "kanedyn/symbolic/parse.hpp"
 #include "kanedyn/symbolic/symbols.hpp"

@@ -1,6 +1,7 @@
 #include "kanedyn/dynamics/equations_of_motion.hpp"
 
 #include "kanedyn/kane/constraints.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include <algorithm>
 
@@ -38,7 +39,7 @@ void set_mode(const Equations& eq, Workspace& ws, Mode mode) {
   ws.partition = s.partition();
   for (std::size_t i = 0; i < ws.mode.rows.size(); ++i) {
     ws.partition.dependent.push_back(ws.mode.dependent[i]);
-    ws.partition.row_names.push_back(eq.rows()[ws.mode.rows[i]].constraint.name);
+    ws.partition.row_names.push_back(eq.rows()[ws.mode.rows[i]].name);
   }
   ws.partition.independent.clear();
   for (std::size_t r = 0; r < s.nu(); ++r)

@@ -1,5 +1,7 @@
 #include "kanedyn/dynamics/events.hpp"
 
+#include "kanedyn/model/description.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -72,142 +74,203 @@ void evaluate_roots(const Equations& eq, Workspace& ws, double t, const double* 
   }
 }
 
-ImpulseCache::Entry& ImpulseCache::get(const Equations& eq, const Mode& after, int impact_contact) {
-  std::string key = std::to_string(impact_contact);
-  for (std::size_t i = 0; i < after.rows.size(); ++i) key += ":" + std::to_string(after.rows[i]) + "/" + std::to_string(after.dependent[i]);
-  auto it = entries_.find(key);
-  if (it != entries_.end()) return it->second;
-  const model::Description& d = eq.system().description();
-  model::ImpulseSpec spec;
-  // Rows are ordered holonomic first, as constraint_rows builds them; the dependent speeds follow.
+impulse::Problem jump_problem(const Equations& eq, const Mode& after, int impact_contact) {
+  const kane::System& s = eq.system();
+  impulse::Problem::Parts parts;
+  parts.tape = eq.jump_tape();
+  parts.after = s.partition();
+  // Holonomic rows first, as the model's own rows are ordered; each with the speed it eliminates.
   for (bool holonomic : {true, false})
     for (std::size_t i = 0; i < after.rows.size(); ++i) {
       const SwitchRow& row = eq.rows()[after.rows[i]];
       if (row.holonomic != holonomic) continue;
-      (holonomic ? spec.activate.holonomic : spec.activate.nonholonomic).push_back(row.constraint);
-      spec.activate.dependent.push_back(d.speed_names[after.dependent[i]]);
+      impulse::ActivatedRow a;
+      a.name = row.name;
+      a.C = row.jump_C;
+      a.stride = 1;
+      a.c = row.jump_C + s.nu();
+      if (row.holonomic) a.f = row.jump_C + s.nu() + 1;
+      parts.activated.push_back(a);
+      parts.after.dependent.push_back(after.dependent[i]);
+      parts.after.row_names.push_back(row.name);
     }
+  parts.after.independent.clear();
+  for (std::size_t r = 0; r < s.nu(); ++r)
+    if (std::find(parts.after.dependent.begin(), parts.after.dependent.end(), r) == parts.after.dependent.end())
+      parts.after.independent.push_back(r);
   if (impact_contact >= 0) {
-    const model::Contact& c = eq.spec().contacts[static_cast<std::size_t>(impact_contact)];
-    // The normal points the way A leaves B (the gap grows): B strikes A along it, A receives +lambda n.
-    spec.impacts.push_back(model::Impact{c.name, c.point_b, c.point_a, c.normal, c.restitution, c.where});
+    const auto c = static_cast<std::size_t>(impact_contact);
+    const model::Contact& contact = eq.spec().contacts[c];
+    const model::Description& d = s.description();
+    // The same convention as `impulse:` impacts: n points the way A leaves B, A receives +lambda n.
+    parts.impacts.push_back({contact.name, static_cast<std::size_t>(d.point_index(contact.point_a)),
+                             static_cast<std::size_t>(d.point_index(contact.point_b)), contact.restitution,
+                             eq.contact_normal(c)});
   }
+  return impulse::Problem(std::move(parts));
+}
+
+JumpProblems::Entry& JumpProblems::get(const Equations& eq, const Mode& after, int impact_contact) {
+  std::string key = std::to_string(impact_contact);
+  for (std::size_t i = 0; i < after.rows.size(); ++i) key += ":" + std::to_string(after.rows[i]) + "/" + std::to_string(after.dependent[i]);
+  auto it = entries_.find(key);
+  if (it != entries_.end()) return it->second;
   Entry e;
-  e.problem = std::make_unique<impulse::Problem>(eq.system(), spec);
+  e.problem = std::make_unique<impulse::Problem>(jump_problem(eq, after, impact_contact));
   e.workspace = std::make_unique<impulse::Workspace>(eq.system(), *e.problem);
   return entries_.emplace(key, std::move(e)).first->second;
 }
 
-bool handle_roots(const Equations& eq, Workspace& ws, ImpulseCache& cache, double t, Eigen::VectorXd& y,
-                  const std::vector<int>& roots, std::vector<EventRecord>& log, bool& stop) {
-  const kane::System& s = eq.system();
-  const Index nq = idx(s.nq()), nu = idx(s.nu());
-  const std::size_t ne = eq.spec().events.size(), nc = eq.spec().contacts.size();
-  bool changed = false;
+namespace {
 
-  auto current_energy = [&] {
+// One instant's crossings: the state being changed, the log it writes, and what changed.
+struct Instant {
+  const Equations& eq;
+  Workspace& ws;
+  JumpProblems& jumps;
+  double t;
+  Eigen::VectorXd& y;
+  std::vector<EventRecord>& log;
+  Crossings result;
+
+  Index nq() const { return idx(eq.nq()); }
+  Index nu() const { return idx(eq.nu()); }
+
+  double current_energy() {
     evaluate_rhs(eq, ws, t, y.data(), ws.ydot.data());
-    return energy(eq, ws, Eigen::VectorXd(y.tail(nu)));
-  };
-  auto record = [&](const std::string& name, const std::string& kind) -> EventRecord& {
+    return energy(eq, ws, Eigen::VectorXd(y.tail(nu())));
+  }
+  EventRecord& record(const std::string& name, const std::string& kind) {
     EventRecord r;
     r.name = name;
     r.kind = kind;
     r.time = t;
-    r.q = y.head(nq);
-    r.u_before = r.u_after = y.tail(nu);
+    r.q = y.head(nq());
+    r.u_before = r.u_after = y.tail(nu());
     r.energy_before = r.energy_after = current_energy();
     log.push_back(std::move(r));
     return log.back();
-  };
-  auto switch_mode = [&](Mode after, EventRecord& rec) {
+  }
+  void switch_mode(Mode after, EventRecord& rec) {
     set_mode(eq, ws, std::move(after));
     rec.energy_after = current_energy();
-    changed = true;
-  };
+    result.changed = true;
+  }
   // The impulse of an impact and/or of constraints that start to hold; `after` is the mode beyond it.
-  auto jump = [&](Mode after, int contact, EventRecord& rec) {
-    ImpulseCache::Entry& entry = cache.get(eq, after, contact);
+  void jump(Mode after, int contact, EventRecord& rec) {
+    JumpProblems::Entry& entry = jumps.get(eq, after, contact);
     kane::State st = ws.state;
-    st.q = y.head(nq);
+    st.q = y.head(nq());
     st.t = t;
-    st.u = y.tail(nu);
-    const impulse::Result res = impulse::solve(s, *entry.workspace, st, *entry.problem);
-    y.tail(nu) = res.u_after;
+    st.u = y.tail(nu());
+    const impulse::Result res = impulse::solve(eq.system(), *entry.workspace, st, *entry.problem);
+    y.tail(nu()) = res.u_after;
     rec.u_after = res.u_after;
     if (res.impulses.size()) rec.impulse = res.impulses[0];
     switch_mode(std::move(after), rec);
-  };
+  }
+};
 
-  for (std::size_t e = 0; e < ne; ++e) {
+// Stage 1: events — record the crossing, deactivate and activate their constraints.
+void handle_events(Instant& in, const std::vector<int>& roots) {
+  const Equations& eq = in.eq;
+  for (std::size_t e = 0; e < eq.spec().events.size(); ++e) {
     if (!roots[e]) continue;
     const model::Event& ev = eq.spec().events[e];
-    Mode m = ws.mode;
+    Mode m = in.ws.mode;
     bool removed = false, added = false;
     for (const auto& name : ev.deactivate)
       for (std::size_t i = m.rows.size(); i-- > 0;)
-        if (eq.rows()[m.rows[i]].constraint.name == name) erase(m, i), removed = true;
+        if (eq.rows()[m.rows[i]].name == name) erase(m, i), removed = true;
     for (std::size_t r = 0; r < eq.rows().size(); ++r)
       if (eq.rows()[r].event == static_cast<int>(e) && position(m, r) < 0)
         insert(m, r, static_cast<std::size_t>(eq.rows()[r].dependent)), added = true;
-    EventRecord& rec = record(ev.name, added ? "activate" : removed ? "deactivate" : "crossing");
+    EventRecord& rec = in.record(ev.name, added ? "activate" : removed ? "deactivate" : "crossing");
     if (added)
-      jump(std::move(m), -1, rec);
+      in.jump(std::move(m), -1, rec);
     else if (removed)
-      switch_mode(std::move(m), rec);
-    if (ev.terminal) stop = true;
+      in.switch_mode(std::move(m), rec);
+    if (ev.terminal) in.result.stop = true;
   }
+}
 
+// The independent speed a closing contact's gap moves most (through the dependent speeds too):
+// the one its resting constraint eliminates. ind.size() when the gap moves with none.
+std::size_t resting_speed(const Workspace& ws, const Eigen::VectorXd& C_gap) {
+  const auto& dep = ws.partition.dependent;
+  const auto& ind = ws.partition.independent;
+  std::size_t best = ind.size();
+  double best_value = 0;
+  for (std::size_t k = 0; k < ind.size(); ++k) {
+    double v = C_gap[idx(ind[k])];
+    for (std::size_t i = 0; i < dep.size(); ++i) v += C_gap[idx(dep[i])] * ws.constraints.A(idx(i), idx(k));
+    if (std::abs(v) > best_value) best = k, best_value = std::abs(v);
+  }
+  return best;
+}
+
+// Stage 2: contacts whose gap closes — an impact above the rest speed, else the contact comes to
+// rest (gap = 0 becomes a constraint) and releases at once if it would pull.
+void handle_closing_contacts(Instant& in, const std::vector<int>& roots) {
+  const Equations& eq = in.eq;
+  Workspace& ws = in.ws;
+  const std::size_t ne = eq.spec().events.size(), nc = eq.spec().contacts.size();
   for (std::size_t c = 0; c < nc; ++c) {
     if (!roots[ne + c]) continue;
     const model::Contact& contact = eq.spec().contacts[c];
     const std::size_t r = contact_row(eq, c);
-    evaluate_rhs(eq, ws, t, y.data(), ws.ydot.data());
+    evaluate_rhs(eq, ws, in.t, in.y.data(), ws.ydot.data());
     const Index at = idx(eq.rows()[r].C);
-    const Eigen::VectorXd Crow = ws.out.segment(at, nu);
-    const double rate = Crow.dot(y.tail(nu)) + ws.out[at + nu];
-    if (rate >= 0) continue;  // grazing: the gap touches zero without closing
-    if (contact.restitution * -rate >= contact.rest_speed) {
-      jump(ws.mode, static_cast<int>(c), record(contact.name, "impact"));
+    const Eigen::VectorXd C_gap = ws.out.segment(at, in.nu());
+    const double closing_rate = C_gap.dot(in.y.tail(in.nu())) + ws.out[at + in.nu()];
+    if (closing_rate >= 0) continue;  // grazing: the gap touches zero without closing
+    if (contact.restitution * -closing_rate >= contact.rest_speed) {
+      in.jump(ws.mode, static_cast<int>(c), in.record(contact.name, "impact"));
       continue;
     }
-    // At rest: gap = 0 becomes a constraint; it eliminates the independent speed it moves most.
-    const auto& dep = ws.partition.dependent;
-    const auto& ind = ws.partition.independent;
-    std::size_t best = ind.size();
-    double best_value = 0;
-    for (std::size_t k = 0; k < ind.size(); ++k) {
-      double v = Crow[idx(ind[k])];
-      for (std::size_t i = 0; i < dep.size(); ++i) v += Crow[idx(dep[i])] * ws.constraints.A(idx(i), idx(k));
-      if (std::abs(v) > best_value) best = k, best_value = std::abs(v);
-    }
-    if (best == ind.size())
-      throw Error(contact.where, "contact '" + contact.name + "' cannot come to rest at t = " + std::to_string(t) +
+    const std::size_t best = resting_speed(ws, C_gap);
+    if (best == ws.partition.independent.size())
+      throw Error(contact.where, "contact '" + contact.name + "' cannot come to rest at t = " + std::to_string(in.t) +
                                      ": its gap does not move with any independent speed (the constraints in force already fix it)");
     Mode m = ws.mode;
-    insert(m, r, ind[best]);
-    EventRecord& rec = record(contact.name, "rest");
-    jump(std::move(m), -1, rec);
+    insert(m, r, ws.partition.independent[best]);
+    EventRecord& rec = in.record(contact.name, "rest");
+    in.jump(std::move(m), -1, rec);
     // A contact that would pull at once releases at once (it is only ever compressive).
-    evaluate_rhs(eq, ws, t, y.data(), ws.ydot.data());
+    evaluate_rhs(eq, ws, in.t, in.y.data(), ws.ydot.data());
     constraint_multipliers(eq, ws);
     const int p = position(ws.mode, r);
-    if (ws.mu[idx(s.num_constraints() + static_cast<std::size_t>(p))] < 0) {
+    if (ws.mu[idx(eq.system().num_constraints() + static_cast<std::size_t>(p))] < 0) {
       Mode open = ws.mode;
       erase(open, static_cast<std::size_t>(p));
-      switch_mode(std::move(open), record(contact.name, "release"));
+      in.switch_mode(std::move(open), in.record(contact.name, "release"));
     }
   }
+}
 
+// Stage 3: resting contacts whose force turns to pulling — they open.
+void handle_releases(Instant& in, const std::vector<int>& roots) {
+  const Equations& eq = in.eq;
+  const std::size_t ne = eq.spec().events.size(), nc = eq.spec().contacts.size();
   for (std::size_t c = 0; c < nc; ++c) {
     if (!roots[ne + nc + c]) continue;
-    const int p = position(ws.mode, contact_row(eq, c));
+    const int p = position(in.ws.mode, contact_row(eq, c));
     if (p < 0) continue;
-    Mode open = ws.mode;
+    Mode open = in.ws.mode;
     erase(open, static_cast<std::size_t>(p));
-    switch_mode(std::move(open), record(eq.spec().contacts[c].name, "release"));
+    in.switch_mode(std::move(open), in.record(eq.spec().contacts[c].name, "release"));
   }
-  return changed;
+}
+
+}  // namespace
+
+Crossings handle_roots(const Equations& eq, Workspace& ws, JumpProblems& jumps, double t, Eigen::VectorXd& y,
+                       const std::vector<int>& roots, std::vector<EventRecord>& log) {
+  Instant in{eq, ws, jumps, t, y, log, {}};
+  handle_events(in, roots);
+  handle_closing_contacts(in, roots);
+  handle_releases(in, roots);
+  return in.result;
 }
 
 }  // namespace kanedyn::dynamics

@@ -2,6 +2,7 @@
 
 #include "kanedyn/dynamics/integrate.hpp"
 #include "kanedyn/kane/configuration.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +17,7 @@ Mode active_mode(const Equations& eq) {
   Mode m;
   for (std::size_t r = 0; r < eq.rows().size(); ++r)
     if (eq.rows()[r].event >= 0 &&
-        std::find(eq.spec().active.begin(), eq.spec().active.end(), eq.rows()[r].constraint.name) != eq.spec().active.end()) {
+        std::find(eq.spec().active.begin(), eq.spec().active.end(), eq.rows()[r].name) != eq.spec().active.end()) {
       m.rows.push_back(r);
       m.dependent.push_back(static_cast<std::size_t>(eq.rows()[r].dependent));
     }
@@ -102,7 +103,7 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
   integrator->reset(t, y);
   sample(false);
   res.energy_initial = res.samples.front().energy;
-  ImpulseCache cache;
+  JumpProblems jumps;
   std::vector<int> crossed;
   // Output times as multiples of the interval from t0, so long runs do not accumulate round-off.
   long k = 1;
@@ -112,7 +113,9 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
     t = integrator->advance(t_out, y, crossed);
     bool restart = false;
     if (std::any_of(crossed.begin(), crossed.end(), [](int c) { return c != 0; })) {
-      if (handle_roots(eq, ws, cache, t, y, crossed, res.events, stop)) {
+      const Crossings done = handle_roots(eq, ws, jumps, t, y, crossed, res.events);
+      stop = done.stop;
+      if (done.changed) {
         project(eq, ws, t, y);
         restart = true;
       }

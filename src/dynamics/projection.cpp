@@ -1,6 +1,7 @@
 #include "kanedyn/dynamics/projection.hpp"
 
 #include "kanedyn/kane/configuration.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -2,6 +2,7 @@
 
 #include "kanedyn/kane/constraints.hpp"
 #include "kanedyn/linalg.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -24,7 +25,7 @@ Workspace::Workspace(const kane::System& s, const Problem& p) : kin(s), slots(p.
   Rr = Eigen::MatrixXd::Zero(k, nu);
   r0 = Eigen::VectorXd::Zero(k);
   I_applied = Eigen::VectorXd::Zero(nu);
-  const Index n_sys = p.method() == model::ImpulseMethod::minimal ? pdof : nu;
+  const Index n_sys = p.method() == Method::minimal ? pdof : nu;
   T = Eigen::MatrixXd::Zero(n_sys, n_sys);
   E0 = Eigen::VectorXd::Zero(n_sys);
   H = Eigen::MatrixXd::Zero(n_sys, k);
@@ -52,12 +53,14 @@ void evaluate_configuration(const kane::System& s, Workspace& ws, const kane::St
   kane::assemble_mass_matrix(s, ws.kin);
   p.tape().evaluate({ws.kin.inputs.data(), static_cast<std::size_t>(ws.kin.inputs.size())}, ws.slots,
                     {ws.out.data(), static_cast<std::size_t>(ws.out.size())});
-  const Index m0 = idx(s.num_constraints()), ma = idx(p.num_activated()), nu = idx(s.nu());
+  const Index m0 = idx(s.num_constraints()), nu = idx(s.nu());
   ws.C_all.topRows(m0) = kane::C(s, ws.kin);
   ws.c_all.head(m0) = kane::c(s, ws.kin);
-  for (Index r = 0; r < nu; ++r)
-    for (Index i = 0; i < ma; ++i) ws.C_all(m0 + i, r) = ws.out[idx(p.C_offset()) + r * ma + i];
-  for (Index i = 0; i < ma; ++i) ws.c_all[m0 + i] = ws.out[idx(p.c_offset()) + i];
+  for (std::size_t i = 0; i < p.activated().size(); ++i) {
+    const ActivatedRow& row = p.activated()[i];
+    for (Index r = 0; r < nu; ++r) ws.C_all(m0 + idx(i), r) = ws.out[idx(row.C + static_cast<std::size_t>(r) * row.stride)];
+    ws.c_all[m0 + idx(i)] = ws.out[idx(row.c)];
+  }
   kane::partition_constraints(ws.C_all, ws.c_all, p.after(), s.description().speed_names, ws.partition);
 
   // Generalized impulses: per unit impact magnitude (G) and of the applied impulses.
@@ -75,12 +78,13 @@ void evaluate_configuration(const kane::System& s, Workspace& ws, const kane::St
     }
   }
   for (std::size_t c = 0; c < p.impacts().size(); ++c) {
-    const Impact& im = p.impacts()[c];
+    const ImpactPair& im = p.impacts()[c];
+    // n points from B towards A: A receives +lambda n, B receives -lambda n.
     Eigen::Map<const Eigen::Vector3d> n(ws.out.data() + im.normal);
-    ws.G.col(idx(c)).noalias() = kane::J(s, ws.kin, im.point_b).transpose() * n;
-    ws.G.col(idx(c)).noalias() -= kane::J(s, ws.kin, im.point_a).transpose() * n;
-    // Relative normal speed of A with respect to B: Rr u + r0.
-    ws.Rr.row(idx(c)).noalias() = -ws.G.col(idx(c)).transpose();
+    ws.G.col(idx(c)).noalias() = kane::J(s, ws.kin, im.point_a).transpose() * n;
+    ws.G.col(idx(c)).noalias() -= kane::J(s, ws.kin, im.point_b).transpose() * n;
+    // Separation speed of A from B along n (negative while approaching): Rr u + r0.
+    ws.Rr.row(idx(c)).noalias() = ws.G.col(idx(c)).transpose();
     ws.r0[idx(c)] = n.dot(kane::v_t(s, ws.kin, im.point_a) - kane::v_t(s, ws.kin, im.point_b));
   }
 }
@@ -187,7 +191,7 @@ std::string mass_diagnosis(const kane::System& s, const Workspace& ws, const Pro
 
 void solve(const kane::System& s, Workspace& ws, const kane::State& st, const Problem& p, Result& res) {
   evaluate_configuration(s, ws, st, p);
-  const bool minimal = p.method() == model::ImpulseMethod::minimal;
+  const bool minimal = p.method() == Method::minimal;
   if (minimal)
     build_minimal(s, ws, st, p);
   else
@@ -298,12 +302,12 @@ Result solve(const kane::System& s, Workspace& ws, const kane::State& st, const 
   // Check activated holonomic constraints hold at the state before solving.
   Result res;
   solve(s, ws, st, p, res);
-  for (std::size_t i = 0; i < p.num_activated_holonomic(); ++i) {
-    const double f = ws.out[idx(p.f_offset() + i)];
+  for (const ActivatedRow& row : p.activated()) {
+    if (!row.f) continue;
+    const double f = ws.out[idx(*row.f)];
     if (std::abs(f) > 1e-9) {
       std::ostringstream os;
-      os << "activated holonomic constraint '" << p.after().row_names[s.num_constraints() + i]
-         << "' does not hold at the state (residual " << f << "); a constraint can only activate where it is satisfied";
+      os << "activated holonomic constraint '" << row.name << "' does not hold at the state (residual " << f << "); a constraint can only activate where it is satisfied";
       throw Error(os.str());
     }
   }

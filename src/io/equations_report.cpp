@@ -1,6 +1,8 @@
 #include "kanedyn/io/equations_report.hpp"
 
+#include "kanedyn/api/symbolic_model.hpp"
 #include "kanedyn/dynamics/generalized_forces.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include <sstream>
 
@@ -21,17 +23,18 @@ std::string render(const ex& e, EquationStyle style) {
 }
 }  // namespace
 
-ex tidy(const kane::System& s, const ex& e) {
-  ex r = s.derivation().graph.inline_all(e).expand();
+ex tidy(const kane::Derivation& derivation, const ex& e) {
+  ex r = derivation.graph.inline_all(e).expand();
   r = r.subs(GiNaC::pow(GiNaC::sin(GiNaC::wild()), 2) == 1 - GiNaC::pow(GiNaC::cos(GiNaC::wild()), 2),
              GiNaC::subs_options::algebraic).expand();
   return r.normal();
 }
 
 // Kinematics, partial velocities, Q and the constraint matrices (the impulse relations' terms).
-static void print_engine_quantities(std::ostream& os, const kane::System& s, EquationStyle style) {
+static void print_engine_quantities(std::ostream& os, const CompiledModel& compiled, EquationStyle style) {
+  const kane::System& s = compiled.system();
   const auto& d = s.description();
-  const auto& der = s.derivation();
+  const auto& der = compiled.symbolic().derivation;
   const bool tex = style == EquationStyle::latex;
   const std::string eq = tex ? " &= " : " = ";
   const std::string end = tex ? " \\\\\n" : "\n";
@@ -50,14 +53,14 @@ static void print_engine_quantities(std::ostream& os, const kane::System& s, Equ
   for (std::size_t i = 0; i < s.nq(); ++i) {
     ex rhs = der.X[i];
     for (std::size_t r = 0; r < s.nu(); ++r) rhs += der.W[i][r] * d.speeds[r];
-    os << "  " << render(d.rates[i], style) << eq << render(tidy(s, rhs), style) << end;
+    os << "  " << render(d.rates[i], style) << eq << render(tidy(der, rhs), style) << end;
   }
   end_block();
 
   begin_block("Holonomic partial velocities v_r (N components) of particles and mass centers");
   auto vec = [&](const kane::Vec3& v) {
     std::string out = tex ? "\\left(" : "[";
-    for (int i = 0; i < 3; ++i) out += (i ? ", " : "") + render(tidy(s, v[i]), style);
+    for (int i = 0; i < 3; ++i) out += (i ? ", " : "") + render(tidy(der, v[i]), style);
     return out + (tex ? "\\right)" : "]");
   };
   std::vector<std::size_t> massive;
@@ -101,7 +104,7 @@ static void print_engine_quantities(std::ostream& os, const kane::System& s, Equ
                               I[5].value * w[c][0] + I[4].value * w[c][1] + I[2].value * w[c][2]};
           q += body.mass.value * dot(v[r], v[c]) + dot(w[r], Iw);
         }
-        q = tidy(s, q);
+        q = tidy(der, q);
         if (q.is_zero()) continue;
         os << "  " << (tex ? "Q_{" + std::to_string(r + 1) + std::to_string(c + 1) + "}" : "Q[" + speed_tex(d.speed_names[r]) + "," + d.speed_names[c] + "]")
            << eq << render(q, style) << end;
@@ -117,7 +120,7 @@ static void print_engine_quantities(std::ostream& os, const kane::System& s, Equ
     ex row = der.c[i];
     for (std::size_t r = 0; r < s.nu(); ++r) row += der.C[i][r] * d.speeds[r];
     os << "  " << (tex ? "\\text{" + der.constraint_names[i] + "}" : der.constraint_names[i]) << ":  "
-       << render(s.derivation().graph.inline_all(row), style) << (tex ? " &= 0" : " = 0") << end;
+       << render(der.graph.inline_all(row), style) << (tex ? " &= 0" : " = 0") << end;
   }
   end_block();
 
@@ -153,7 +156,8 @@ static void print_engine_quantities(std::ostream& os, const kane::System& s, Equ
 }
 
 // Continuous motion: F from the loads, L of F* = -Q u' - L, and the nonminimal equations.
-static void print_dynamics(std::ostream& os, const kane::System& s, EquationStyle style) {
+static void print_dynamics(std::ostream& os, const CompiledModel& compiled, EquationStyle style) {
+  const kane::System& s = compiled.system();
   const auto& d = s.description();
   const bool tex = style == EquationStyle::latex;
   const std::string c = tex ? "% " : "";
@@ -165,8 +169,10 @@ static void print_dynamics(std::ostream& os, const kane::System& s, EquationStyl
     os << c << "  F, L: " << s.nu() << " each, evaluated from compiled intermediates\n";
     return;
   }
-  kane::Derivation der = s.derivation();
-  const dynamics::GeneralizedForces f = dynamics::derive_generalized_forces(d, der);
+  // The compiled equations' forces when there are some; otherwise derived here, for printing only.
+  kane::Derivation der = compiled.symbolic().dynamics ? compiled.symbolic().dynamics->derivation : compiled.symbolic().derivation;
+  const dynamics::GeneralizedForces f =
+      compiled.symbolic().dynamics ? compiled.symbolic().dynamics->forces : dynamics::derive_generalized_forces(d, der);
   auto show = [&](const ex& e) { return render(der.graph.inline_all(e).expand().normal(), style); };
   const std::string eq = tex ? " &= " : " = ";
   const std::string end = tex ? " \\\\\n" : "\n";
@@ -182,9 +188,9 @@ static void print_dynamics(std::ostream& os, const kane::System& s, EquationStyl
   if (!f.V.is_zero()) os << "\n" << c << "Potential energy (gravity, springs): V = " << show(f.V) << "\n";
 }
 
-void print_equations(std::ostream& os, const kane::System& s, EquationStyle style) {
-  print_engine_quantities(os, s, style);
-  print_dynamics(os, s, style);
+void print_equations(std::ostream& os, const CompiledModel& compiled, EquationStyle style) {
+  print_engine_quantities(os, compiled, style);
+  print_dynamics(os, compiled, style);
 }
 
 }  // namespace kanedyn::io

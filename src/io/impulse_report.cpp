@@ -1,4 +1,5 @@
 #include "kanedyn/io/impulse_report.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include <iomanip>
 
@@ -28,7 +29,7 @@ nlohmann::json impulse_json(const kane::System& s, const kane::State& st, const 
   const auto& d = s.description();
   nlohmann::json j;
   j["model"] = d.name;
-  j["method"] = r.method == model::ImpulseMethod::minimal ? "minimal" : "nonminimal";
+  j["method"] = r.method == impulse::Method::minimal ? "minimal" : "nonminimal";
   j["time"] = st.t;
   nlohmann::json q = nlohmann::json::object(), ub = nlohmann::json::object(), ua = nlohmann::json::object();
   for (std::size_t i = 0; i < s.nq(); ++i) q[d.coordinate_names[i]] = st.q[static_cast<Index>(i)];
@@ -60,7 +61,7 @@ nlohmann::json impulse_json(const kane::System& s, const kane::State& st, const 
 void print_impulse_table(std::ostream& os, const kane::System& s, const kane::State& st, const impulse::Problem& p,
                          const impulse::Result& r) {
   const auto& d = s.description();
-  const bool minimal = r.method == model::ImpulseMethod::minimal;
+  const bool minimal = r.method == impulse::Method::minimal;
   os << d.name << "\n";
   os << "method: " << (minimal ? "minimal (nonholonomic partial velocities)" : "nonminimal, T u(t2) = E (Eq. 29-32)")
      << "\n\n";

@@ -668,8 +668,8 @@ class Loader {
     spec.where = at(node);
     if (const YAML::Node m = node["method"]) {
       const std::string method = m.as<std::string>();
-      if (method == "nonminimal") spec.method = model::ImpulseMethod::nonminimal;
-      else if (method == "minimal") spec.method = model::ImpulseMethod::minimal;
+      if (method == "nonminimal") spec.method = impulse::Method::nonminimal;
+      else if (method == "minimal") spec.method = impulse::Method::minimal;
       else throw Error(at(m), "impulse method '" + method + "': expected 'nonminimal' or 'minimal'");
     }
     if (const YAML::Node list = node["impacts"]) {

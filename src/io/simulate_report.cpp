@@ -1,4 +1,5 @@
 #include "kanedyn/io/simulate_report.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include "kanedyn/io/plot.hpp"
 #include "kanedyn/symbolic/symbols.hpp"

@@ -1,4 +1,5 @@
 #include "kanedyn/kane/constraints.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include "kanedyn/linalg.hpp"
 

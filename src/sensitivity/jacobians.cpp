@@ -1,4 +1,5 @@
 #include "kanedyn/sensitivity/jacobians.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include "kanedyn/kane/constraints.hpp"
 
@@ -100,7 +101,13 @@ const Variable& find_variable(const std::vector<Variable>& variables, const std:
 
 Workspace::Workspace(const kane::System& s, const impulse::Problem& p, const Tangents& t, std::size_t max_variables)
     : impulse(s, p), slots(t.tape().make_slots()) {
-  KANEDYN_THROW_UNLESS(t.holonomic(0) - t.problem(0) == p.f_offset(), "tangents do not match the problem's layout");
+  std::size_t activated_holonomic = 0;
+  for (const auto& row : p.activated()) {
+    KANEDYN_THROW_UNLESS(row.stride == p.num_activated(), "tangents need the compiled problem's layout");
+    if (row.f) ++activated_holonomic;
+  }
+  KANEDYN_THROW_UNLESS(t.holonomic(0) - t.problem(0) + activated_holonomic == p.tape().num_outputs(),
+                       "tangents do not match the problem's layout");
   const Index nu = idx(s.nu()), m = idx(p.after().dependent.size()), k = idx(p.impacts().size());
   const Index nv = idx(max_variables), ncol = nv + nu, mh = idx(s.num_holonomic()), nb = idx(t.num_bases());
   D = Eigen::MatrixXd::Zero(idx(t.rows()), nb);
@@ -138,7 +145,7 @@ void jacobians(const kane::System& s, Workspace& ws, const kane::State& st, cons
   impulse::solve(s, ws.impulse, st, p, out.result);
   impulse::Workspace& iw = ws.impulse;
   kane::Workspace& kw = iw.kin;
-  const bool minimal = p.method() == model::ImpulseMethod::minimal;
+  const bool minimal = p.method() == impulse::Method::minimal;
   const Index nu = idx(s.nu()), nq = idx(s.nq()), m0 = idx(s.num_constraints()), ma = idx(p.num_activated());
   const Index m = m0 + ma, k = idx(p.impacts().size()), nv = idx(vars.size()), ncol = nv + nu;
   const Index mh = idx(s.num_holonomic()), rows = idx(t.rows()), nb = idx(t.num_bases());
@@ -254,21 +261,25 @@ void jacobians(const kane::System& s, Workspace& ws, const kane::State& st, cons
       }
       // dG lambda
       for (Index c = 0; c < k; ++c) {
-        const impulse::Impact& im = p.impacts()[static_cast<std::size_t>(c)];
+        const impulse::ImpactPair& im = p.impacts()[static_cast<std::size_t>(c)];
         const Eigen::Vector3d n = MapV3(iw.out.data() + im.normal), dn = MapV3(q.tan + t.problem(im.normal));
         const std::size_t Ja = s.points()[im.point_a].J, Jb = s.points()[im.point_b].J;
         auto g = ws.dG.col(c);
-        g.noalias() = q.dJ(Jb).transpose() * n;
-        g.noalias() -= q.dJ(Ja).transpose() * n;
-        g.noalias() += q.J(Jb).transpose() * dn;
-        g.noalias() -= q.J(Ja).transpose() * dn;
+        // G = (J_A - J_B)^T n: A receives +lambda n.
+        g.noalias() = q.dJ(Ja).transpose() * n;
+        g.noalias() -= q.dJ(Jb).transpose() * n;
+        g.noalias() += q.J(Ja).transpose() * dn;
+        g.noalias() -= q.J(Jb).transpose() * dn;
       }
       if (k > 0) a.noalias() += ws.dG * lambda;
       // dC^T mu, and the constraint rows: C du2 = -(dC u2 + dc)
       ws.dC.topRows(m0) = Eigen::Map<const Eigen::MatrixXd>(q.tan + t.kinematic(s.C_offset()), m0, nu);
       ws.dc.head(m0) = Eigen::Map<const Eigen::VectorXd>(q.tan + t.kinematic(s.c_offset()), m0);
-      ws.dC.bottomRows(ma) = Eigen::Map<const Eigen::MatrixXd>(q.tan + t.problem(p.C_offset()), ma, nu);
-      ws.dc.tail(ma) = Eigen::Map<const Eigen::VectorXd>(q.tan + t.problem(p.c_offset()), ma);
+      if (ma > 0) {
+        // The compiled problem lays its activated rows out column-major (compile_problem.hpp).
+        ws.dC.bottomRows(ma) = Eigen::Map<const Eigen::MatrixXd>(q.tan + t.problem(p.activated()[0].C), ma, nu);
+        ws.dc.tail(ma) = Eigen::Map<const Eigen::VectorXd>(q.tan + t.problem(p.activated()[0].c), ma);
+      }
       a.noalias() += ws.dC.transpose() * ws.mu;
       ws.b.col(j).noalias() = ws.dC * u2;
       ws.b.col(j) += ws.dc;
@@ -288,14 +299,15 @@ void jacobians(const kane::System& s, Workspace& ws, const kane::State& st, cons
     }
     // Restitution rows: Rr du2 = cc.
     for (Index c = 0; c < k; ++c) {
-      const impulse::Impact& im = p.impacts()[static_cast<std::size_t>(c)];
+      const impulse::ImpactPair& im = p.impacts()[static_cast<std::size_t>(c)];
       const double e = im.restitution;
       double val = -e * iw.Rr.row(c).dot(du1);
       if (config) {
         const Eigen::Vector3d n = MapV3(iw.out.data() + im.normal), dn = MapV3(q.tan + t.problem(im.normal));
         const kane::PointLayout &A = s.points()[im.point_a], &B = s.points()[im.point_b];
         const double dr0 = dn.dot(q.V(A.v_t) - q.V(B.v_t)) + n.dot(q.dV(A.v_t) - q.dV(B.v_t));
-        val += -(1 + e) * dr0 + e * ws.dG.col(c).dot(u1) + ws.dG.col(c).dot(u2);
+        // Rr = G^T, so dRr = dG^T on both sides of Rr u2 + r0 = -e (Rr u1 + r0).
+        val += -(1 + e) * dr0 - e * ws.dG.col(c).dot(u1) - ws.dG.col(c).dot(u2);
       }
       if (var.kind == VariableKind::restitution && idx(var.index) == c) val -= iw.Rr.row(c).dot(u1) + iw.r0[c];
       ws.cc(c, j) = val;

@@ -1,4 +1,5 @@
 #include "kanedyn/sensitivity/move.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/kane/constraints.hpp"

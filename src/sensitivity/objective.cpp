@@ -1,4 +1,6 @@
 #include "kanedyn/sensitivity/objective.hpp"
+#include "kanedyn/model/description.hpp"
+#include "kanedyn/compile/tape_builder.hpp"
 
 #include "kanedyn/symbolic/parse.hpp"
 

@@ -1,4 +1,5 @@
 #include "kanedyn/sensitivity/sweep.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include "kanedyn/sensitivity/move.hpp"
 

@@ -1,5 +1,6 @@
 // The N-link chain of the benchmarks: its impulse in relative and in absolute joint angles (two
 // coordinate choices, different partial velocities and Q) gives the same physical motion.
+#include "kanedyn/kanedyn.hpp"
 #include "../support/chain_model.hpp"
 #include "../support/mechanics.hpp"
 
@@ -28,12 +29,8 @@ TEST_P(ChainSizes, RelativeAndAbsoluteAnglesAgree) {
   const mech::Solved rel = chain(n, ChainAngles::relative, 0.5);
   model::Description abs_d = io::load_model_from_string(chain_model(n, ChainAngles::absolute, 0.5), "chain-abs.yaml");
   for (int i = 2; i <= n; ++i) abs_d.state->speeds["u" + std::to_string(i)] = 1.0;
-  kane::System abs_s(abs_d);
-  kane::Workspace kws(abs_s);
-  kane::State abs_state = kane::prepare_state(abs_s, kws);
-  impulse::Problem abs_p(abs_s, *abs_d.impulse);
-  impulse::Workspace abs_ws(abs_s, abs_p);
-  impulse::Result abs_r = impulse::solve(abs_s, abs_ws, abs_state, abs_p);
+  const CompiledModel abs_m = compile_model(abs_d);
+  const impulse::Result abs_r = solve_impulse(abs_m, file_state(abs_m));
   // Absolute link rates are partial sums of the relative joint rates.
   double sum = 0;
   for (int i = 0; i < n; ++i) {

@@ -41,5 +41,5 @@ impulse:
   impacts:
     - name: wall
       points: [P2, W]
-      normal: [1, 0, 0]
+      normal: [-1, 0, 0]
       restitution: 0.6

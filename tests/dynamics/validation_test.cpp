@@ -1,6 +1,7 @@
 // Continuous and intermittent motion against truths: closed-form periods and precession rates,
 // two coordinate choices of one mechanism, conservation laws, the geometric series of a bouncing
 // ball and the rimless wheel's limit cycle.
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/io/model_loader.hpp"
 
@@ -18,18 +19,15 @@ const std::string kExamples = std::string(KANEDYN_SOURCE_DIR) + "/examples/";
 const std::string kData = std::string(KANEDYN_SOURCE_DIR) + "/tests/data/dynamics/";
 
 struct SimRun {
-  std::unique_ptr<kane::System> system;
-  std::unique_ptr<dynamics::Equations> eq;
+  CompiledModel model;
+  const dynamics::Equations* eq;
   dynamics::Result result;
 };
 
 SimRun run(const std::string& path, const io::Overrides& overrides = {}) {
-  SimRun r;
-  const model::Description d = io::load_model(path, overrides);
-  r.system = std::make_unique<kane::System>(d);
-  r.eq = std::make_unique<dynamics::Equations>(*r.system, *d.simulate);
-  dynamics::Workspace ws(*r.eq);
-  r.result = dynamics::simulate(*r.eq, dynamics::initial_state(*r.eq, ws));
+  SimRun r{load(path, overrides), nullptr, {}};
+  r.eq = &r.model.equations();
+  r.result = simulate(r.model);
   return r;
 }
 
@@ -178,9 +176,8 @@ loads:
   torques: [{body: body, torque: ["0.1 + w1*e2", -0.2, "0.3*t"], frame: B}]
 simulate: {duration: 1}
 )";
-  const model::Description d = io::load_model_from_string(yaml, "euler.yaml");
-  const kane::System system(d);
-  const dynamics::Equations eq(system, *d.simulate);
+  const CompiledModel m = loads(yaml, "euler.yaml");
+  const dynamics::Equations& eq = m.equations();
   dynamics::Workspace ws(eq);
   Eigen::Matrix3d J;
   J << 1.3, 0.1, 0.15, 0.1, 2.1, -0.2, 0.15, -0.2, 2.9;
@@ -264,11 +261,7 @@ TEST(Dynamics, IntegratorsAgreeOnThePendulum) {
     const std::string from = "{method: bdf, rtol: 1e-12, atol: 1e-12}";
     yaml.replace(yaml.find(from), from.size(),
                  std::string(method) == "rk4" ? "{method: rk4, step: 1e-3}" : "{method: adams, rtol: 1e-12, atol: 1e-12}");
-    const model::Description d = io::load_model_from_string(yaml, "pendulum.yaml");
-    const kane::System system(d);
-    const dynamics::Equations eq(system, *d.simulate);
-    dynamics::Workspace ws(eq);
-    const dynamics::Result other = dynamics::simulate(eq, dynamics::initial_state(eq, ws));
+    const dynamics::Result other = simulate(loads(yaml, "pendulum.yaml"));
     ASSERT_EQ(other.samples.size(), bdf.result.samples.size()) << method;
     double worst = 0;
     for (std::size_t i = 0; i < other.samples.size(); ++i)

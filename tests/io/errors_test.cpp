@@ -1,6 +1,6 @@
 // Every user error the loader and the state preparation report: message, location, and that
 // nothing else escapes (no crash, no foreign exception type).
-#include "kanedyn/impulse/solve.hpp"
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
 
@@ -29,15 +29,9 @@ std::string replaced(const std::string& from, const std::string& to) {
 
 // Loads, derives, prepares the state and solves the impulse: the whole path a user runs.
 void run(const std::string& text, const io::Overrides& overrides = {}) {
-  model::Description d = io::load_model_from_string(text, "model.yaml", overrides);
-  kane::System system(d);
-  kane::Workspace kws(system);
-  kane::State state = kane::prepare_state(system, kws);
-  if (d.impulse) {
-    impulse::Problem problem(system, *d.impulse);
-    impulse::Workspace ws(system, problem);
-    impulse::solve(system, ws, state, problem);
-  }
+  const CompiledModel m = loads(text, "model.yaml", overrides);
+  const kane::State state = file_state(m);
+  if (m.has_impulse()) solve_impulse(m, state);
 }
 
 struct Expected {

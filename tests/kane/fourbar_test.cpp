@@ -105,7 +105,7 @@ TEST_F(FourBar, EnergyAndConstraintsAfterImpact) {
 TEST(FourBarMinimal, AgreesWithNonminimalAndGivesEq72) {
   model::Description d = io::load_model(kFourbar);
   Solved nonminimal(d);
-  d.impulse->method = model::ImpulseMethod::minimal;
+  d.impulse->method = impulse::Method::minimal;
   Solved minimal(d);
   // Two independent paths (T = [A1; A2 Q] vs nonholonomic partial velocities): round-off only.
   EXPECT_LT((minimal.result.u_after - nonminimal.result.u_after).cwiseAbs().maxCoeff(), 1e-10);

@@ -3,6 +3,7 @@
 // velocity the derivation builds from closed forms equals the one obtained independently by
 // differentiating that matrix numerically (w_B^x = R^T dR/dt).
 #include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/kane/configuration.hpp"
 
 #include <gtest/gtest.h>
@@ -61,7 +62,8 @@ TEST_P(Sequences, MatrixAndAngularVelocity) {
   const double a = 0.3, b = -0.7, c = 1.1;
   model::Description d = io::load_model_from_string(
       model_with("{sequence: " + seq + ", angles: [a, b, c]}", "a, b, c", "a: 0.3, b: -0.7, c: 1.1"), "rot.yaml");
-  kane::System s(d);
+  const CompiledModel m = compile_model(d);
+  const kane::System& s = m.system();
   kane::Workspace ws(s);
   kane::State st = kane::prepare_state(s, ws);
   st.u << 0.4, -0.9, 0.25;
@@ -89,7 +91,8 @@ INSTANTIATE_TEST_SUITE_P(All24, Sequences,
 TEST(Rotations, SimpleRotationAboutAnArbitraryAxis) {
   model::Description d =
       io::load_model_from_string(model_with("{axis: [1, 2, 2], angle: 2*th}", "th", "th: 0.4"), "rot.yaml");
-  kane::System s(d);
+  const CompiledModel m = compile_model(d);
+  const kane::System& s = m.system();
   kane::Workspace ws(s);
   kane::State st = kane::prepare_state(s, ws);
   st.u << 0.7;
@@ -109,7 +112,8 @@ TEST(Rotations, QuaternionEqualsAxisAngleAndItsRate) {
   std::snprintf(values, sizeof values, "e0: %.17g, e1: %.17g, e2: %.17g, e3: %.17g", e[0], e[1], e[2], e[3]);
   model::Description d =
       io::load_model_from_string(model_with("{quaternion: [e0, e1, e2, e3]}", "e0, e1, e2, e3", values), "rot.yaml");
-  kane::System s(d);
+  const CompiledModel m = compile_model(d);
+  const kane::System& s = m.system();
   kane::Workspace ws(s);
   kane::State st = kane::prepare_state(s, ws);
   const Evaluated at_rest = evaluate(s, ws, st);
@@ -139,7 +143,8 @@ state:
   coordinates: {a: 0.5, b: -0.2}
 )";
   model::Description d = io::load_model_from_string(text, "nested.yaml");
-  kane::System s(d);
+  const CompiledModel m = compile_model(d);
+  const kane::System& s = m.system();
   kane::Workspace ws(s);
   kane::State st = kane::prepare_state(s, ws);
   st.u << 0.6, 1.7;

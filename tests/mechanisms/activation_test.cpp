@@ -6,7 +6,7 @@
 namespace kanedyn::mech {
 namespace {
 
-using model::ImpulseMethod;
+using impulse::Method;
 
 // O(1) speeds, momenta and inertias; cond(T) = 3 (lock) and 7 (sled): round-off ~1e-15, so 1e-12
 // leaves three orders of magnitude.
@@ -97,13 +97,13 @@ TEST_F(JointLock, VelocityFormAsNonholonomicGivesSameAnswer) {
                                    {{"holonomic:\n      - {name: lock, expr: \"q2 - qlock\"}",
                                      "nonholonomic:\n      - {name: lock, expr: \"u2\"}"}});
   Solved nh(io::load_model_from_string(text, "lock-nonholonomic.yaml"));
-  EXPECT_EQ(nh.problem->num_activated_holonomic(), 0u);
+  for (const auto& row : nh.problem->activated()) EXPECT_FALSE(row.f) << row.name << " is holonomic";
   EXPECT_LT(max_diff(nh.result.u_after, s.result.u_after), kRoundoff);
   EXPECT_LT(max_diff(nh.result.constraint_impulses, s.result.constraint_impulses), kRoundoff);
 }
 
 TEST_F(JointLock, MinimalMethodAgrees) {
-  Solved mn(with_method(load_example("joint_lock.yaml"), ImpulseMethod::minimal));
+  Solved mn(with_method(load_example("joint_lock.yaml"), impulse::Method::minimal));
   EXPECT_LT(max_diff(mn.result.u_after, s.result.u_after), kMethods);
 }
 
@@ -164,7 +164,7 @@ TEST(FreeBars, LockConservesLinearAndAngularMomentum) {
   EXPECT_LT(s.result.constraint_residual, kRoundoff);
   // The bars' own momenta did change (the conservation is not vacuous).
   EXPECT_GT((m1 * (s.velocity("G1", u2) - s.velocity("G1", u1))).norm(), 0.1);
-  Solved mn(with_method(io::load_model_from_string(kFreeBars, "free-bars.yaml"), ImpulseMethod::minimal));
+  Solved mn(with_method(io::load_model_from_string(kFreeBars, "free-bars.yaml"), impulse::Method::minimal));
   EXPECT_LT(max_diff(mn.result.u_after, u2), kMethods);
 }
 
@@ -222,7 +222,7 @@ TEST_F(Sled, OtherDependentSpeedGivesSameAnswer) {
 }
 
 TEST_F(Sled, MinimalMethodAgrees) {
-  Solved mn(with_method(load_example("sled_knife_edge.yaml"), ImpulseMethod::minimal));
+  Solved mn(with_method(load_example("sled_knife_edge.yaml"), impulse::Method::minimal));
   EXPECT_LT(max_diff(mn.result.u_after, s.result.u_after), kMethods);
   EXPECT_LT(max_diff(mn.result.constraint_impulses, s.result.constraint_impulses), kMethods);
 }

@@ -7,7 +7,7 @@
 namespace kanedyn::mech {
 namespace {
 
-using model::ImpulseMethod;
+using impulse::Method;
 
 // Tolerances. The speeds and impulses here are O(1) and the linear systems have condition numbers
 // of at most ~1e2 (cond(T) = 20 for the angle model, 2 for the Cartesian one; printed by the CLI),
@@ -43,7 +43,7 @@ state:
   speeds: {u: 2.0}
 impulse:
   impacts:
-    - {name: wall, points: [P, W], normal: [1, 0, 0], restitution: 0.6}
+    - {name: wall, points: [P, W], normal: [-1, 0, 0], restitution: 0.6}
 )";
 
 TEST(SinglePendulum, ExitSpeedIsMinusETimesEntry) {
@@ -111,8 +111,8 @@ TEST_F(DoublePendulumWall, ElasticImpactConservesEnergy) {
 }
 
 TEST_F(DoublePendulumWall, MinimalMethodAgrees) {
-  Solved mn(with_method(load_example("double_pendulum_wall.yaml"), ImpulseMethod::minimal));
-  EXPECT_EQ(mn.result.method, ImpulseMethod::minimal);
+  Solved mn(with_method(load_example("double_pendulum_wall.yaml"), impulse::Method::minimal));
+  EXPECT_EQ(mn.result.method, impulse::Method::minimal);
   EXPECT_LT(max_diff(mn.result.u_after, s.result.u_after), kMethods);
   EXPECT_LT(max_diff(mn.result.impulses, s.result.impulses), kMethods);
 }
@@ -179,7 +179,7 @@ TEST_F(CartesianPendulum, OtherDependentSpeedsGiveSameAnswer) {
 
 TEST_F(CartesianPendulum, MethodsAgreeAndElasticConservesEnergy) {
   const model::Description d = load_example("double_pendulum_cartesian.yaml", same_state());
-  Solved nm(d), mn(with_method(d, ImpulseMethod::minimal)), el(with_restitution(d, 1.0));
+  Solved nm(d), mn(with_method(d, impulse::Method::minimal)), el(with_restitution(d, 1.0));
   EXPECT_LT(max_diff(mn.result.u_after, nm.result.u_after), kMethods);
   EXPECT_LT(max_diff(mn.result.impulses, nm.result.impulses), kMethods);
   EXPECT_NEAR(el.result.kinetic_energy_after, el.result.kinetic_energy_before, kRoundoff * el.result.kinetic_energy_before);

@@ -7,7 +7,7 @@
 namespace kanedyn::mech {
 namespace {
 
-using model::ImpulseMethod;
+using impulse::Method;
 
 // Speeds O(1), impulse ~2, inertia ~0.3-0.5, cond(T) = 7 (block diag(m, I_B)): round-off on any
 // of the quantities compared is ~1e-15; 1e-12 leaves three orders of magnitude.
@@ -101,7 +101,7 @@ TEST_F(RigidBodyGround, ElasticImpactConservesEnergyAndMomentumAboutContact) {
 }
 
 TEST_F(RigidBodyGround, MinimalMethodAgrees) {
-  Solved mn(with_method(load_example("rigid_body_ground.yaml"), ImpulseMethod::minimal));
+  Solved mn(with_method(load_example("rigid_body_ground.yaml"), impulse::Method::minimal));
   EXPECT_LT(max_diff(mn.result.u_after, s.result.u_after), kMethods);
   EXPECT_LT(max_diff(mn.result.impulses, s.result.impulses), kMethods);
 }
@@ -138,7 +138,7 @@ state:
   speeds: {u1: 0, u2: 0, u3: 0, u4: 0, u5: 0, u6: 0}
 impulse:
   impacts:
-    - {name: ground, points: [K, Ground], normal: [0, 0, -1], restitution: 0.8}
+    - {name: ground, points: [K, Ground], normal: [0, 0, 1], restitution: 0.8}
 )";
 
 TEST_F(RigidBodyGround, QuaternionDescriptionGivesSameExitSpeeds) {
@@ -157,7 +157,7 @@ TEST_F(RigidBodyGround, QuaternionDescriptionGivesSameExitSpeeds) {
   EXPECT_LT((quat.v_before("K") - s.v_before("K")).cwiseAbs().maxCoeff(), kRoundoff);
   EXPECT_LT(max_diff(quat.result.u_after, s.result.u_after), kRoundoff);
   EXPECT_NEAR(quat.result.impulses[0], s.result.impulses[0], kRoundoff);
-  Solved quat_min(with_method(io::load_model_from_string(kQuaternionBody, "quaternion.yaml", o), ImpulseMethod::minimal));
+  Solved quat_min(with_method(io::load_model_from_string(kQuaternionBody, "quaternion.yaml", o), impulse::Method::minimal));
   EXPECT_LT(max_diff(quat_min.result.u_after, s.result.u_after), kMethods);
 }
 

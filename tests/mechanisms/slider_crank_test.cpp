@@ -6,7 +6,7 @@
 namespace kanedyn::mech {
 namespace {
 
-using model::ImpulseMethod;
+using impulse::Method;
 
 // Quantities are O(1) (speeds up to 4, impulse ~9, KE ~2) and cond(T) = 6 (printed by the CLI):
 // different operation sequences for the same number agree to ~1e-14; 1e-12 leaves margin.
@@ -84,7 +84,7 @@ TEST_F(SliderCrank, SliderSpeedIndependentGivesSameAnswer) {
 }
 
 TEST_F(SliderCrank, MinimalMethodAgrees) {
-  Solved mn(with_method(load_example("slider_crank.yaml"), ImpulseMethod::minimal));
+  Solved mn(with_method(load_example("slider_crank.yaml"), impulse::Method::minimal));
   EXPECT_LT(max_diff(mn.result.u_after, s.result.u_after), kMethods);
   EXPECT_LT(max_diff(mn.result.impulses, s.result.impulses), kMethods);
 }

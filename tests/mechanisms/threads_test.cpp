@@ -37,11 +37,10 @@ std::vector<Eigen::VectorXd> solve_all(const kane::System& sys, const impulse::P
 }
 
 TEST(Threads, TwoWorkspacesOnOneSystemGiveIdenticalResults) {
-  const model::Description d = load_example("rigid_body_ground.yaml");
-  const kane::System system(d);
-  kane::Workspace kws(system);
-  const kane::State base = kane::prepare_state(system, kws);
-  const impulse::Problem problem(system, *d.impulse);
+  const CompiledModel m = load(example("rigid_body_ground.yaml"));
+  const kane::System& system = m.system();
+  const kane::State base = file_state(m);
+  const impulse::Problem& problem = m.impulse();
   const auto states_a = sweep(base, 400), states_b = sweep(base, 400);
 
   const auto serial = solve_all(system, problem, states_a);

@@ -3,6 +3,7 @@
 // to count allocations; Eigen allocates with malloc, not new, so malloc and its relatives are
 // interposed too (forwarding to glibc's __libc_* entry points). This file is alone in its test
 // program so the replacement affects no other test.
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/impulse/solve.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
@@ -33,16 +34,14 @@ TEST(NoAlloc, CountersSeeAllocations) {
   EXPECT_GE(c.mallocs, 1);
 }
 
-class NoAllocSolve : public ::testing::TestWithParam<std::pair<const char*, model::ImpulseMethod>> {};
+class NoAllocSolve : public ::testing::TestWithParam<std::pair<const char*, impulse::Method>> {};
 
 TEST_P(NoAllocSolve, AfterWarmUp) {
   const auto [file, method] = GetParam();
-  model::Description d = io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/examples/" + file);
-  d.impulse->method = method;
-  const kane::System system(d);
-  kane::Workspace kws(system);
-  kane::State state = kane::prepare_state(system, kws);
-  const impulse::Problem problem(system, *d.impulse);
+  const CompiledModel m = load(std::string(KANEDYN_SOURCE_DIR) + "/examples/" + file);
+  const kane::System& system = m.system();
+  kane::State state = file_state(m);
+  const impulse::Problem problem = m.impulse().with_method(method);
   impulse::Workspace ws(system, problem);
   impulse::Result result;
   impulse::solve(system, ws, state, problem, result);  // warm-up: sizes the result's buffers
@@ -60,15 +59,15 @@ TEST_P(NoAllocSolve, AfterWarmUp) {
 
 INSTANTIATE_TEST_SUITE_P(
     Examples, NoAllocSolve,
-    ::testing::Values(std::pair{"double_pendulum_wall.yaml", model::ImpulseMethod::nonminimal},
-                      std::pair{"double_pendulum_wall.yaml", model::ImpulseMethod::minimal},
-                      std::pair{"slider_crank.yaml", model::ImpulseMethod::nonminimal},
-                      std::pair{"slider_crank.yaml", model::ImpulseMethod::minimal},
-                      std::pair{"rigid_body_ground.yaml", model::ImpulseMethod::nonminimal},
-                      std::pair{"rigid_body_ground.yaml", model::ImpulseMethod::minimal},
-                      std::pair{"joint_lock.yaml", model::ImpulseMethod::nonminimal},
-                      std::pair{"sled_knife_edge.yaml", model::ImpulseMethod::nonminimal},
-                      std::pair{"sled_knife_edge.yaml", model::ImpulseMethod::minimal}));
+    ::testing::Values(std::pair{"double_pendulum_wall.yaml", impulse::Method::nonminimal},
+                      std::pair{"double_pendulum_wall.yaml", impulse::Method::minimal},
+                      std::pair{"slider_crank.yaml", impulse::Method::nonminimal},
+                      std::pair{"slider_crank.yaml", impulse::Method::minimal},
+                      std::pair{"rigid_body_ground.yaml", impulse::Method::nonminimal},
+                      std::pair{"rigid_body_ground.yaml", impulse::Method::minimal},
+                      std::pair{"joint_lock.yaml", impulse::Method::nonminimal},
+                      std::pair{"sled_knife_edge.yaml", impulse::Method::nonminimal},
+                      std::pair{"sled_knife_edge.yaml", impulse::Method::minimal}));
 
 }  // namespace
 }  // namespace kanedyn

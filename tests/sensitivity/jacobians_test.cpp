@@ -1,5 +1,6 @@
 // Analytic Jacobians against central finite differences of the full pipeline (Newton for the
 // solved coordinates, dependent speeds before, impulse solve) on three mechanisms.
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/sensitivity/move.hpp"
@@ -21,17 +22,20 @@ struct Outputs {
 
 class Fixture {
  public:
-  explicit Fixture(const std::string& path, std::optional<model::ImpulseMethod> method = {})
-      : d_(io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/" + path)),
-        system_(d_),
-        kws_(system_),
-        state_(kane::prepare_state(system_, kws_)),
-        spec_(*d_.impulse) {
-    if (method) spec_.method = *method;
-    for (const auto& name : d_.state->solve) solved_.push_back(static_cast<std::size_t>(d_.coordinate_index(name)));
-    problem_ = std::make_unique<impulse::Problem>(system_, spec_);
-    tangents_ = std::make_unique<sensitivity::Tangents>(system_, spec_, solved_);
+  explicit Fixture(const std::string& path, std::optional<impulse::Method> method = {})
+      : d_(with_method(io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/" + path), method)),
+        model_(compile_model(d_, {.tangents = true})),
+        system_(model_.system()),
+        state_(file_state(model_)),
+        spec_(*d_.impulse),
+        problem_(&model_.impulse()),
+        tangents_(&model_.tangents()) {
     sws_ = std::make_unique<sensitivity::Workspace>(system_, *problem_, *tangents_, 1);
+  }
+
+  static model::Description with_method(model::Description d, std::optional<impulse::Method> method) {
+    if (method) d.impulse->method = *method;
+    return d;
   }
 
   Outputs evaluate(const sensitivity::Variable& v, double value) {
@@ -47,9 +51,17 @@ class Fixture {
       const double x = value;
       sensitivity::move_state(system_, *sws_, st, *tangents_, {&v, 1}, {&x, 1});
     }
-    const impulse::Problem problem(system_, spec);
-    impulse::Workspace ws(system_, problem);
-    const impulse::Result r = impulse::solve(system_, ws, st, problem);
+    // The finite differences of restitutions and applied impulses recompile the changed problem:
+    // an oracle independent of the tangents.
+    const impulse::Result r = [&] {
+      if (v.kind != sensitivity::VariableKind::restitution && v.kind != sensitivity::VariableKind::applied) {
+        impulse::Workspace ws(system_, *problem_);
+        return impulse::solve(system_, ws, st, *problem_);
+      }
+      model::Description changed = d_;
+      changed.impulse = spec;
+      return solve_impulse(compile_model(std::move(changed)), st);
+    }();
     return {r.u_after, r.impulses, r.kinetic_energy_before, r.kinetic_energy_after};
   }
 
@@ -104,13 +116,12 @@ class Fixture {
   }
 
   model::Description d_;
-  kane::System system_;
-  kane::Workspace kws_;
+  CompiledModel model_;
+  const kane::System& system_;
   kane::State state_;
   model::ImpulseSpec spec_;
-  std::vector<std::size_t> solved_;
-  std::unique_ptr<impulse::Problem> problem_;
-  std::unique_ptr<sensitivity::Tangents> tangents_;
+  const impulse::Problem* problem_;
+  const sensitivity::Tangents* tangents_;
   std::unique_ptr<sensitivity::Workspace> sws_;
   sensitivity::Jacobians last_;
 };
@@ -124,7 +135,7 @@ TEST(Jacobians, FourBarAgreesWithFiniteDifferences) {
 }
 
 TEST(Jacobians, FourBarMinimalMethodGivesTheSameJacobians) {
-  Fixture nonminimal("examples/fourbar.yaml"), minimal("examples/fourbar.yaml", model::ImpulseMethod::minimal);
+  Fixture nonminimal("examples/fourbar.yaml"), minimal("examples/fourbar.yaml", impulse::Method::minimal);
   nonminimal.check_all();
   minimal.check_all();
   // The two methods solve the same equations: Jacobians agree to round-off.

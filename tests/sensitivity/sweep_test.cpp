@@ -2,7 +2,7 @@
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/sensitivity/move.hpp"
 #include "kanedyn/sensitivity/optimize.hpp"
-#include "kanedyn/sensitivity/study.hpp"
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/sensitivity/sweep.hpp"
 
 #include <gtest/gtest.h>
@@ -14,9 +14,8 @@
 namespace kanedyn {
 namespace {
 
-using sensitivity::Study;
 
-Study fourbar() { return Study(io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar.yaml")); }
+DesignStudy fourbar() { return design_study(std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar.yaml"); }
 
 std::string error_of(const std::function<void()>& f) {
   try {
@@ -28,7 +27,7 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 TEST(Sweep, FourBarIsSmoothAndPassesThroughTheNotesPoint) {
-  const Study s = fourbar();
+  const DesignStudy s = fourbar();
   const auto& q1 = sensitivity::state_variable(s.system, s.tangents, s.variables, "q1", "--vary");
   const sensitivity::Range range{"q1", 0.0, 1.2, 241};  // step 0.005: q1 = 0.2 is point 40
   const auto r = sensitivity::sweep(s.system, s.problem, s.tangents, s.state, q1, range, 2, true);
@@ -59,7 +58,7 @@ TEST(Sweep, FourBarIsSmoothAndPassesThroughTheNotesPoint) {
 TEST(Sweep, FourBarStrikerPositionDoesNotEnterTheImpulse) {
   // x3 (the striker's x) is a parameter: P3's partial velocities do not contain it and the normal
   // is j, so keeping the striker under P1 (x3 = L1 cos q1) changes nothing in the impulse.
-  const Study s = fourbar();
+  const DesignStudy s = fourbar();
   sensitivity::Workspace ws(s.system, s.problem, s.tangents, s.variables.size());
   sensitivity::Jacobians J;
   sensitivity::jacobians(s.system, ws, s.state, s.problem, s.tangents, s.variables, J);
@@ -82,7 +81,7 @@ TEST(Sweep, FourBarStrikerPositionDoesNotEnterTheImpulse) {
 
 // The optimizer's optimum against the best point of a dense sweep of the same objective.
 void expect_optimum_matches_sweep(const std::string& text, bool maximize, double from, double to) {
-  const Study s = fourbar();
+  const DesignStudy s = fourbar();
   const auto& q1 = sensitivity::state_variable(s.system, s.tangents, s.variables, "q1", "--over");
   const sensitivity::Objective objective(s.system, s.problem, text, "--objective");
   sensitivity::OptimizeOptions o;
@@ -119,7 +118,7 @@ TEST(Optimize, CrankAngleMinimizingEnergyLostMatchesADenseSweep) {
 TEST(Optimize, ObjectiveOfImpulseAndEnergiesHasTheChainRuleGradient) {
   // A composite objective: its gradient from the Jacobians equals a central difference of its
   // values along q1 (step 1e-4: truncation ~1e-9, Newton round-off ~1e-9).
-  const Study s = fourbar();
+  const DesignStudy s = fourbar();
   const auto& q1 = sensitivity::state_variable(s.system, s.tangents, s.variables, "q1", "--over");
   const sensitivity::Objective objective(s.system, s.problem, "R^2/KE_after + sin(u1)*energy_lost", "--maximize");
   sensitivity::Workspace ws(s.system, s.problem, s.tangents, 1);
@@ -139,7 +138,7 @@ TEST(Optimize, ObjectiveOfImpulseAndEnergiesHasTheChainRuleGradient) {
 }
 
 TEST(Errors, RangesVariablesAndObjectivesSayWhatIsExpected) {
-  const Study s = fourbar();
+  const DesignStudy s = fourbar();
   auto range = [](const std::string& t, bool count) { return [=] { sensitivity::parse_range(t, "--vary", count); }; };
   EXPECT_NE(error_of(range("q1=0:1.2", true)).find("--vary q1=0:1.2: wrong number of ':'-separated fields; expected NAME=FROM:TO:COUNT"), std::string::npos);
   EXPECT_NE(error_of(range("q1=1:0:10", true)).find("FROM must be less than TO"), std::string::npos);

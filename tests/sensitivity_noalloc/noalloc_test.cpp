@@ -4,7 +4,7 @@
 // tests/noalloc (global new/delete and malloc replaced); alone in its test program for that reason.
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/sensitivity/move.hpp"
-#include "kanedyn/sensitivity/study.hpp"
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/sensitivity/sweep.hpp"
 
 #include "../support/allocation_counter.hpp"
@@ -27,7 +27,7 @@ class NoAllocSensitivity : public ::testing::TestWithParam<std::pair<const char*
 
 TEST_P(NoAllocSensitivity, SweepPointAndJacobiansAfterWarmUp) {
   const auto [file, name] = GetParam();
-  const sensitivity::Study s(io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/" + file));
+  const DesignStudy s = design_study(std::string(KANEDYN_SOURCE_DIR) + "/" + file);
   const auto* v = &sensitivity::state_variable(s.system, s.tangents, s.variables, name, "test");
   sensitivity::Workspace ws(s.system, s.problem, s.tangents, s.variables.size());
   kane::State st = s.state;

@@ -33,7 +33,7 @@ inline std::string chain_model(int n, ChainAngles angles, double restitution = 0
     y += (i > 1 ? ", q" : "q") + std::to_string(i) + ": " + std::to_string(q);
   }
   y += "}\n  speeds: {u1: 1}\n";  // relative: joint 1 turns; absolute: link 1 turns, the others still
-  y += "impulse:\n  impacts:\n    - {name: wall, points: [P" + std::to_string(n) + ", W], normal: [1, 0, 0], restitution: " +
+  y += "impulse:\n  impacts:\n    - {name: wall, points: [P" + std::to_string(n) + ", W], normal: [-1, 0, 0], restitution: " +
        std::to_string(restitution) + "}\n";
   return y;
 }

@@ -3,9 +3,9 @@
 // the result so that invariants can be checked in the test's own arithmetic.
 #pragma once
 
-#include "kanedyn/impulse/solve.hpp"
 #include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/kane/configuration.hpp"
+#include "kanedyn/kanedyn.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include <gtest/gtest.h>
 
@@ -55,20 +55,20 @@ inline double parameter(const model::Description& d, const std::string& name) {
 // A model, compiled, with its state prepared and its impulse problem solved.
 struct Solved {
   model::Description description;
-  std::unique_ptr<kane::System> system;
-  std::unique_ptr<kane::Workspace> kws;
+  CompiledModel model;
+  const kane::System* system;
+  std::unique_ptr<kane::Workspace> kws;  // the System's own workspace, for kinematic checks
   kane::State state;
-  std::unique_ptr<impulse::Problem> problem;
+  const impulse::Problem* problem;
   std::unique_ptr<impulse::Workspace> ws;
   impulse::Result result;
 
   // `state_from`: use these (q, u, t, parameters) instead of the file's state (a variant of the
   // same model, whose own state section would describe the same instant differently).
-  explicit Solved(model::Description d, const kane::State* state_from = nullptr) : description(std::move(d)) {
-    system = std::make_unique<kane::System>(description);
+  explicit Solved(model::Description d, const kane::State* state_from = nullptr)
+      : description(d), model(compile_model(std::move(d))), system(&model.system()), problem(&model.impulse()) {
     kws = std::make_unique<kane::Workspace>(*system);
-    state = state_from ? *state_from : kane::prepare_state(*system, *kws);
-    problem = std::make_unique<impulse::Problem>(*system, *description.impulse);
+    state = state_from ? *state_from : file_state(model);
     ws = std::make_unique<impulse::Workspace>(*system, *problem);
     result = impulse::solve(*system, *ws, state, *problem);
   }
@@ -95,7 +95,7 @@ inline model::Description load_example(const std::string& name, const io::Overri
   return io::load_model(example(name), o);
 }
 
-inline model::Description with_method(model::Description d, model::ImpulseMethod m) {
+inline model::Description with_method(model::Description d, impulse::Method m) {
   d.impulse->method = m;
   return d;
 }

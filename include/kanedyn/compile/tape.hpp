@@ -1,12 +1,8 @@
 // Straight-line evaluation of derived expressions: an instruction tape in SSA form with common
-// subexpressions shared (structurally equal GiNaC subexpressions and every Graph intermediate
-// become one slot). Evaluation does no symbolic work and allocates nothing: the caller owns the
-// slot buffer (one per thread, inside a Workspace).
+// subexpressions shared. This is the numeric half (no GiNaC): tapes are made by
+// compile::TapeBuilder (tape_builder.hpp) and evaluated here. Evaluation does no symbolic work and
+// allocates nothing: the caller owns the slot buffer (one per thread, inside a workspace).
 #pragma once
-
-#include "kanedyn/symbolic/graph.hpp"
-
-#include <ginac/ginac.h>
 
 #include <cstdint>
 #include <span>
@@ -46,34 +42,6 @@ class Tape {
   std::int32_t first_code_slot_ = 0;
   std::vector<double> initial_slots_;
   std::vector<std::int32_t> outputs_;
-};
-
-class TapeBuilder {
- public:
-  // inputs: the base symbols whose values evaluate() receives, in order. graph: the intermediates
-  // the outputs may refer to (may be null).
-  TapeBuilder(std::vector<GiNaC::symbol> inputs, const symbolic::Graph* graph);
-
-  // Adds an output; returns its index.
-  std::size_t add_output(const GiNaC::ex& e);
-  Tape build() &&;
-
- private:
-  std::int32_t compile(const GiNaC::ex& e);
-  std::int32_t constant(double value);
-  std::int32_t emit(Op op, std::int32_t a, std::int32_t b = 0);
-  std::int32_t power(std::int32_t base, const GiNaC::ex& exponent);
-
-  const symbolic::Graph* graph_;
-  std::size_t num_inputs_;
-  GiNaC::exhashmap<std::int32_t> memo_;
-  std::vector<double> constants_;
-  std::vector<Instruction> code_;
-  std::vector<GiNaC::ex> outputs_;
-  std::vector<std::int32_t> output_slots_;
-  // Slots are numbered provisionally (inputs, then constants and code interleaved by a tag) and
-  // renumbered in build(): constants first, so code slots are contiguous.
-  static constexpr std::int32_t kConstantTag = 1 << 30;
 };
 
 }  // namespace kanedyn::compile

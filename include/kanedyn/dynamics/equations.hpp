@@ -1,41 +1,46 @@
-// The compiled continuous equations of a model with its `simulate:` section: generalized active
-// and inertia forces (F, L), potential energy, the acceleration-level terms g = C' u + c' of every
-// constraint row, and the switchable rows that events and contacts turn on and off. Built once
-// from a System (derive symbolically, compile to tapes); immutable and shareable between threads.
+// The compiled continuous equations of a model with its `simulate:` section (numeric; no GiNaC):
+// generalized active and inertia forces (F, L), potential energy, the acceleration-level terms
+// g = C' u + c' of every constraint row, the switchable rows that events and contacts turn on and
+// off, and the catalog of every quantity an impulse during the run can need (contact normals,
+// switchable rows at velocity level), so that no impulse problem is compiled during a run. Made
+// once by dynamics::compile_equations; immutable and shareable between threads.
 #pragma once
 
 #include "kanedyn/compile/tape.hpp"
-#include "kanedyn/dynamics/generalized_forces.hpp"
 #include "kanedyn/kane/system.hpp"
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+namespace kanedyn::model {
+struct SimulateSpec;
+}
 
 namespace kanedyn::dynamics {
 
 // A constraint that can be switched on and off during a run: a row of an event's `activate:`
 // (in force at the start when `simulate.active` names it), or a contact at rest (gap = 0).
 struct SwitchRow {
-  model::Constraint constraint;
+  std::string name;
   bool holonomic = true;
   int dependent = -1;       // speed eliminated when active; -1 (contacts): chosen at activation
   int event = -1;           // event whose activate: lists it, or -1 for a contact
   int contact = -1;         // contact whose resting constraint it is, or -1
-  std::size_t C = 0;        // tape outputs: C row (nu), then c, g, and for holonomic rows f, df/dq (nq)
+  std::size_t C = 0;        // dynamics tape: C row (nu), then c, g, and for holonomic rows f, df/dq (nq)
+  std::size_t jump_C = 0;   // jump tape: C row (nu), then c, then (holonomic rows) f
 };
 
 class Equations {
  public:
-  // system must outlive the Equations. spec: the run's contacts, events and active constraints.
-  Equations(const kane::System& system, const model::SimulateSpec& spec);
-
   const kane::System& system() const { return *system_; }
-  const model::SimulateSpec& spec() const { return spec_; }
+  const model::SimulateSpec& spec() const { return *spec_; }
   std::size_t nq() const { return system_->nq(); }
   std::size_t nu() const { return system_->nu(); }
   std::size_t state_size() const { return nq() + nu(); }  // y = [q; u]
 
-  // Inputs of both tapes: [q (nq) | t | parameters | u (nu)].
+  // Inputs of the dynamics and event tapes: [q (nq) | t | parameters | u (nu)].
   std::size_t num_inputs() const { return system_->num_tape_inputs() + nu(); }
 
   // Dynamics tape outputs: F (nu) | L (nu) | V | g of the model's own rows (m) | switchable rows.
@@ -50,18 +55,19 @@ class Equations {
   // Event tape outputs: each event's `when`, then each contact's gap.
   const compile::Tape& event_tape() const { return event_tape_; }
 
-  // Symbolic forms, for `kanedyn equations`.
-  const GeneralizedForces& forces() const { return forces_; }
-  const kane::Derivation& derivation() const { return derivation_; }
+  // Jump tape (inputs [q | t | parameters]): each contact's unit normal (3, N components, pointing
+  // the way A leaves B), then each switchable row at velocity level (SwitchRow::jump_C).
+  const std::shared_ptr<const compile::Tape>& jump_tape() const { return jump_tape_; }
+  std::size_t contact_normal(std::size_t contact) const { return 3 * contact; }
 
  private:
-  const kane::System* system_;
-  model::SimulateSpec spec_;
-  kane::Derivation derivation_;  // the system's, extended with forces and switchable rows
-  GeneralizedForces forces_;
+  friend struct EquationsCompiler;
+  const kane::System* system_ = nullptr;
+  std::shared_ptr<const model::SimulateSpec> spec_;
   std::vector<SwitchRow> rows_;
   bool has_loads_ = false;
   compile::Tape tape_, event_tape_;
+  std::shared_ptr<const compile::Tape> jump_tape_;
 };
 
 }  // namespace kanedyn::dynamics

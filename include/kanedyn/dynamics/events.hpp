@@ -31,8 +31,12 @@ std::vector<int> root_directions(const Equations& eq);
 // force of an open contact) read 1 and never cross.
 void evaluate_roots(const Equations& eq, Workspace& ws, double t, const double* y, double* g);
 
-// Impulse problems compiled on first use, per combination of constraints in force and impact.
-class ImpulseCache {
+// The impulse problem of a jump into mode `after` (with the impact of contact `impact_contact`,
+// or none when -1), assembled numerically from the Equations' jump tape: nothing is compiled.
+impulse::Problem jump_problem(const Equations& eq, const Mode& after, int impact_contact);
+
+// The jump problems met so far in one run, with their workspaces (allocated at first use only).
+class JumpProblems {
  public:
   struct Entry {
     std::unique_ptr<impulse::Problem> problem;
@@ -44,10 +48,15 @@ class ImpulseCache {
   std::map<std::string, Entry> entries_;
 };
 
-// Applies the crossings flagged in roots (from Integrator::advance) at time t to y and ws.mode.
-// Returns true when y or the mode changed (the integrator must restart); sets stop for a terminal
-// event.
-bool handle_roots(const Equations& eq, Workspace& ws, ImpulseCache& cache, double t, Eigen::VectorXd& y,
-                  const std::vector<int>& roots, std::vector<EventRecord>& log, bool& stop);
+// What handling the crossings at one instant did.
+struct Crossings {
+  bool changed = false;  // y or the mode changed: the integrator must restart
+  bool stop = false;     // a terminal event fired
+};
+
+// Applies the crossings flagged in roots (from Integrator::advance) at time t to y and ws.mode, in
+// order: events, contacts that close (impact or rest), resting contacts that release.
+Crossings handle_roots(const Equations& eq, Workspace& ws, JumpProblems& jumps, double t, Eigen::VectorXd& y,
+                       const std::vector<int>& roots, std::vector<EventRecord>& log);
 
 }  // namespace kanedyn::dynamics

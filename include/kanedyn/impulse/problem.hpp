@@ -1,21 +1,29 @@
-// An impulse problem compiled against a System: impacts (unknown impulse magnitudes with Newton
-// restitution), known applied impulses, and constraints that activate at the instant.
+// An impulse problem, compiled (numeric; no GiNaC): impacts (unknown impulse magnitudes with
+// Newton restitution), known applied impulses, and constraints that activate at the instant. Its
+// configuration-dependent quantities are outputs of one tape with inputs [q | t | parameters];
+// the problem records where each sits. Made by impulse::compile_problem (the model's `impulse:`
+// section) or assembled numerically from a dynamics::Equations' catalog (the jumps of a run).
 #pragma once
 
 #include "kanedyn/compile/tape.hpp"
+#include "kanedyn/impulse/method.hpp"
 #include "kanedyn/kane/system.hpp"
-#include "kanedyn/model/description.hpp"
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace kanedyn::impulse {
 
-struct Impact {
+// Sign convention (the same for `impulse:` impacts and `simulate:` contacts, docs/model-format.md):
+// the unit normal n points from B towards A, the direction in which A separates from B; A
+// receives +lambda n and B receives -lambda n, lambda >= 0 compressive.
+struct ImpactPair {
   std::string name;
-  std::size_t point_a = 0, point_b = 0;  // A strikes B: B receives +lambda n, A receives -lambda n
+  std::size_t point_a = 0, point_b = 0;
   double restitution = 0;
-  std::size_t normal = 0;                // offset of the unit normal (N components) in the tape output
+  std::size_t normal = 0;  // offset of the unit normal (N components) in the tape output
 };
 
 struct Applied {
@@ -25,34 +33,46 @@ struct Applied {
   std::size_t value = 0;     // offset of the N components in the tape output
 };
 
+// One constraint row that starts to hold at the instant: C_i u + c_i = 0, C_i[r] at C + r * stride.
+struct ActivatedRow {
+  std::string name;
+  std::size_t C = 0, stride = 1;
+  std::size_t c = 0;
+  std::optional<std::size_t> f;  // holonomic rows: offset of the residual f(q, t), which must vanish
+};
+
 class Problem {
  public:
-  Problem(const kane::System& system, const model::ImpulseSpec& spec);
+  struct Parts {
+    Method method = Method::nonminimal;
+    std::shared_ptr<const compile::Tape> tape;
+    std::vector<ImpactPair> impacts;
+    std::vector<Applied> applied;
+    std::vector<ActivatedRow> activated;
+    kane::ConstraintPartition after;  // the system's rows, then the activated rows
+  };
+  explicit Problem(Parts parts) : p_(std::move(parts)) {}
 
-  model::ImpulseMethod method() const { return method_; }
-  const std::vector<Impact>& impacts() const { return impacts_; }
-  const std::vector<Applied>& applied() const { return applied_; }
+  Method method() const { return p_.method; }
+  const std::vector<ImpactPair>& impacts() const { return p_.impacts; }
+  const std::vector<Applied>& applied() const { return p_.applied; }
+  const std::vector<ActivatedRow>& activated() const { return p_.activated; }
+  std::size_t num_activated() const { return p_.activated.size(); }
 
   // Constraints in force after the instant: the system's own rows, then the activated rows.
-  const kane::ConstraintPartition& after() const { return after_; }
-  std::size_t num_activated() const { return num_activated_; }
-  std::size_t num_activated_holonomic() const { return num_activated_holonomic_; }
+  const kane::ConstraintPartition& after() const { return p_.after; }
 
-  // Inputs [q | t | parameters]; outputs: normals, applied values, activated C (col-major),
-  // activated c, activated holonomic residuals.
-  const compile::Tape& tape() const { return tape_; }
-  std::size_t C_offset() const { return C_offset_; }
-  std::size_t c_offset() const { return c_offset_; }
-  std::size_t f_offset() const { return f_offset_; }
+  const compile::Tape& tape() const { return *p_.tape; }
+
+  // The same problem solved by another method (shares the compiled tape).
+  Problem with_method(Method method) const {
+    Parts parts = p_;
+    parts.method = method;
+    return Problem(std::move(parts));
+  }
 
  private:
-  model::ImpulseMethod method_;
-  std::vector<Impact> impacts_;
-  std::vector<Applied> applied_;
-  kane::ConstraintPartition after_;
-  std::size_t num_activated_ = 0, num_activated_holonomic_ = 0;
-  compile::Tape tape_;
-  std::size_t C_offset_ = 0, c_offset_ = 0, f_offset_ = 0;
+  Parts p_;
 };
 
 }  // namespace kanedyn::impulse

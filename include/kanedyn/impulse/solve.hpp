@@ -20,7 +20,7 @@
 namespace kanedyn::impulse {
 
 struct Result {
-  model::ImpulseMethod method = model::ImpulseMethod::nonminimal;
+  Method method = Method::nonminimal;
   Eigen::VectorXd u_before, u_after;   // nu
   Eigen::VectorXd impulses;            // per impact, lambda >= 0 compressive
   Eigen::VectorXd constraint_impulses; // per activated constraint (multiplier of C u + c = 0)

@@ -1,7 +1,8 @@
 // `kanedyn equations`: the derived quantities as a reader of a Kane's-method text expects them.
 #pragma once
 
-#include "kanedyn/kane/system.hpp"
+#include "kanedyn/api/compiled_model.hpp"
+#include "kanedyn/kane/derivation.hpp"
 
 #include <ostream>
 
@@ -9,10 +10,10 @@ namespace kanedyn::io {
 
 enum class EquationStyle { plain, latex };
 
-void print_equations(std::ostream& os, const kane::System& system, EquationStyle style);
+void print_equations(std::ostream& os, const CompiledModel& model, EquationStyle style);
 
 // e with intermediates inlined, expanded, sin^2 folded into 1 - cos^2 and normalized: small
 // expressions become the textbook form; used only for printing.
-GiNaC::ex tidy(const kane::System& system, const GiNaC::ex& e);
+GiNaC::ex tidy(const kane::Derivation& derivation, const GiNaC::ex& e);
 
 }  // namespace kanedyn::io

@@ -1,16 +1,19 @@
-// System: the compiled, immutable form of a model. Built once from a Description (derive, then
-// compile), shared freely between threads; every evaluation writes only into a Workspace.
+// System: the compiled, immutable kinematics of a model (numeric; no GiNaC). Made once by
+// kane::compile_system (compile_system.hpp) from a Description and its Derivation, shared freely
+// between threads; every evaluation writes only into a Workspace.
 #pragma once
 
 #include "kanedyn/compile/tape.hpp"
-#include "kanedyn/kane/derivation.hpp"
-#include "kanedyn/model/description.hpp"
 
 #include <Eigen/Dense>
 
 #include <memory>
 #include <string>
 #include <vector>
+
+namespace kanedyn::model {
+struct Description;
+}
 
 namespace kanedyn::kane {
 
@@ -43,10 +46,8 @@ struct ConstraintPartition {
 
 class System {
  public:
-  explicit System(const model::Description& description);
-
+  // What the user wrote: names, file locations, values for reports and messages.
   const model::Description& description() const { return *description_; }
-  const Derivation& derivation() const { return *derivation_; }
   std::size_t nq() const { return nq_; }
   std::size_t nu() const { return nu_; }
   std::size_t num_holonomic() const { return num_holonomic_; }
@@ -54,11 +55,10 @@ class System {
   const std::vector<std::size_t>& dependent() const { return partition_.dependent; }
   const std::vector<std::size_t>& independent() const { return partition_.independent; }
   const ConstraintPartition& partition() const { return partition_; }
-  const std::vector<double>& default_parameters() const { return description_->parameter_values; }
+  const std::vector<double>& default_parameters() const { return default_parameters_; }
 
   // Tape inputs are always [q (nq) | t | parameters].
-  std::size_t num_tape_inputs() const { return nq_ + 1 + description_->parameters.size(); }
-  std::vector<GiNaC::symbol> tape_inputs() const;
+  std::size_t num_tape_inputs() const { return nq_ + 1 + default_parameters_.size(); }
 
   const compile::Tape& holonomic_tape() const { return holonomic_tape_; }  // f (m_h), df/dq (m_h x nq, col-major)
   const compile::Tape& kinematic_tape() const { return kinematic_tape_; }  // layout below
@@ -74,9 +74,10 @@ class System {
   std::size_t kinematic_size() const { return kinematic_size_; }
 
  private:
+  friend struct SystemCompiler;
   std::shared_ptr<const model::Description> description_;
-  std::shared_ptr<Derivation> derivation_;
-  std::size_t nq_, nu_, num_holonomic_, num_constraints_;
+  std::vector<double> default_parameters_;
+  std::size_t nq_ = 0, nu_ = 0, num_holonomic_ = 0, num_constraints_ = 0;
   ConstraintPartition partition_;
   compile::Tape holonomic_tape_, kinematic_tape_;
   std::vector<PointLayout> points_;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "kanedyn/error.hpp"
+#include "kanedyn/impulse/method.hpp"
 #include "kanedyn/symbolic/symbols.hpp"
 
 #include <ginac/ginac.h>
@@ -105,7 +106,7 @@ struct State {
 
 struct Impact {
   std::string name;
-  std::string point_a, point_b;  // A strikes B along the normal
+  std::string point_a, point_b;  // the normal points from B towards A; A receives +lambda n
   Vector normal;
   double restitution = 0;
   Location where;
@@ -118,13 +119,11 @@ struct AppliedImpulse {
   Location where;
 };
 
-enum class ImpulseMethod { nonminimal, minimal };
-
 struct ImpulseSpec {
   std::vector<Impact> impacts;
   std::vector<AppliedImpulse> applied;
   ConstraintSet activate;
-  ImpulseMethod method = ImpulseMethod::nonminimal;
+  impulse::Method method = impulse::Method::nonminimal;
   Location where;
 };
 

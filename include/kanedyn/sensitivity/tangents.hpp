@@ -1,13 +1,11 @@
-// Stage: tangents. First derivatives of every configuration-dependent quantity an impulse problem
-// uses (constraint rows, partial velocities, masses, inertias, rotations, impact normals, applied
-// impulses, holonomic residuals) with respect to each coordinate and each parameter. They are taken
-// symbolically with Graph::diff, through the named intermediates, before compilation, and compiled
-// into one tape: evaluating it is straight-line code like the System's own tapes.
+// Tangents (numeric; no GiNaC): first derivatives of every configuration-dependent quantity an
+// impulse problem uses (constraint rows, partial velocities, masses, inertias, rotations, impact
+// normals, applied impulses, holonomic residuals) with respect to each coordinate and each
+// parameter, as one compiled tape. Made by sensitivity::compile_tangents (compile_tangents.hpp).
 #pragma once
 
 #include "kanedyn/compile/tape.hpp"
 #include "kanedyn/kane/system.hpp"
-#include "kanedyn/model/description.hpp"
 
 #include <vector>
 
@@ -15,15 +13,13 @@ namespace kanedyn::sensitivity {
 
 class Tangents {
  public:
-  // solved: the coordinates the holonomic constraints determine (one per constraint); the others
-  // are independent and the solved ones follow them along the constraint manifold.
-  Tangents(const kane::System& system, const model::ImpulseSpec& spec, std::vector<std::size_t> solved);
-
   // Inputs [q | t | parameters]; outputs column-major rows() x num_bases(): column b is the
   // partial derivative with respect to base b, the coordinates first, then the parameters.
   const compile::Tape& tape() const { return tape_; }
   std::size_t num_bases() const { return num_bases_; }
   std::size_t rows() const { return rows_; }
+  // The coordinates the holonomic constraints determine (one per constraint); the others are
+  // independent and the solved ones follow them along the constraint manifold.
   const std::vector<std::size_t>& solved() const { return solved_; }
 
   // Row of a quantity within a column: a System kinematic offset (at or after C_offset()), a
@@ -33,6 +29,7 @@ class Tangents {
   std::size_t holonomic(std::size_t i) const { return holonomic_at_ + i; }
 
  private:
+  friend struct TangentsCompiler;
   compile::Tape tape_;
   std::size_t num_bases_ = 0, rows_ = 0;
   std::size_t kinematic_shift_ = 0, problem_at_ = 0, holonomic_at_ = 0;

@@ -1,0 +1,57 @@
+// CompiledModel: a model compiled once (numeric; no GiNaC in this header). It owns every tape the
+// model can need — kinematics and holonomic constraints (kane::System), the model's impulse
+// problem, the equations of motion with every jump its `simulate:` section can trigger, and, when
+// asked for, the tangents for sensitivities. After kanedyn::compile_model returns, nothing symbolic
+// runs; the object is immutable and shared freely between threads (each thread brings its own
+// workspaces).
+#pragma once
+
+#include "kanedyn/dynamics/equations.hpp"
+#include "kanedyn/impulse/problem.hpp"
+#include "kanedyn/kane/system.hpp"
+#include "kanedyn/sensitivity/tangents.hpp"
+
+#include <memory>
+#include <optional>
+
+namespace kanedyn {
+
+struct SymbolicModel;  // api/symbolic_model.hpp: the derivation, for printing the equations
+
+struct CompileOptions {
+  bool tangents = false;   // compile the sensitivity tangents (needs impulse: and state: solve:)
+  bool equations = false;  // compile the equations of motion even without a `simulate:` section
+};
+
+class CompiledModel {
+ public:
+  const model::Description& description() const { return system_->description(); }
+  const kane::System& system() const { return *system_; }
+
+  // The model's `impulse:` problem. Throws kanedyn::Error (with the file) when it has none.
+  bool has_impulse() const { return problem_ != nullptr; }
+  const impulse::Problem& impulse() const;
+
+  // The equations of motion. Throws kanedyn::Error when they were not compiled (no `simulate:`).
+  bool has_equations() const { return equations_ != nullptr; }
+  const dynamics::Equations& equations() const;
+
+  // Throws kanedyn::Error when the model was compiled without CompileOptions::tangents.
+  const sensitivity::Tangents& tangents() const;
+
+  const SymbolicModel& symbolic() const { return *symbolic_; }
+
+ private:
+  friend CompiledModel compile_model(model::Description description, const CompileOptions& options);
+  std::shared_ptr<const kane::System> system_;
+  std::shared_ptr<const impulse::Problem> problem_;
+  std::shared_ptr<const dynamics::Equations> equations_;
+  std::shared_ptr<const sensitivity::Tangents> tangents_;
+  std::shared_ptr<const SymbolicModel> symbolic_;
+};
+
+// Derives and compiles a description (the loader's output). Throws kanedyn::Error with the
+// file's locations for a model that cannot be compiled.
+CompiledModel compile_model(model::Description description, const CompileOptions& options = {});
+
+}  // namespace kanedyn

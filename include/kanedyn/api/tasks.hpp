@@ -1,0 +1,68 @@
+// The common tasks over a compiled model, each written once: load → compile → state → impulse /
+// simulate / sensitivity / sweep. The command-line program, the tests' support code and the
+// benchmarks go through these; a new front end (Python, a web page) should too. Each call makes
+// its own workspace; for repeated calls in a hot loop use the stage functions with a workspace
+// kept by the caller (impulse::solve, dynamics::simulate, sensitivity::jacobians).
+#pragma once
+
+#include "kanedyn/api/compiled_model.hpp"
+#include "kanedyn/dynamics/simulate.hpp"
+#include "kanedyn/impulse/solve.hpp"
+#include "kanedyn/sensitivity/jacobians.hpp"
+#include "kanedyn/sensitivity/sweep.hpp"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace kanedyn {
+
+// NAME=VALUE overrides (--set) of parameters and state values, applied as the file is read.
+using Overrides = std::vector<std::pair<std::string, double>>;
+
+// Loads a model file (docs/model-format.md) and compiles it. Throws kanedyn::Error located in
+// the file for anything wrong with it.
+CompiledModel load(const std::string& path, const Overrides& overrides = {}, const CompileOptions& options = {});
+// The same from YAML text; `name` stands for the file in messages.
+CompiledModel loads(const std::string& yaml, const std::string& name = "<string>", const Overrides& overrides = {},
+                    const CompileOptions& options = {});
+
+// The model file's `state:` prepared: coordinates solved, constraints checked, dependent speeds
+// completed. Throws kanedyn::Error when the model has no `state:` section or it is inconsistent.
+kane::State file_state(const CompiledModel& model);
+
+// The model's impulse problem solved at `state` (by `method` when given, else the file's).
+impulse::Result solve_impulse(const CompiledModel& model, const kane::State& state,
+                              std::optional<impulse::Method> method = std::nullopt);
+
+// The model's `simulate:` run from its state (with `simulate.active` in force).
+dynamics::Result simulate(const CompiledModel& model, const dynamics::Options& options = {});
+
+// Every sensitivity variable of the model's impulse problem (needs CompileOptions::tangents).
+std::vector<sensitivity::Variable> sensitivity_variables(const CompiledModel& model);
+
+// The exit speeds' and impulses' derivatives with respect to `variables` (all when empty) at `state`.
+sensitivity::Jacobians jacobians(const CompiledModel& model, const kane::State& state,
+                                 const std::vector<sensitivity::Variable>& variables = {});
+
+// What a design study over the model's impulse problem starts from: the model compiled with
+// tangents, its file state and every sensitivity variable (the sensitivity, sweep and optimize
+// commands). The references point into the model's shared, immutable parts.
+struct DesignStudy {
+  explicit DesignStudy(CompiledModel compiled);
+  CompiledModel model;
+  const kane::System& system;
+  const impulse::Problem& problem;
+  const sensitivity::Tangents& tangents;
+  kane::State state;
+  std::vector<sensitivity::Variable> variables;
+};
+DesignStudy design_study(const std::string& path, const Overrides& overrides = {});
+
+// The impulse problem on a grid of one state variable ("NAME=FROM:TO:COUNT", named `option` in
+// messages), from the file's state.
+sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& range, const std::string& option,
+                               std::size_t threads, bool derivatives);
+
+}  // namespace kanedyn

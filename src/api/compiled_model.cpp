@@ -1,0 +1,74 @@
+#include "kanedyn/api/compiled_model.hpp"
+
+#include "kanedyn/api/symbolic_model.hpp"
+#include "kanedyn/dynamics/compile_equations.hpp"
+#include "kanedyn/impulse/compile_problem.hpp"
+#include "kanedyn/kane/compile_system.hpp"
+#include "kanedyn/model/description.hpp"
+#include "kanedyn/sensitivity/compile_tangents.hpp"
+
+namespace kanedyn {
+
+namespace {
+Location file_of(const model::Description& d) { return Location{d.file, 0, 0}; }
+
+// The coordinates the state's `solve:` lists, one per holonomic constraint: the ones that follow
+// the others along the constraints when a sensitivity moves the configuration.
+std::vector<std::size_t> solved_coordinates(const model::Description& d) {
+  if (!d.state) throw Error(file_of(d), "the model has no 'state:' section giving the configuration at the impulse");
+  std::vector<std::size_t> out;
+  for (const auto& name : d.state->solve) out.push_back(static_cast<std::size_t>(d.coordinate_index(name)));
+  if (out.size() != d.constraints.holonomic.size())
+    throw Error(d.state->where, "state: solve: lists " + std::to_string(out.size()) + " coordinate(s) for " +
+                                    std::to_string(d.constraints.holonomic.size()) +
+                                    " holonomic constraint(s); sensitivities move along the constraints, so list one "
+                                    "coordinate per constraint for them to determine");
+  return out;
+}
+}  // namespace
+
+const impulse::Problem& CompiledModel::impulse() const {
+  if (!problem_)
+    throw Error(file_of(description()), "the model has no 'impulse:' section; add impacts:, applied: or activate:");
+  return *problem_;
+}
+
+const dynamics::Equations& CompiledModel::equations() const {
+  if (!equations_)
+    throw Error(file_of(description()), "the model has no 'simulate:' section (duration:, integrator:, contacts:, events:)");
+  return *equations_;
+}
+
+const sensitivity::Tangents& CompiledModel::tangents() const {
+  KANEDYN_THROW_UNLESS(tangents_ != nullptr, "the model was compiled without tangents (CompileOptions::tangents)");
+  return *tangents_;
+}
+
+CompiledModel compile_model(model::Description description, const CompileOptions& options) {
+  auto d = std::make_shared<const model::Description>(std::move(description));
+  auto symbolic = std::make_shared<SymbolicModel>();
+  symbolic->derivation = kane::derive(*d);
+  kane::CompiledSystem cs = kane::compile_system(d, symbolic->derivation);
+
+  CompiledModel m;
+  m.system_ = std::make_shared<const kane::System>(cs.system);
+  if (d->impulse) {
+    impulse::CompiledProblem cp = impulse::compile_problem(*m.system_, symbolic->derivation, *d->impulse);
+    if (options.tangents)
+      m.tangents_ = std::make_shared<const sensitivity::Tangents>(
+          sensitivity::compile_tangents(cs, cp, solved_coordinates(*d)));
+    m.problem_ = std::make_shared<const impulse::Problem>(std::move(cp.problem));
+  } else if (options.tangents) {
+    m.impulse();  // throws the missing-section message
+  }
+  if (d->simulate || options.equations) {
+    const model::SimulateSpec spec = d->simulate ? *d->simulate : model::SimulateSpec{};
+    dynamics::CompiledEquations ce = dynamics::compile_equations(*m.system_, symbolic->derivation, spec);
+    m.equations_ = std::make_shared<const dynamics::Equations>(std::move(ce.equations));
+    symbolic->dynamics = SymbolicModel::Dynamics{std::move(ce.derivation), std::move(ce.forces)};
+  }
+  m.symbolic_ = std::move(symbolic);
+  return m;
+}
+
+}  // namespace kanedyn

@@ -1,0 +1,170 @@
+#include "kanedyn/compile/tape_builder.hpp"
+
+#include "kanedyn/error.hpp"
+
+#include <cmath>
+
+namespace kanedyn::compile {
+
+TapeBuilder::TapeBuilder(std::vector<GiNaC::symbol> inputs, const symbolic::Graph* graph)
+    : graph_(graph), num_inputs_(inputs.size()) {
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    auto [it, inserted] = memo_.emplace(inputs[i], static_cast<std::int32_t>(i));
+    KANEDYN_THROW_UNLESS(inserted, "input symbol listed twice: ", inputs[i]);
+  }
+}
+
+Tape TapeBuilder::from(std::vector<GiNaC::symbol> inputs, const symbolic::Graph* graph, const Outputs& outputs) {
+  TapeBuilder b(std::move(inputs), graph);
+  for (const auto& e : outputs.values) b.add_output(e);
+  return std::move(b).build();
+}
+
+std::size_t TapeBuilder::add_output(const GiNaC::ex& e) {
+  output_slots_.push_back(compile(e));
+  return output_slots_.size() - 1;
+}
+
+std::int32_t TapeBuilder::constant(double value) {
+  constants_.push_back(value);
+  return kConstantTag | static_cast<std::int32_t>(constants_.size() - 1);
+}
+
+std::int32_t TapeBuilder::emit(Op op, std::int32_t a, std::int32_t b) {
+  code_.push_back(Instruction{op, a, b});
+  return static_cast<std::int32_t>(num_inputs_ + code_.size() - 1);
+}
+
+std::int32_t TapeBuilder::power(std::int32_t base, const GiNaC::ex& exponent) {
+  if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
+    const auto& n = GiNaC::ex_to<GiNaC::numeric>(exponent);
+    if (n.is_integer() && n.is_real()) {
+      int k = n.to_int();
+      if (k == 1) return base;
+      if (k == 2) return emit(Op::square, base);
+      if (k == 3) return emit(Op::cube, base);
+      if (k == -1) return emit(Op::recip, base);
+      if (k == -2) return emit(Op::recip, emit(Op::square, base));
+      return emit(Op::powi, base, k);
+    }
+    if (n == GiNaC::numeric(1, 2)) return emit(Op::sqrt, base);
+    if (n == GiNaC::numeric(-1, 2)) return emit(Op::rsqrt, base);
+    if (n == GiNaC::numeric(3, 2)) return emit(Op::mul, base, emit(Op::sqrt, base));
+  }
+  return emit(Op::pow, base, compile(exponent));
+}
+
+std::int32_t TapeBuilder::compile(const GiNaC::ex& e) {
+  if (auto it = memo_.find(e); it != memo_.end()) return it->second;
+  std::int32_t slot;
+  if (GiNaC::is_a<GiNaC::numeric>(e)) {
+    const auto& n = GiNaC::ex_to<GiNaC::numeric>(e);
+    KANEDYN_THROW_UNLESS(n.is_real(), "complex constant in a derived expression: ", e);
+    slot = constant(n.to_double());
+  } else if (GiNaC::is_a<GiNaC::constant>(e)) {
+    slot = constant(GiNaC::ex_to<GiNaC::numeric>(e.evalf()).to_double());
+  } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    const symbolic::Graph::Definition* d = graph_ ? graph_->find(e) : nullptr;
+    KANEDYN_THROW_UNLESS(d != nullptr, "symbol '", e, "' is neither an input nor an intermediate");
+    slot = compile(d->value);
+  } else if (GiNaC::is_a<GiNaC::add>(e)) {
+    // Terms with a negative numeric coefficient are subtracted rather than multiplied by -1.
+    slot = -1;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      GiNaC::ex term = e.op(i);
+      bool negative = false;
+      if (GiNaC::is_a<GiNaC::mul>(term)) {
+        GiNaC::ex c = term.op(term.nops() - 1);
+        if (GiNaC::is_a<GiNaC::numeric>(c) && GiNaC::ex_to<GiNaC::numeric>(c).is_negative()) {
+          negative = true;
+          term = -term;
+        }
+      } else if (GiNaC::is_a<GiNaC::numeric>(term) && GiNaC::ex_to<GiNaC::numeric>(term).is_negative()) {
+        negative = true;
+        term = -term;
+      }
+      std::int32_t t = compile(term);
+      if (slot < 0)
+        slot = negative ? emit(Op::neg, t) : t;
+      else
+        slot = emit(negative ? Op::sub : Op::add, slot, t);
+    }
+  } else if (GiNaC::is_a<GiNaC::mul>(e)) {
+    // Factors with negative exponents divide; a coefficient of -1 negates.
+    std::int32_t num = -1;
+    std::int32_t den = -1;
+    bool negate = false;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      GiNaC::ex f = e.op(i);
+      if (GiNaC::is_a<GiNaC::numeric>(f) && f.is_equal(-1)) {
+        negate = !negate;
+        continue;
+      }
+      bool inverse = false;
+      if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+          GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
+        inverse = true;
+        f = GiNaC::pow(f.op(0), -f.op(1));
+      }
+      std::int32_t t = compile(f);
+      std::int32_t& acc = inverse ? den : num;
+      acc = acc < 0 ? t : emit(Op::mul, acc, t);
+    }
+    if (num < 0) num = den < 0 ? constant(1.0) : -1;
+    if (num < 0)
+      slot = emit(Op::recip, den);
+    else
+      slot = den < 0 ? num : emit(Op::div, num, den);
+    if (negate) slot = emit(Op::neg, slot);
+  } else if (GiNaC::is_a<GiNaC::power>(e)) {
+    slot = power(compile(e.op(0)), e.op(1));
+  } else if (GiNaC::is_a<GiNaC::function>(e)) {
+    const unsigned serial = GiNaC::ex_to<GiNaC::function>(e).get_serial();
+    const std::int32_t x = compile(e.op(0));
+    if (serial == GiNaC::sin_SERIAL::serial) slot = emit(Op::sin, x);
+    else if (serial == GiNaC::cos_SERIAL::serial) slot = emit(Op::cos, x);
+    else if (serial == GiNaC::tan_SERIAL::serial) slot = emit(Op::tan, x);
+    else if (serial == GiNaC::asin_SERIAL::serial) slot = emit(Op::asin, x);
+    else if (serial == GiNaC::acos_SERIAL::serial) slot = emit(Op::acos, x);
+    else if (serial == GiNaC::atan_SERIAL::serial) slot = emit(Op::atan, x);
+    else if (serial == GiNaC::atan2_SERIAL::serial) slot = emit(Op::atan2, x, compile(e.op(1)));
+    else if (serial == GiNaC::sinh_SERIAL::serial) slot = emit(Op::sinh, x);
+    else if (serial == GiNaC::cosh_SERIAL::serial) slot = emit(Op::cosh, x);
+    else if (serial == GiNaC::tanh_SERIAL::serial) slot = emit(Op::tanh, x);
+    else if (serial == GiNaC::exp_SERIAL::serial) slot = emit(Op::exp, x);
+    else if (serial == GiNaC::log_SERIAL::serial) slot = emit(Op::log, x);
+    else if (serial == GiNaC::abs_SERIAL::serial) slot = emit(Op::abs, x);
+    else KANEDYN_THROW_UNLESS(false, "no compiled form for function ", e);
+  } else {
+    KANEDYN_THROW_UNLESS(false, "no compiled form for expression ", e);
+  }
+  memo_.emplace(e, slot);
+  return slot;
+}
+
+Tape TapeBuilder::build() && {
+  // Final layout: [inputs | constants | code]. Provisional code slots are num_inputs_ + k.
+  const std::int32_t nin = static_cast<std::int32_t>(num_inputs_);
+  const std::int32_t nconst = static_cast<std::int32_t>(constants_.size());
+  auto relocate = [&](std::int32_t s) {
+    if (s & kConstantTag) return nin + (s & ~kConstantTag);
+    if (s < nin) return s;
+    return s + nconst;
+  };
+  Tape tape;
+  tape.num_inputs_ = num_inputs_;
+  tape.first_code_slot_ = nin + nconst;
+  tape.initial_slots_.assign(num_inputs_ + constants_.size() + code_.size(), 0.0);
+  for (std::size_t i = 0; i < constants_.size(); ++i) tape.initial_slots_[nin + i] = constants_[i];
+  tape.code_ = std::move(code_);
+  for (Instruction& in : tape.code_) {
+    in.a = relocate(in.a);
+    const bool binary = in.op == Op::add || in.op == Op::sub || in.op == Op::mul || in.op == Op::div ||
+                        in.op == Op::pow || in.op == Op::atan2;
+    if (binary) in.b = relocate(in.b);
+  }
+  for (std::int32_t s : output_slots_) tape.outputs_.push_back(relocate(s));
+  return tape;
+}
+
+}  // namespace kanedyn::compile
