@@ -18,7 +18,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-find_package(SUNDIALS QUIET)
+find_package(SUNDIALS REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
@@ -27,9 +27,7 @@ file(GLOB_RECURSE KANEDYN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cp
 add_library(kanedyn ${KANEDYN_SOURCES})
 target_include_directories(kanedyn PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(kanedyn PUBLIC PkgConfig::GINAC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::NLOPT)
-if(TARGET SUNDIALS::cvode)
-  target_link_libraries(kanedyn PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial)
-endif()
+target_link_libraries(kanedyn PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
 
 file(GLOB KANEDYN_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/kanedyn/*.cpp)
 add_executable(kanedyn_cli ${KANEDYN_APP_SOURCES})

@@ -1,7 +1,7 @@
 // Attitude simulation speed: the library's RK4 and CVODE runs and Monte Carlo, against a plain
 // hand-written RK4 loop of the same closed loop (velocity-free PI, constant disturbance) in the
 // same process. Figures: docs/performance.md, "Attitude".
-#include "kanedyn/attitude/integrate.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 #include "kanedyn/attitude/monte_carlo.hpp"
 
 #include <benchmark/benchmark.h>
@@ -37,7 +37,7 @@ BENCHMARK(BM_Rk4Run)->Unit(benchmark::kMillisecond);
 void BM_CvodeRun(benchmark::State& state) {
   const Plant p = plant();
   PlantWorkspace ws(p);
-  const IntegratorOptions o{Method::cvode, kDuration, kStep, 1e-9, 1.0};
+  const IntegratorOptions o{Method::bdf, kDuration, kStep, 1e-9, 1.0};
   for (auto _ : state) benchmark::DoNotOptimize(simulate(p, kLaw, start(), o, ws).samples.back().s[0]);
   state.counters["simulated_s_per_s"] = benchmark::Counter(kDuration * double(state.iterations()), benchmark::Counter::kIsRate);
 }

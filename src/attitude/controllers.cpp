@@ -60,10 +60,10 @@ void validate_gains(const Controller& c) {
   if (const auto p = gain_problem(c)) throw Error(type_name(c) + ": " + p->message);
 }
 
-ControllerState initial_controller_state(const Controller& c, const Quaternion& q0) {
+ControllerState initial_controller_state(const Controller& c, const Quaternion& q0_NB) {
   ControllerState s;
-  if (const auto* g = std::get_if<VelocityFreePd>(&c)) s.x = -g->b * q0.eps;
-  if (const auto* g = std::get_if<VelocityFreePi>(&c)) s.x = -g->b * q0.eps;
+  if (const auto* g = std::get_if<VelocityFreePd>(&c)) s.x = -g->b * q0_NB.eps;
+  if (const auto* g = std::get_if<VelocityFreePi>(&c)) s.x = -g->b * q0_NB.eps;
   return s;
 }
 

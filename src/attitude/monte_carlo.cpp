@@ -45,8 +45,8 @@ MonteCarloCase random_case(const MonteCarloSpec& spec, long index) {
   const Eigen::Matrix3d R = rotation_matrix(r.rotation());
   c.J_B = R * l.asDiagonal() * R.transpose();
   c.J_B = 0.5 * (c.J_B + c.J_B.transpose()).eval();
-  c.q0_BN = r.rotation();
-  for (int i = 0; i < 3; ++i) c.w0_BN_B[i] = r.uniform(-spec.max_rate, spec.max_rate);
+  c.q0_NB = r.rotation();
+  for (int i = 0; i < 3; ++i) c.w0_NB_B[i] = r.uniform(-spec.max_rate, spec.max_rate);
   for (int i = 0; i < 3; ++i) c.d_B[i] = r.uniform(-spec.max_disturbance, spec.max_disturbance);
   return c;
 }
@@ -66,7 +66,7 @@ std::vector<MonteCarloSample> monte_carlo(const Plant& base, const Controller& l
         Plant plant{make_rigid_body(c.J_B), {}, base.torque_limit_B};
         plant.disturbance.constant = c.d_B;
         PlantWorkspace ws(plant);
-        const Trajectory run = simulate(plant, law, initial_state(law, c.q0_BN, c.w0_BN_B), o, ws);
+        const Trajectory run = simulate(plant, law, initial_state(law, c.q0_NB, c.w0_NB_B), o, ws);
         out[static_cast<std::size_t>(k)] = {plant.body.lambda_max, bound && plant.body.lambda_max >= *bound,
                                             compute_metrics(run, th)};
         const long d = ++done;

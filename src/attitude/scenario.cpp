@@ -115,7 +115,7 @@ class Reader {
     try {
       if (n["axis"]) {
         if (!n["angle"]) throw Error(at(n["axis"]), "initial.axis needs initial.angle (rad)");
-        s.q0_BN = from_axis_angle(vector3(n["axis"], "initial.axis"), read_number(n["angle"], "initial.angle (rad)", file_));
+        s.q0_NB = from_axis_angle(vector3(n["axis"], "initial.axis"), read_number(n["angle"], "initial.angle (rad)", file_));
       } else if (const YAML::Node& q = n["quaternion"]) {
         ScalarPosition where = ScalarPosition::first;
         if (const YAML::Node& sc = n["scalar"]) {
@@ -128,12 +128,12 @@ class Reader {
         std::array<double, 4> c;
         for (int i = 0; i < 4; ++i) c[i] = read_number(q[i], "initial.quaternion", file_);
         try {
-          s.q0_BN = from_components(c, where);
+          s.q0_NB = from_components(c, where);
         } catch (const Error& e) {
           throw Error(at(q), "initial.quaternion: " + e.message());
         }
       } else if (n["mrp"]) {
-        s.q0_BN = from_mrp(vector3(n["mrp"], "initial.mrp"));
+        s.q0_NB = from_mrp(vector3(n["mrp"], "initial.mrp"));
       } else if (const YAML::Node& e = n["euler"]) {
         check_keys(e, {"sequence", "angles"}, "initial.euler", file_);
         if (!e["sequence"] || !e["angles"]) throw Error(at(e), "initial.euler needs 'sequence' (e.g. zyx) and 'angles' (rad)");
@@ -143,13 +143,13 @@ class Reader {
         } catch (const Error& err) {
           throw Error(at(e["sequence"]), "initial.euler.sequence: " + err.message());
         }
-        s.q0_BN = from_euler(seq, vector3(e["angles"], "initial.euler.angles (rad)"));
+        s.q0_NB = from_euler(seq, vector3(e["angles"], "initial.euler.angles (rad)"));
       }
     } catch (const Error& e) {
       if (!e.where().file.empty()) throw;
       throw Error(at(n), "initial: " + e.message());
     }
-    if (n["rates"]) s.w0_BN_B = vector3(n["rates"], "initial.rates (rad/s)");
+    if (n["rates"]) s.w0_NB_B = vector3(n["rates"], "initial.rates (rad/s)");
   }
 
   Disturbance disturbance(const YAML::Node& n) {
@@ -185,7 +185,7 @@ class Reader {
     if (a["step"] && a["tolerance"])
       throw Error(at(a["tolerance"]), "give either 'step' (fixed-step RK4) or 'tolerance' (adaptive CVODE), not both");
     if (a["tolerance"]) {
-      o.method = Method::cvode;
+      o.method = Method::bdf;
       o.tolerance = positive(a["tolerance"], "tolerance");
     } else if (a["step"]) {
       o.step = positive(a["step"], "step (s)");
@@ -200,7 +200,7 @@ class Reader {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(s.plant.body.J_B);
     MonteCarloSpec& m = s.monte_carlo;
     m.principal_moments = {0.5 * eig.eigenvalues()[0], 1.5 * eig.eigenvalues()[2]};
-    m.max_rate = s.w0_BN_B.cwiseAbs().maxCoeff();
+    m.max_rate = s.w0_NB_B.cwiseAbs().maxCoeff();
     m.max_disturbance = s.plant.disturbance.constant.cwiseAbs().maxCoeff();
     const YAML::Node& n = a["monte_carlo"];
     if (!n) return;

@@ -11,7 +11,7 @@ Study run_study(const Scenario& sc, const ControllerSpec& spec) {
   Study st{spec.name, spec.law, {}, {}, linearize(sc.plant.body, spec.law), inertia_bound_formula(spec.law),
            inertia_bound_bisection(sc.plant.body.J_B, spec.law), std::nullopt};
   PlantWorkspace ws(sc.plant);
-  st.run = simulate(sc.plant, spec.law, initial_state(spec.law, sc.q0_BN, sc.w0_BN_B), sc.integrator, ws);
+  st.run = simulate(sc.plant, spec.law, initial_state(spec.law, sc.q0_NB, sc.w0_NB_B), sc.integrator, ws);
   st.metrics = compute_metrics(st.run, sc.settling);
   if (const auto* g = std::get_if<VelocityFreePd>(&spec.law)) {
     const double V0 = lyapunov(sc.plant.body, *g, st.run.samples.front().s);

@@ -1,6 +1,6 @@
 #include "kanedyn/dynamics/simulate.hpp"
 
-#include "kanedyn/dynamics/integrate.hpp"
+#include "kanedyn/integrate/integrator.hpp"
 #include "kanedyn/kane/configuration.hpp"
 
 #include <algorithm>
@@ -57,7 +57,7 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
   ws.state.parameters = initial.parameters;
   set_mode(eq, ws, active_mode(eq));
 
-  IntegratorSettings settings;
+  integrate::Settings settings;
   settings.method = spec.method;
   settings.rtol = spec.rtol;
   settings.atol = spec.atol;
@@ -65,17 +65,18 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
   const double t0 = initial.t, t_end = initial.t + spec.duration;
   settings.t_end = t_end;
   Eigen::VectorXd projected(static_cast<Index>(eq.state_size()));
-  if (s.num_constraints() > 0 || !eq.rows().empty())
-    settings.project = [&](double t, double* y) {
+  // CVODE's projection with bdf; rk4 and adams drift and are projected between outputs below.
+  if (spec.method == integrate::Method::bdf && (s.num_constraints() > 0 || !eq.rows().empty()))
+    settings.post_step = [&](double t, double* y, double*) {
       projected = Eigen::Map<const Eigen::VectorXd>(y, projected.size());
       project(eq, ws, t, projected);
       std::copy(projected.data(), projected.data() + projected.size(), y);
     };
-  RootFunctions roots;
+  integrate::RootFunctions roots;
   roots.count = num_roots(eq);
   roots.direction = root_directions(eq);
   roots.evaluate = [&](double t, const double* y, double* g) { evaluate_roots(eq, ws, t, y, g); };
-  auto integrator = make_integrator(
+  auto integrator = integrate::make_integrator(
       settings, eq.state_size(), [&](double t, const double* y, double* yd) { evaluate_rhs(eq, ws, t, y, yd); }, roots);
 
   Result res;

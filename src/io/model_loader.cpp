@@ -836,9 +836,9 @@ class Loader {
     check_keys(in, {"method", "rtol", "atol", "step"}, "integrator", file_);
     if (const YAML::Node& m = in["method"]) {
       const std::string method = m.as<std::string>();
-      if (method == "bdf") s.method = model::IntegratorMethod::bdf;
-      else if (method == "adams") s.method = model::IntegratorMethod::adams;
-      else if (method == "rk4") s.method = model::IntegratorMethod::rk4;
+      if (method == "bdf") s.method = integrate::Method::bdf;
+      else if (method == "adams") s.method = integrate::Method::adams;
+      else if (method == "rk4") s.method = integrate::Method::rk4;
       else throw Error(at(m), "integrator method '" + method + "': expected 'bdf', 'adams' or 'rk4'");
     }
     auto positive = [&](const char* key, double& out) {
@@ -849,7 +849,7 @@ class Loader {
     positive("rtol", s.rtol);
     positive("atol", s.atol);
     positive("step", s.step);
-    if (s.method != model::IntegratorMethod::rk4 && in["step"])
+    if (s.method != integrate::Method::rk4 && in["step"])
       throw Error(at(in["step"]), "integrator step: only the fixed-step method rk4 takes 'step:' (bdf and adams choose their own steps from rtol, atol)");
   }
 

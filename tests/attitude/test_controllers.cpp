@@ -1,5 +1,5 @@
 // Equilibria under a constant disturbance, and gain validation.
-#include "kanedyn/attitude/integrate.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 #include "kanedyn/attitude/linearization.hpp"
 
 #include <gtest/gtest.h>

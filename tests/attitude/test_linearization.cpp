@@ -1,6 +1,6 @@
 // Linearization of the four laws, and the inertia bound J_max of the integral laws: formula,
 // eigenvalue bisection, and the behaviour of linear and nonlinear runs on either side of it.
-#include "kanedyn/attitude/integrate.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 #include "kanedyn/attitude/linearization.hpp"
 #include "kanedyn/attitude/monte_carlo.hpp"
 

@@ -11,7 +11,7 @@ using namespace kanedyn::attitude;
 
 namespace {
 template <class M>
-concept HasRate = requires(M m) { m.w_BN_B; };
+concept HasRate = requires(M m) { m.w_NB_B; };
 template <class Law, class M>
 concept AcceptsMeasurement = requires(Law l, M m, ControllerState s) { evaluate(l, m, s); };
 }  // namespace

@@ -37,7 +37,7 @@ TEST(Metrics, PeakTorqueAndEffortAgreeBetweenIntegrators) {
   const StateVector s0 = initial_state(law, from_axis_angle(Vector3d(1, 1, 1), 2.0), Vector3d(0.05, -0.05, 0.02));
   PlantWorkspace ws(p);
   const Trajectory a = simulate(p, law, s0, {Method::rk4, 100, 0.01, 0, 1}, ws);
-  const Trajectory b = simulate(p, law, s0, {Method::cvode, 100, 0.01, 1e-10, 1}, ws);
+  const Trajectory b = simulate(p, law, s0, {Method::bdf, 100, 0.01, 1e-10, 1}, ws);
   EXPECT_NEAR(a.effort / b.effort, 1, 1e-4);
   EXPECT_NEAR(a.peak_torque / b.peak_torque, 1, 1e-4);
   // At t = 0, y = 0 and ξ = 0, so u(0) = -kp ε(0): the peak is at least kp max|ε_i(0)| = sin(1)/√3.

@@ -22,10 +22,10 @@ TEST(MonteCarlo, CasesFollowTheirDistributions) {
     EXPECT_GE(l[0], 5 - 1e-9);
     EXPECT_LE(l[2], 60 + 1e-9);
     EXPECT_LE(l[2], l[0] + l[1] + 1e-9);  // triangle inequality of a rigid body
-    EXPECT_LE(c.w0_BN_B.cwiseAbs().maxCoeff(), 0.05);
+    EXPECT_LE(c.w0_NB_B.cwiseAbs().maxCoeff(), 0.05);
     EXPECT_LE(c.d_B.cwiseAbs().maxCoeff(), 0.005);
-    EXPECT_NEAR(norm(c.q0_BN), 1, 1e-15);
-    const Eigen::Vector4d q(c.q0_BN.eta, c.q0_BN.eps.x(), c.q0_BN.eps.y(), c.q0_BN.eps.z());
+    EXPECT_NEAR(norm(c.q0_NB), 1, 1e-15);
+    const Eigen::Vector4d q(c.q0_NB.eta, c.q0_NB.eps.x(), c.q0_NB.eps.y(), c.q0_NB.eps.z());
     mean_sq += q.cwiseAbs2() / n;
   }
   // Uniform on SO(3) = uniform on S³ (up to sign): E[q_i²] = 1/4 with Var[q_i²] = 1/8 - 1/16, so

@@ -1,6 +1,6 @@
 // The plant and the integrators: invariants of torque-free motion, order of RK4, CVODE agreement,
 // |q| kept at 1, disturbances and saturation.
-#include "kanedyn/attitude/integrate.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 
 #include <gtest/gtest.h>
 
@@ -61,7 +61,7 @@ TEST(Plant, Rk4ConvergesAtFourthOrder) {
 TEST(Plant, CvodeConservesInvariantsAndAgreesWithRk4) {
   const Plant p = free_plant();
   const StateVector s0 = tumbling();
-  const Trajectory c = run(p, kTorqueFree, s0, {Method::cvode, 100, 0.01, 1e-10, 1.0});
+  const Trajectory c = run(p, kTorqueFree, s0, {Method::bdf, 100, 0.01, 1e-10, 1.0});
   // Local error control at 1e-10 over a few thousand steps: 1e-7 relative is a conservative bound
   // on the accumulated error (the measured figure is ~1e-9).
   for (const Sample& s : c.samples) {

@@ -51,8 +51,8 @@ TEST(Scenario, ExampleLoads) {
   EXPECT_EQ(s.integrator.method, Method::rk4);
   EXPECT_DOUBLE_EQ(s.integrator.step, 0.01);
   EXPECT_DOUBLE_EQ(s.plant.body.J_B(0, 1), 1.2);
-  EXPECT_NEAR(s.q0_BN.eta, std::cos(1.0), 1e-15);
-  EXPECT_NEAR(s.q0_BN.eps.x(), std::sin(1.0) / std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(s.q0_NB.eta, std::cos(1.0), 1e-15);
+  EXPECT_NEAR(s.q0_NB.eps.x(), std::sin(1.0) / std::sqrt(3.0), 1e-15);
   EXPECT_DOUBLE_EQ(s.plant.disturbance.constant.y(), -0.003);
 }
 
@@ -65,11 +65,11 @@ TEST(Scenario, AttitudeForms) {
                          "{mrp: [0, 0, 0.41421356237309503]}", "{euler: {sequence: zyx, angles: [1.5707963267948966, 0, 0]}}"};
   for (const char* f : forms) {
     const Scenario s = load_scenario_from_string(kHeader + "  initial: " + f + "\n" + rest, "forms.yaml");
-    EXPECT_NEAR(s.q0_BN.eta, std::sqrt(0.5), 1e-15) << f;
-    EXPECT_NEAR(s.q0_BN.eps.z(), std::sqrt(0.5), 1e-15) << f;
+    EXPECT_NEAR(s.q0_NB.eta, std::sqrt(0.5), 1e-15) << f;
+    EXPECT_NEAR(s.q0_NB.eps.z(), std::sqrt(0.5), 1e-15) << f;
   }
   const Scenario cv = load_scenario_from_string(kHeader + "  tolerance: 1e-8\n" + rest, "cvode.yaml");
-  EXPECT_EQ(cv.integrator.method, Method::cvode);
+  EXPECT_EQ(cv.integrator.method, Method::bdf);
 }
 
 TEST(Scenario, ErrorsNameLineKeyAndExpectation) {

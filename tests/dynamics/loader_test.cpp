@@ -50,7 +50,7 @@ simulate:
   EXPECT_EQ(d.loads.forces.size(), 1u);
   EXPECT_EQ(d.loads.springs[0].point_b, "P");
   ASSERT_TRUE(d.simulate);
-  EXPECT_EQ(d.simulate->method, model::IntegratorMethod::rk4);
+  EXPECT_EQ(d.simulate->method, integrate::Method::rk4);
   EXPECT_DOUBLE_EQ(d.simulate->step, 0.001);
   EXPECT_DOUBLE_EQ(d.simulate->output, 0.002);  // duration / 1000 by default
   EXPECT_EQ(d.simulate->contacts[0].point_b, "O");  // a one-point contact strikes the fixed point

@@ -6,7 +6,7 @@
 
 namespace kanedyn::attitude {
 
-// [η, ε (3), ω_BN_B (3), filter x (3), integral ξ (3)]; unused controller states stay zero.
+// [η, ε (3) of q_NB, ω_NB_B (3), filter x (3), integral ξ (3)]; unused controller states stay zero.
 using StateVector = Eigen::Matrix<double, 13, 1>;
 namespace slot {
 constexpr int eta = 0, eps = 1, w = 4, x = 7, xi = 10;
@@ -16,14 +16,14 @@ inline Quaternion quaternion_of(const StateVector& s) { return {s[slot::eta], s.
 inline ControllerState controller_state_of(const StateVector& s) {
   return {s.segment<3>(slot::x), s.segment<3>(slot::xi)};
 }
-inline StateVector pack(const Quaternion& q_BN, const Eigen::Vector3d& w_BN_B, const ControllerState& c) {
+inline StateVector pack(const Quaternion& q_NB, const Eigen::Vector3d& w_NB_B, const ControllerState& c) {
   StateVector s;
-  s << q_BN.eta, q_BN.eps, w_BN_B, c.x, c.xi;
+  s << q_NB.eta, q_NB.eps, w_NB_B, c.x, c.xi;
   return s;
 }
 // Plant at q0, ω0 with the law's initial controller state.
-inline StateVector initial_state(const Controller& law, const Quaternion& q0_BN, const Eigen::Vector3d& w0_BN_B) {
-  return pack(q0_BN, w0_BN_B, initial_controller_state(law, q0_BN));
+inline StateVector initial_state(const Controller& law, const Quaternion& q0_NB, const Eigen::Vector3d& w0_NB_B) {
+  return pack(q0_NB, w0_NB_B, initial_controller_state(law, q0_NB));
 }
 
 struct Evaluation {

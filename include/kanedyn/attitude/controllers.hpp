@@ -13,16 +13,18 @@
 
 namespace kanedyn::attitude {
 
-// What a velocity-free controller may read: time and attitude.
+// The laws regulate B onto the target (reference) frame R: they read the attitude error q_RB and
+// drive it to the identity. R is at rest in N, so ω of B relative to R is w_NB_B.
+// What a velocity-free controller may read: time and attitude error.
 struct AttitudeMeasurement {
   double t;
-  Quaternion q_BN;
+  Quaternion q_RB;
 };
 // What a full-state controller reads.
 struct FullStateMeasurement {
   double t;
-  Quaternion q_BN;
-  Eigen::Vector3d w_BN_B;
+  Quaternion q_RB;
+  Eigen::Vector3d w_NB_B;
 };
 
 // Dynamic states of the laws: passivity filter x (y = x + b ε) and integral ξ of ε. A law uses
@@ -65,34 +67,36 @@ inline Eigen::Vector3d G_transpose_times(const Quaternion& q, const Eigen::Vecto
 }
 
 inline ControllerOutput evaluate(const FullStatePd& c, const FullStateMeasurement& m, const ControllerState&) {
-  return {-c.kp * m.q_BN.eps - c.kd * m.w_BN_B, {}};
+  return {-c.kp * m.q_RB.eps - c.kd * m.w_NB_B, {}};
 }
 inline ControllerOutput evaluate(const FullStatePid& c, const FullStateMeasurement& m, const ControllerState& s) {
-  ControllerOutput out{-c.kp * m.q_BN.eps - c.kd * m.w_BN_B - c.ki * s.xi, {}};
-  out.rate.xi = m.q_BN.eps;
+  ControllerOutput out{-c.kp * m.q_RB.eps - c.kd * m.w_NB_B - c.ki * s.xi, {}};
+  out.rate.xi = m.q_RB.eps;
   return out;
 }
 inline ControllerOutput evaluate(const VelocityFreePd& c, const AttitudeMeasurement& m, const ControllerState& s) {
-  const Eigen::Vector3d y = s.x + c.b * m.q_BN.eps;
-  ControllerOutput out{-c.kp * m.q_BN.eps - 0.5 * c.kd * G_transpose_times(m.q_BN, y), {}};
+  const Eigen::Vector3d y = s.x + c.b * m.q_RB.eps;
+  ControllerOutput out{-c.kp * m.q_RB.eps - 0.5 * c.kd * G_transpose_times(m.q_RB, y), {}};
   out.rate.x = -c.a * y;
   return out;
 }
 inline ControllerOutput evaluate(const VelocityFreePi& c, const AttitudeMeasurement& m, const ControllerState& s) {
-  const Eigen::Vector3d y = s.x + c.b * m.q_BN.eps;
-  ControllerOutput out{-c.kp * m.q_BN.eps - c.ki * s.xi - 0.5 * c.kd * G_transpose_times(m.q_BN, y), {}};
+  const Eigen::Vector3d y = s.x + c.b * m.q_RB.eps;
+  ControllerOutput out{-c.kp * m.q_RB.eps - c.ki * s.xi - 0.5 * c.kd * G_transpose_times(m.q_RB, y), {}};
   out.rate.x = -c.a * y;
-  out.rate.xi = m.q_BN.eps;
+  out.rate.xi = m.q_RB.eps;
   return out;
 }
 
 // The only place a measurement is made from the true state: a law gets exactly its Measurement.
+// The target frame R of kanedyn's scenarios is N itself (q_NR = identity), so q_RB = q_NB.
 template <class Law>
-typename Law::Measurement measure(double t, const Quaternion& q_BN, const Eigen::Vector3d& w_BN_B) {
+typename Law::Measurement measure(double t, const Quaternion& q_NB, const Eigen::Vector3d& w_NB_B) {
+  const Quaternion& q_RB = q_NB;
   if constexpr (std::is_same_v<typename Law::Measurement, AttitudeMeasurement>)
-    return AttitudeMeasurement{t, q_BN};
+    return AttitudeMeasurement{t, q_RB};
   else
-    return FullStateMeasurement{t, q_BN, w_BN_B};
+    return FullStateMeasurement{t, q_RB, w_NB_B};
 }
 
 // "full-state-pd", "full-state-pid", "velocity-free-pd", "velocity-free-pi".
@@ -109,7 +113,7 @@ std::optional<GainProblem> gain_problem(const Controller& c);
 void validate_gains(const Controller& c);  // throws kanedyn::Error with the problem's message
 
 // Controller state at t = 0: x(0) = -b ε(0), so that y(0) = 0; ξ(0) = 0.
-ControllerState initial_controller_state(const Controller& c, const Quaternion& q0_BN);
+ControllerState initial_controller_state(const Controller& c, const Quaternion& q0_NB);
 
 // J_max from Routh–Hurwitz on the per-axis characteristic polynomial (docs/attitude.md):
 //   full-state PID:    kd kp / ki

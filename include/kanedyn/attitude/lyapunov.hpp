@@ -3,7 +3,7 @@
 #pragma once
 
 #include "kanedyn/attitude/closed_loop.hpp"
-#include "kanedyn/attitude/integrate.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 
 #include <vector>
 

@@ -1,7 +1,7 @@
 // Performance figures of one run.
 #pragma once
 
-#include "kanedyn/attitude/integrate.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 
 #include <optional>
 

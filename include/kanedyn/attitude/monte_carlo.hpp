@@ -2,7 +2,7 @@
 // results do not depend on the number of threads, and every law sees the same cases.
 #pragma once
 
-#include "kanedyn/attitude/integrate.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 #include "kanedyn/attitude/metrics.hpp"
 
 #include <array>
@@ -24,8 +24,8 @@ struct MonteCarloSpec {
 
 struct MonteCarloCase {
   Eigen::Matrix3d J_B;   // R diag(λ) Rᵀ with R uniform on SO(3)
-  Quaternion q0_BN;      // uniform on SO(3) (normalized 4-D Gaussian)
-  Eigen::Vector3d w0_BN_B;
+  Quaternion q0_NB;      // uniform on SO(3) (normalized 4-D Gaussian)
+  Eigen::Vector3d w0_NB_B;
   Eigen::Vector3d d_B;
 };
 MonteCarloCase random_case(const MonteCarloSpec& spec, long index);

@@ -1,6 +1,6 @@
 // Attitude representations and conversions. One convention throughout (docs/attitude.md):
-// q_NB = (η, ε) is a unit quaternion, scalar first, Hamilton product, giving the orientation of the
-// body frame B relative to the target frame N: v_N = R_NB v_B with R_NB = rotation_matrix(q_NB).
+// q_NB = (η, ε) is a unit quaternion, scalar first, Hamilton product, giving the orientation of
+// frame B relative to frame N (monogram order): v_N = R_NB v_B with R_NB = rotation_matrix(q_NB).
 // q and -q are the same attitude. Other tools' conventions enter only through explicit options.
 #pragma once
 

@@ -3,7 +3,7 @@
 // line and column, the offending key and what was expected.
 #pragma once
 
-#include "kanedyn/attitude/integrate.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 #include "kanedyn/attitude/metrics.hpp"
 #include "kanedyn/attitude/monte_carlo.hpp"
 
@@ -20,8 +20,8 @@ struct ControllerSpec {
 struct Scenario {
   std::string file, name;
   Plant plant;
-  Quaternion q0_BN;
-  Eigen::Vector3d w0_BN_B = Eigen::Vector3d::Zero();
+  Quaternion q0_NB;
+  Eigen::Vector3d w0_NB_B = Eigen::Vector3d::Zero();
   IntegratorOptions integrator;
   SettlingThreshold settling;
   MonteCarloSpec monte_carlo;  // ranges; runs and seed come from the command line

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "kanedyn/error.hpp"
+#include "kanedyn/integrate/method.hpp"
 #include "kanedyn/symbolic/symbols.hpp"
 
 #include <ginac/ginac.h>
@@ -158,8 +159,6 @@ struct Loads {
   bool empty() const { return !gravity && forces.empty() && torques.empty() && springs.empty(); }
 };
 
-enum class IntegratorMethod { bdf, adams, rk4 };
-
 // A unilateral contact: gap(q, t) >= 0. Closing at gap = 0 is an impact between point_a and
 // point_b (the inertial origin unless given); `normal` is the direction in which A leaves B (the
 // gap grows), A receives +lambda n. Below `rest_speed` after the impact the contact becomes the
@@ -191,7 +190,7 @@ struct Event {
 struct SimulateSpec {
   double duration = 0;
   double output = 0;  // sample interval of the time series; 0: duration / 1000
-  IntegratorMethod method = IntegratorMethod::bdf;
+  integrate::Method method = integrate::Method::bdf;
   double rtol = 1e-8, atol = 1e-10;
   double step = 0;    // rk4 step; 0: output / 10
   std::vector<std::string> active;  // names of events' constraints that are in force at the start

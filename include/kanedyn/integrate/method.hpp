@@ -1,0 +1,10 @@
+// The integration methods of kanedyn/integrate, on their own so that descriptions (model files,
+// scenarios) can name one without the integrator's interface.
+#pragma once
+
+namespace kanedyn::integrate {
+
+// bdf, adams: SUNDIALS CVODE (variable step, error control); rk4: fixed-step classical RK4.
+enum class Method { bdf, adams, rk4 };
+
+}  // namespace kanedyn::integrate

@@ -1,0 +1,94 @@
+// The integrator layer's hooks on problems with closed-form solutions: the observer sees every
+// accepted step, the post-step hook keeps a state on its manifold, roots are found where the
+// solution crosses zero, also when CVODE steps past a root beyond the requested stop.
+#include "kanedyn/error.hpp"
+#include "kanedyn/integrate/integrator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace kanedyn::integrate;
+
+namespace {
+// x' = -y, y' = x: the unit circle, angle = t.
+const Function kRotation = [](double, const double* y, double* f) {
+  f[0] = -y[1];
+  f[1] = y[0];
+};
+
+Settings settings(Method m) {
+  Settings s;
+  s.method = m;
+  s.rtol = s.atol = 1e-10;
+  s.step = 0.01;
+  s.t_end = 10;
+  return s;
+}
+}  // namespace
+
+TEST(Integrator, ObserverAndPostStepOnTheCircle) {
+  for (const Method m : {Method::rk4, Method::bdf}) {
+    Settings s = settings(m);
+    long seen = 0;
+    double t_last = 0, max_off = 0;
+    s.post_step = [](double, double* y, double*) {
+      const double n = std::hypot(y[0], y[1]);
+      y[0] /= n, y[1] /= n;
+    };
+    s.observer = [&](double t, const double* y) {
+      ++seen;
+      EXPECT_GT(t, t_last);  // accepted steps only, in order
+      t_last = t;
+      max_off = std::max(max_off, std::abs(std::hypot(y[0], y[1]) - 1));
+    };
+    auto integrator = make_integrator(s, 2, kRotation, {});
+    Eigen::VectorXd y(2);
+    y << 1, 0;
+    integrator->reset(0, y);
+    std::vector<int> roots;
+    EXPECT_DOUBLE_EQ(integrator->advance(10, y, roots), 10);
+    EXPECT_EQ(seen, integrator->steps);
+    EXPECT_DOUBLE_EQ(t_last, 10);
+    // The hook ran on every observed state: |y| = 1 to round-off (a few ulps of 1).
+    EXPECT_LT(max_off, 1e-15);
+    // On the circle only the phase can be wrong: RK4 at h = 0.01 errs ~h^4 t / 120 ~ 1e-9 over 10
+    // rad; CVODE at 1e-10 tolerances about 1e-8 after 10 rad.
+    EXPECT_NEAR(y[0], std::cos(10.0), 1e-7);
+    EXPECT_NEAR(y[1], std::sin(10.0), 1e-7);
+  }
+}
+
+TEST(Integrator, RootsWithAnObserverAreFoundAndNotLost) {
+  // y' = 1 from y(0) = -(0.5 + 1e-6): root just after the first stop 0.5. CVODE takes large steps
+  // on a linear problem, so its step across 0.5 also crosses the root: the root must come back
+  // on the next advance, y(0.5) interpolated meanwhile.
+  for (const Method m : {Method::rk4, Method::bdf, Method::adams}) {
+    Settings s = settings(m);
+    long seen = 0;
+    s.observer = [&](double, const double*) { ++seen; };
+    RootFunctions g{1, {0}, [](double, const double* y, double* out) { out[0] = y[0]; }};
+    auto integrator = make_integrator(s, 1, [](double, const double*, double* f) { f[0] = 1; }, g);
+    Eigen::VectorXd y(1);
+    y << -(0.5 + 1e-6);
+    integrator->reset(0, y);
+    std::vector<int> roots;
+    EXPECT_DOUBLE_EQ(integrator->advance(0.5, y, roots), 0.5);
+    EXPECT_EQ(roots, std::vector<int>{0});
+    EXPECT_NEAR(y[0], -1e-6, 1e-12);  // exact for every method on a linear solution, to round-off
+    const double t = integrator->advance(1.0, y, roots);
+    EXPECT_EQ(roots, std::vector<int>{1});
+    // CVODE's root finder stops within its tolerance 100 ulp(t) + |h| 1e-14 (rootfinding docs);
+    // RK4's bisection brackets the crossing to 4e-16 (|t| + h).
+    EXPECT_NEAR(t, 0.5 + 1e-6, 1e-12);
+    EXPECT_NEAR(y[0], 0, 1e-12);
+    EXPECT_GT(seen, 0);
+  }
+}
+
+TEST(Integrator, AdamsRefusesAPostStepHook) {
+  Settings s = settings(Method::adams);
+  s.post_step = [](double, double*, double*) {};
+  EXPECT_THROW(make_integrator(s, 2, kRotation, {}), kanedyn::Error);
+  EXPECT_THROW(make_integrator(Settings{Method::rk4}, 2, kRotation, {}), kanedyn::Error);  // rk4 without a step
+}
