@@ -1,7 +1,8 @@
 #include "kanedyn/attitude/scenario.hpp"
 
-#include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/symbolic/symbols.hpp"
+#include "kanedyn/io/suggest.hpp"
+#include "kanedyn/io/yaml.hpp"
+#include "kanedyn/model/validate.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -99,6 +100,7 @@ class Reader {
       if (!n.IsSequence() || n.size() != 3) throw Error(at(n), what + " must have 3 rows");
       for (int i = 0; i < 3; ++i) J.row(i) = vector3(n[i], "inertia row " + std::to_string(i + 1)).transpose();
     }
+    if (const std::string problem = model::inertia_problem(J); !problem.empty()) throw Error(at(n), "inertia" + problem);
     try {
       return make_rigid_body(J);
     } catch (const Error& e) {
@@ -223,11 +225,9 @@ class Reader {
                                                                 {"full-state-pid", {"kp", "kd", "ki"}},
                                                                 {"velocity-free-pd", {"kp", "kd", "a", "b"}},
                                                                 {"velocity-free-pi", {"kp", "kd", "ki", "a", "b"}}};
-    if (!gains.count(type)) {
-      const std::string near = symbolic::nearest_of(type, types);
-      throw Error(at(n["type"]), "unknown controller type '" + type + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
+    if (!gains.count(type))
+      throw Error(at(n["type"]), "unknown controller type '" + type + "'" + io::did_you_mean(type, types) +
                                      " (expected one of: full-state-pd, full-state-pid, velocity-free-pd, velocity-free-pi)");
-    }
     ControllerSpec spec;
     spec.name = n["name"] ? n["name"].as<std::string>() : type;
     const std::string what = "controller '" + spec.name + "' (" + type + ")";

@@ -2,13 +2,12 @@
 // the line and column, the offending name and what was expected.
 #pragma once
 
+#include "kanedyn/io/yaml.hpp"
 #include "kanedyn/model/description.hpp"
 
 #include <string>
 #include <utility>
 #include <vector>
-
-namespace YAML { class Node; }
 
 namespace kanedyn::io {
 
@@ -20,14 +19,5 @@ Overrides parse_overrides(const std::vector<std::string>& assignments);
 model::Description load_model(const std::string& path, const Overrides& overrides = {});
 model::Description load_model_from_string(const std::string& yaml, const std::string& name_for_errors,
                                           const Overrides& overrides = {});
-
-// Building blocks shared with the loaders of other sections (simulate, attitude scenarios).
-// Parses YAML text; a syntax error becomes a kanedyn::Error at its line and column.
-YAML::Node parse_yaml(const std::string& text, const std::string& file);
-Location location_of(const YAML::Node& node, const std::string& file);
-// Keys of `node` not in `allowed` are errors naming the nearest allowed key.
-void check_keys(const YAML::Node& node, const std::vector<std::string>& allowed, const std::string& what,
-                const std::string& file);
-double read_number(const YAML::Node& node, const std::string& what, const std::string& file);
 
 }  // namespace kanedyn::io

@@ -1,0 +1,23 @@
+// Physical checks on numeric mass properties and impact laws, shared by every reader (model files,
+// attitude scenarios) so a body is judged the same wherever it is described. Each returns "" when
+// the value is physical, otherwise the rule it breaks, worded to follow the quantity's name
+// ("inertia of body 'B'" + " is not positive definite ..."); the reader adds the location.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace kanedyn::model {
+
+// A central inertia matrix: symmetric (to 1e-9 of its largest entry), positive definite, and its
+// principal moments obey the triangle inequality I3 <= I1 + I2 (equality for a lamina).
+std::string inertia_problem(const Eigen::Matrix3d& I);
+
+// " must be positive" unless m > 0 (and not NaN).
+std::string mass_problem(double m);
+
+// ": restitution must lie in [0, 1]" unless 0 <= e <= 1 (0 plastic ... 1 elastic).
+std::string restitution_problem(double e);
+
+}  // namespace kanedyn::model

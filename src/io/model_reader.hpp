@@ -1,0 +1,102 @@
+// Internal to the model loader (not installed): the reader of one model file. Its members are
+// defined by stage: yaml_primitives.cpp (expressions, vectors, names, numbers),
+// mechanism_sections.cpp (parameters ... state), impulse_section.cpp, loads_section.cpp,
+// simulate_section.cpp, and model_loader.cpp (the order of the sections).
+#pragma once
+
+#include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/symbolic/parse.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace kanedyn::io::detail {
+
+using model::Description;
+using model::Expr;
+using symbolic::Kind;
+using symbolic::mask;
+
+// What an expression of each role may depend on.
+constexpr symbolic::KindMask kGeometry = mask(Kind::coordinate) | mask(Kind::time) | mask(Kind::parameter) |
+                                         mask(Kind::definition) | mask(Kind::constant);
+constexpr symbolic::KindMask kConstant = mask(Kind::parameter) | mask(Kind::definition) | mask(Kind::constant);
+
+class ModelReader {
+ public:
+  ModelReader(std::string file, const Overrides& overrides);
+  Description load(const YAML::Node& root);
+
+ private:
+  std::string file_;
+  Description d_;                                                  // filled section by section
+  std::vector<std::tuple<std::string, double, bool>> overrides_;  // name, value, used
+
+  // ---- primitives (yaml_primitives.cpp) ----
+  Location at(const YAML::Node& n) const { return location_of(n, file_); }
+  // The --set value for `name` (marking it used), or nullptr.
+  const double* override_for(const std::string& name);
+  Expr expression(const YAML::Node& node, symbolic::KindMask allowed, const std::string& what);
+  model::Vector vector(const YAML::Node& node, const YAML::Node& frame, symbolic::KindMask allowed, const std::string& what);
+  std::array<double, 3> unit_axis(const YAML::Node& node, const std::string& what);
+  // The name in `node`, which must be one of `names`; otherwise an error with the nearest one.
+  std::string known_name(const YAML::Node& node, const std::vector<std::string>& names, const std::string& kind,
+                         const std::string& what);
+  template <typename Item>
+  static std::vector<std::string> names_of(const std::vector<Item>& items) {
+    std::vector<std::string> names;
+    for (const auto& item : items) names.push_back(item.name);
+    return names;
+  }
+  std::string frame_name(const YAML::Node& node, const std::string& what) { return known_name(node, names_of(d_.frames), "frame", what); }
+  std::string point_name(const YAML::Node& node, const std::string& what) { return known_name(node, names_of(d_.points), "point", what); }
+  std::string speed_name(const YAML::Node& node, const std::string& what) { return known_name(node, d_.speed_names, "speed", what); }
+  std::string body_name(const YAML::Node& node, const std::string& what) { return known_name(node, names_of(d_.bodies), "body", what); }
+  void add_symbol(const YAML::Node& where, const std::string& name, const GiNaC::ex& value, Kind kind, int index = -1);
+  // The value of a constant expression at the parameter values.
+  double value_of(const Expr& e);
+  void required(const YAML::Node& map, const char* key, const std::string& what, const std::string& form);
+
+  // ---- the mechanism (mechanism_sections.cpp) ----
+  void parameters(const YAML::Node& node);
+  void coordinates(const YAML::Node& node);
+  void add_speed(const YAML::Node& where, const std::string& name);
+  void speed_names(const YAML::Node& root);
+  void definitions(const YAML::Node& node);
+  model::Rotation rotation(const YAML::Node& node, const std::string& what);
+  std::vector<std::size_t> topological(const std::vector<std::string>& names, const std::vector<std::string>& deps,
+                                       const std::vector<Location>& where, const std::string& kind,
+                                       const std::vector<std::string>& known_before);
+  void frames(const YAML::Node& node);
+  void points(const YAML::Node& node);
+  void speed_definitions(const YAML::Node& root);
+  static bool has_body_node(const YAML::Node& root, const std::string& name);
+  Expr mass(const YAML::Node& node, const std::string& what);
+  void particles(const YAML::Node& node);
+  void bodies(const YAML::Node& node);
+  void inertia(const YAML::Node& node, model::Body& b, const std::string& what);
+  std::vector<model::Constraint> constraint_list(const YAML::Node& node, const std::string& kind, symbolic::KindMask allowed,
+                                                 std::size_t first_number);
+  model::ConstraintSet constraint_set(const YAML::Node& node, const std::string& what, bool is_base);
+  void state(const YAML::Node& node);
+
+  // ---- impulse: (impulse_section.cpp) ----
+  void impulse(const YAML::Node& node);
+
+  // ---- loads: (loads_section.cpp) ----
+  void loads(const YAML::Node& node);
+
+  // ---- simulate: (simulate_section.cpp) ----
+  void simulate(const YAML::Node& node);
+  void integrator(const YAML::Node& in, model::SimulateSpec& s);
+  std::string fixed_point();
+  model::Contact contact(const YAML::Node& v, std::size_t i);
+  model::Event event(const YAML::Node& v, std::size_t i, const YAML::Node& all);
+};
+
+}  // namespace kanedyn::io::detail

@@ -1,0 +1,54 @@
+#include "kanedyn/io/yaml.hpp"
+
+#include "kanedyn/io/suggest.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace kanedyn::io {
+
+Location location_of(const YAML::Node& node, const std::string& file) {
+  const YAML::Mark m = node.Mark();
+  if (m.line < 0) return Location{file, 0, 0};
+  return Location{file, m.line + 1, m.column + 1};
+}
+
+void check_keys(const YAML::Node& node, const std::vector<std::string>& allowed, const std::string& what,
+                const std::string& file) {
+  std::vector<std::string> seen;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw Error(location_of(kv.first, file), "unknown key '" + key + "' in " + what + did_you_mean(key, allowed) +
+                                                   " (expected one of: " + list + ")");
+    }
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw Error(location_of(kv.first, file), "key '" + key + "' is given twice in " + what);
+    seen.push_back(key);
+  }
+}
+
+double read_number(const YAML::Node& node, const std::string& what, const std::string& file) {
+  if (!node.IsScalar()) throw Error(location_of(node, file), what + " must be a number");
+  const std::string text = node.Scalar();
+  char* end = nullptr;
+  double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    throw Error(location_of(node, file), what + " must be a finite number, got '" + text + "'");
+  return v;
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(Location{file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
+  }
+}
+
+}  // namespace kanedyn::io

@@ -1,0 +1,93 @@
+// YAML primitives of the model reader: located expressions, vectors, unit axes, known names,
+// symbols and constant values. (The public building blocks shared with other readers are in
+// yaml.cpp.)
+#include "model_reader.hpp"
+
+#include "kanedyn/io/suggest.hpp"
+
+#include <cmath>
+
+namespace kanedyn::io::detail {
+
+const double* ModelReader::override_for(const std::string& name) {
+  for (auto& [n, v, used] : overrides_)
+    if (n == name) {
+      used = true;
+      return &v;
+    }
+  return nullptr;
+}
+
+Expr ModelReader::expression(const YAML::Node& node, symbolic::KindMask allowed, const std::string& what) {
+  if (!node || !node.IsScalar()) throw Error(at(node), what + " must be an expression (a string or a number)");
+  symbolic::ParseContext ctx{&d_.symbols, at(node), allowed, what};
+  // A quoted scalar's mark is at the quote; the expression starts one column later.
+  if (node.Tag() == "!") ctx.where.column += 1;
+  Expr e{symbolic::parse(node.Scalar(), ctx), node.Scalar(), at(node)};
+  // Definitions are inlined, so check what they brought in too.
+  auto forbid = [&](const std::vector<GiNaC::symbol>& syms, Kind kind, const std::vector<std::string>& names) {
+    if (allowed & mask(kind)) return;
+    for (std::size_t i = 0; i < syms.size(); ++i)
+      if (e.value.has(syms[i]))
+        throw Error(e.where, what + " may not depend on " + symbolic::kind_name(kind) + " '" + names[i] +
+                                 "' (it enters through a definition) in \"" + e.text + "\"");
+  };
+  forbid(d_.speeds, Kind::speed, d_.speed_names);
+  std::vector<std::string> rate_names;
+  for (const auto& n : d_.coordinate_names) rate_names.push_back(n + "'");
+  forbid(d_.rates, Kind::rate, rate_names);
+  forbid(d_.coordinates, Kind::coordinate, d_.coordinate_names);
+  if (!(allowed & mask(Kind::time)) && e.value.has(d_.time))
+    throw Error(e.where, what + " may not depend on time 't' in \"" + e.text + "\"");
+  return e;
+}
+
+model::Vector ModelReader::vector(const YAML::Node& node, const YAML::Node& frame, symbolic::KindMask allowed,
+                                  const std::string& what) {
+  if (!node || !node.IsSequence() || node.size() != 3)
+    throw Error(at(node), what + " must be a list of 3 components [x, y, z]");
+  model::Vector v;
+  for (std::size_t i = 0; i < 3; ++i)
+    v.components[i] = expression(node[i], allowed, what + " component " + std::to_string(i + 1));
+  v.where = at(node);
+  if (frame) v.frame = frame_name(frame, what);
+  return v;
+}
+
+std::array<double, 3> ModelReader::unit_axis(const YAML::Node& node, const std::string& what) {
+  if (!node || !node.IsSequence() || node.size() != 3)
+    throw Error(at(node), what + " must be a list of 3 numbers [x, y, z]");
+  std::array<double, 3> a{};
+  double n2 = 0;
+  for (std::size_t i = 0; i < 3; ++i) n2 += (a[i] = read_number(node[i], what, file_)) * a[i];
+  if (n2 < 1e-24) throw Error(at(node), what + " must not be the zero vector");
+  for (double& c : a) c /= std::sqrt(n2);
+  return a;
+}
+
+std::string ModelReader::known_name(const YAML::Node& node, const std::vector<std::string>& names, const std::string& kind,
+                                    const std::string& what) {
+  return io::known_name(node.as<std::string>(), names, kind, what, at(node));
+}
+
+void ModelReader::add_symbol(const YAML::Node& where, const std::string& name, const GiNaC::ex& value, Kind kind, int index) {
+  try {
+    d_.symbols.add(name, value, kind, index);
+  } catch (const Error& e) {
+    throw Error(at(where), e.message());
+  }
+}
+
+double ModelReader::value_of(const Expr& e) {
+  GiNaC::exmap values;
+  for (std::size_t i = 0; i < d_.parameters.size(); ++i) values[d_.parameters[i]] = d_.parameter_values[i];
+  GiNaC::ex v = e.value.subs(values).evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(v)) throw Error(e.where, "\"" + e.text + "\" must evaluate to a number");
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+void ModelReader::required(const YAML::Node& map, const char* key, const std::string& what, const std::string& form) {
+  if (!map[key]) throw Error(at(map), what + " needs '" + key + ":' (expected " + form + ")");
+}
+
+}  // namespace kanedyn::io::detail
