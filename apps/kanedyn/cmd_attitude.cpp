@@ -1,8 +1,8 @@
 #include "commands.hpp"
 
-#include "kanedyn/attitude/report.hpp"
 #include "kanedyn/attitude/scenario.hpp"
 #include "kanedyn/attitude/study.hpp"
+#include "kanedyn/io/attitude_report.hpp"
 #include "kanedyn/io/plot.hpp"
 
 #include <iostream>
@@ -35,7 +35,7 @@ void run_attitude(const AttitudeOptions& o) {
     attitude::MonteCarloSpec spec = sc.monte_carlo;
     spec.runs = o.monte_carlo;
     spec.seed = o.seed;
-    std::vector<attitude::MonteCarloReport> reports;
+    std::vector<io::MonteCarloReport> reports;
     for (const auto& c : sc.controllers) {
       if (const auto bound = attitude::inertia_bound_formula(c.law); bound && spec.principal_moments[1] >= *bound)
         std::cerr << "kanedyn: warning: controller '" << c.name << "' (" << attitude::type_name(c.law)
@@ -46,9 +46,9 @@ void run_attitude(const AttitudeOptions& o) {
       auto samples = attitude::monte_carlo(sc.plant, c.law, io, sc.settling, spec, &std::cerr);
       reports.push_back({c.name, c.law, samples, attitude::statistics(samples)});
     }
-    if (o.json) std::cout << attitude::monte_carlo_json(spec, reports).dump(2) << "\n";
-    else attitude::print_monte_carlo(std::cout, spec, reports);
-    if (!o.plot.empty()) attitude::plot_monte_carlo(o.plot, reports);
+    if (o.json) std::cout << io::monte_carlo_json(spec, reports).dump(2) << "\n";
+    else io::print_monte_carlo(std::cout, spec, reports);
+    if (!o.plot.empty()) io::plot_monte_carlo(o.plot, reports);
     return;
   }
   std::vector<attitude::Study> studies;
@@ -56,10 +56,10 @@ void run_attitude(const AttitudeOptions& o) {
     warn_inertia_bound(sc, c);
     studies.push_back(attitude::run_study(sc, c));
   }
-  if (o.json) std::cout << attitude::studies_json(sc, studies).dump(2) << "\n";
-  else attitude::print_studies(std::cout, sc, studies);
-  if (!o.csv.empty()) attitude::write_csv(o.csv, studies);
-  if (!o.plot.empty()) attitude::plot_studies(o.plot, sc, studies);
+  if (o.json) std::cout << io::studies_json(sc, studies).dump(2) << "\n";
+  else io::print_studies(std::cout, sc, studies);
+  if (!o.csv.empty()) io::write_csv(o.csv, studies);
+  if (!o.plot.empty()) io::plot_studies(o.plot, sc, studies);
 }
 }  // namespace
 

@@ -1,15 +1,10 @@
 #include "commands.hpp"
 
 #include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/io/plot.hpp"
-#include "kanedyn/sensitivity/optimize.hpp"
+#include "kanedyn/io/optimize_report.hpp"
 #include "kanedyn/sensitivity/study.hpp"
 #include "kanedyn/sensitivity/sweep.hpp"
 
-#include <nlohmann/json.hpp>
-
-#include <algorithm>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 
@@ -43,50 +38,10 @@ void run_optimize(const OptimizeCliOptions& o) {
   const sensitivity::OptimizeResult r =
       sensitivity::optimize(study.system, study.problem, study.tangents, study.state, objective, bounds, opt);
 
-  if (o.json) {
-    nlohmann::json out;
-    out["objective"] = {{"expression", objective.text()}, {"sense", opt.maximize ? "maximize" : "minimize"}, {"value", r.objective}};
-    for (std::size_t i = 0; i < bounds.size(); ++i) {
-      out["optimum"][bounds[i].variable.name] = r.x[i];
-      out["gradient"][bounds[i].variable.name] = r.gradient[static_cast<Eigen::Index>(i)];
-    }
-    out["gradient_norm"] = r.gradient_norm;
-    out["projected_gradient_norm"] = r.projected_gradient_norm;
-    out["evaluations"] = r.evaluations;
-    out["status"] = r.status;
-    std::cout << out.dump(2) << "\n";
-  } else {
-    std::cout << std::setprecision(10) << (opt.maximize ? "maximize " : "minimize ") << objective.text() << " ("
-              << o.algorithm << ", analytic gradient)\n";
-    for (std::size_t i = 0; i < bounds.size(); ++i)
-      std::cout << "  " << bounds[i].variable.name << " = " << r.x[i] << "   in [" << bounds[i].lower << ", "
-                << bounds[i].upper << "], d objective/d " << bounds[i].variable.name << " = "
-                << r.gradient[static_cast<Eigen::Index>(i)] << "\n";
-    std::cout << "  objective = " << r.objective << "\n  gradient norm = " << r.gradient_norm
-              << " (without components held by an active bound: " << r.projected_gradient_norm << ")\n  "
-              << r.evaluations << " evaluations, " << r.status << "\n";
-  }
-  if (o.plot.empty()) return;
-  // The objective along each search variable, the others at the optimum.
-  io::Figure fig;
-  fig.title = (opt.maximize ? "maximize " : "minimize ") + objective.text();
-  sensitivity::ObjectiveScratch scratch(objective);
-  for (std::size_t i = 0; i < bounds.size(); ++i) {
-    const sensitivity::Range range{bounds[i].variable.name, bounds[i].lower, bounds[i].upper, o.plot_points};
-    const auto s = sensitivity::sweep(study.system, study.problem, study.tangents, r.state, bounds[i].variable, range, 2, false);
-    io::Series curve{objective.text(), {}, {}};
-    for (Eigen::Index p = 0; p < s.values.size(); ++p) {
-      curve.x.push_back(s.values[p]);
-      curve.y.push_back(sensitivity::objective_value(objective, scratch, s.u_after.row(p).transpose(),
-                                                     s.impulses.row(p).transpose(), s.energy(p, 0), s.energy(p, 1)));
-    }
-    // The optimum as a vertical line across the curve's range.
-    const auto [lo, hi] = std::minmax_element(curve.y.begin(), curve.y.end());
-    io::Series optimum{"optimum", {r.x[i], r.x[i]}, {*lo, *hi}};
-    fig.panels.push_back({"along " + bounds[i].variable.name, bounds[i].variable.name, objective.text(), {curve, optimum}});
-  }
-  fig.columns = static_cast<int>(std::min<std::size_t>(bounds.size(), 3));
-  io::write_plot(fig, o.plot);
+  if (o.json) std::cout << io::optimize_json(objective, bounds, opt, r).dump(2) << "\n";
+  else io::print_optimize(std::cout, objective, bounds, opt, r);
+  if (!o.plot.empty())
+    io::plot_optimize(o.plot, study.system, study.problem, study.tangents, objective, bounds, opt, r, o.plot_points);
 }
 }  // namespace
 

@@ -54,13 +54,7 @@ void run_simulate(const SimulateOptions& o) {
     std::cout << io::simulate_json(eq, result).dump(2) << "\n";
     return;
   }
-  const auto j = io::simulate_json(eq, result);
-  std::cout << d.name << "\n"
-            << "  final time " << result.final.t << ", " << result.steps << " steps, " << result.projections
-            << " projections\n  energy " << result.energy_initial << " -> " << result.energy_final
-            << "\n  max constraint residual " << result.max_constraint_residual << "\n  final coordinates "
-            << j["final"]["coordinates"].dump() << "\n  final speeds " << j["final"]["speeds"].dump() << "\n";
-  io::print_event_log(std::cout, eq, result);
+  io::print_summary(std::cout, eq, result);
 }
 }  // namespace
 

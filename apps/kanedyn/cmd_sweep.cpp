@@ -1,9 +1,8 @@
 #include "commands.hpp"
 
 #include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/io/plot.hpp"
+#include "kanedyn/io/sweep_report.hpp"
 #include "kanedyn/sensitivity/study.hpp"
-#include "kanedyn/sensitivity/sweep.hpp"
 
 #include <chrono>
 #include <fstream>
@@ -20,10 +19,6 @@ struct SweepOptions {
   bool derivatives = false;
 };
 
-std::vector<double> column(const Eigen::MatrixXd& m, Eigen::Index j) {
-  return {m.col(j).data(), m.col(j).data() + m.rows()};
-}
-
 void run_sweep(const SweepOptions& o) {
   const sensitivity::Study study(io::load_model(o.model, io::parse_overrides(o.sets)));
   const sensitivity::Range range = sensitivity::parse_range(o.vary, "--vary", true);
@@ -36,33 +31,13 @@ void run_sweep(const SweepOptions& o) {
   std::cerr << "kanedyn: sweep of " << var.name << " over " << range.count << " points in " << seconds * 1e3 << " ms on "
             << o.threads << " thread(s)\n";
   if (o.csv.empty()) {
-    sensitivity::write_csv(std::cout, study.system, study.problem, r);
+    io::write_csv(std::cout, study.system, study.problem, r);
   } else {
     std::ofstream f(o.csv);
     if (!f) throw Error("--csv: cannot write '" + o.csv + "'");
-    sensitivity::write_csv(f, study.system, study.problem, r);
+    io::write_csv(f, study.system, study.problem, r);
   }
-  if (o.plot.empty()) return;
-  const std::vector<double> x(r.values.data(), r.values.data() + r.values.size());
-  io::Figure fig;
-  fig.title = study.system.description().name;
-  io::Panel speeds{"exit speeds", var.name, "speed after", {}};
-  for (Eigen::Index j = 0; j < r.u_after.cols(); ++j)
-    speeds.series.push_back({study.system.description().speed_names[static_cast<std::size_t>(j)], x, column(r.u_after, j)});
-  fig.panels.push_back(speeds);
-  if (r.impulses.cols() > 0) {
-    io::Panel impulses{"impact impulses", var.name, "impulse", {}};
-    for (Eigen::Index j = 0; j < r.impulses.cols(); ++j)
-      impulses.series.push_back({study.problem.impacts()[static_cast<std::size_t>(j)].name, x, column(r.impulses, j)});
-    fig.panels.push_back(impulses);
-  }
-  const Eigen::VectorXd lost = r.energy.col(0) - r.energy.col(1);
-  fig.panels.push_back({"kinetic energy", var.name, "energy",
-                        {{"before", x, column(r.energy, 0)},
-                         {"after", x, column(r.energy, 1)},
-                         {"lost", x, std::vector<double>(lost.data(), lost.data() + lost.size())}}});
-  fig.columns = static_cast<int>(fig.panels.size());
-  io::write_plot(fig, o.plot);
+  if (!o.plot.empty()) io::plot_sweep(o.plot, study.system, study.problem, r);
 }
 }  // namespace
 

@@ -1,7 +1,7 @@
 #include "kanedyn/io/simulate_report.hpp"
 
 #include "kanedyn/io/plot.hpp"
-#include "kanedyn/symbolic/symbols.hpp"
+#include "kanedyn/io/suggest.hpp"
 
 #include <iomanip>
 
@@ -82,6 +82,16 @@ void print_event_log(std::ostream& os, const dynamics::Equations& eq, const dyna
   }
 }
 
+void print_summary(std::ostream& os, const dynamics::Equations& eq, const dynamics::Result& result) {
+  const auto j = simulate_json(eq, result);
+  os << eq.system().description().name << "\n"
+     << "  final time " << result.final.t << ", " << result.steps << " steps, " << result.projections
+     << " projections\n  energy " << result.energy_initial << " -> " << result.energy_final
+     << "\n  max constraint residual " << result.max_constraint_residual << "\n  final coordinates "
+     << j["final"]["coordinates"].dump() << "\n  final speeds " << j["final"]["speeds"].dump() << "\n";
+  print_event_log(os, eq, result);
+}
+
 void plot_signals(const dynamics::Equations& eq, const dynamics::Result& r, const std::vector<std::string>& signals,
                   const std::string& output) {
   const auto names = columns(eq);
@@ -91,11 +101,9 @@ void plot_signals(const dynamics::Equations& eq, const dynamics::Result& r, cons
   fig.title = eq.system().description().name;
   for (const auto& name : chosen) {
     auto it = std::find(names.begin(), names.end(), name);
-    if (it == names.end() || it == names.begin()) {
-      std::string near = symbolic::nearest_of(name, names);
+    if (it == names.end() || it == names.begin())
       throw Error("--signals: no signal '" + name + "' (expected a coordinate, a speed, energy, residual_position or residual_velocity)" +
-                  (near.empty() ? "" : "; did you mean '" + near + "'?"));
-    }
+                  did_you_mean(name, names));
     const std::size_t col = static_cast<std::size_t>(it - names.begin());
     Series s;
     s.label = name;

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <ostream>
 #include <sstream>
 #include <thread>
 
@@ -138,36 +137,6 @@ SweepResult sweep(const kane::System& s, const impulse::Problem& p, const Tangen
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   return r;
-}
-
-void write_csv(std::ostream& os, const kane::System& s, const impulse::Problem& p, const SweepResult& r) {
-  const model::Description& d = s.description();
-  std::vector<std::string> outputs;
-  for (const auto& u : d.speed_names) outputs.push_back(u + "_after");
-  for (const auto& im : p.impacts()) outputs.push_back(im.name);
-  os << r.variable.name;
-  for (const auto& q : d.coordinate_names)
-    if (q != r.variable.name) os << ',' << q;
-  for (const auto& o : outputs) os << ',' << o;
-  os << ",KE_before,KE_after,energy_lost";
-  const bool derivatives = r.d_u_after.size() > 0;
-  if (derivatives)
-    for (const auto& o : outputs) os << ",d(" << o << ")/d(" << r.variable.name << ")";
-  os << '\n';
-  os.precision(10);
-  for (Index i = 0; i < r.values.size(); ++i) {
-    os << r.values[i];
-    for (Index j = 0; j < r.q.cols(); ++j)
-      if (d.coordinate_names[static_cast<std::size_t>(j)] != r.variable.name) os << ',' << r.q(i, j);
-    for (Index j = 0; j < r.u_after.cols(); ++j) os << ',' << r.u_after(i, j);
-    for (Index j = 0; j < r.impulses.cols(); ++j) os << ',' << r.impulses(i, j);
-    os << ',' << r.energy(i, 0) << ',' << r.energy(i, 1) << ',' << r.energy(i, 0) - r.energy(i, 1);
-    if (derivatives) {
-      for (Index j = 0; j < r.d_u_after.cols(); ++j) os << ',' << r.d_u_after(i, j);
-      for (Index j = 0; j < r.d_impulses.cols(); ++j) os << ',' << r.d_impulses(i, j);
-    }
-    os << '\n';
-  }
 }
 
 }  // namespace kanedyn::sensitivity

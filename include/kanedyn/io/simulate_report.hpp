@@ -20,6 +20,10 @@ void write_csv(std::ostream& os, const dynamics::Equations& eq, const dynamics::
 
 void print_event_log(std::ostream& os, const dynamics::Equations& eq, const dynamics::Result& result);
 
+// The readable summary: model, final time, steps, energy, constraint residual, final state, then
+// the event log.
+void print_summary(std::ostream& os, const dynamics::Equations& eq, const dynamics::Result& result);
+
 // One panel per signal (a column name of the CSV) against t; default: the coordinates.
 void plot_signals(const dynamics::Equations& eq, const dynamics::Result& result, const std::vector<std::string>& signals,
                   const std::string& output);

@@ -7,7 +7,6 @@
 
 #include "kanedyn/sensitivity/jacobians.hpp"
 
-#include <iosfwd>
 #include <string>
 
 namespace kanedyn::sensitivity {
@@ -38,9 +37,5 @@ struct SweepResult {
 SweepResult sweep(const kane::System& system, const impulse::Problem& problem, const Tangents& tangents,
                   const kane::State& state, const Variable& variable, const Range& range, std::size_t threads,
                   bool derivatives);
-
-// CSV with a header row: the variable, the coordinates, the exit speeds, impulses, energies, and
-// the derivatives along the variable when they were computed.
-void write_csv(std::ostream& os, const kane::System& system, const impulse::Problem& problem, const SweepResult& r);
 
 }  // namespace kanedyn::sensitivity

@@ -1,4 +1,4 @@
-#include "kanedyn/attitude/report.hpp"
+#include "kanedyn/io/attitude_report.hpp"
 
 #include "kanedyn/io/plot.hpp"
 
@@ -11,8 +11,25 @@
 #include <ostream>
 #include <sstream>
 
-namespace kanedyn::attitude {
+namespace kanedyn::io {
 
+using attitude::IntegratorOptions;
+using attitude::Linearization;
+using attitude::Method;
+using attitude::Mode;
+using attitude::MonteCarloSpec;
+using attitude::MonteCarloStats;
+using attitude::Quaternion;
+using attitude::Sample;
+using attitude::Scenario;
+using attitude::Study;
+using attitude::VelocityFreePd;
+using attitude::has_integral;
+using attitude::inertia_bound_formula;
+using attitude::principal_angle;
+using attitude::quaternion_of;
+using attitude::type_name;
+namespace slot = attitude::slot;
 using nlohmann::json;
 
 namespace {
@@ -246,4 +263,4 @@ void plot_monte_carlo(const std::string& path, const std::vector<MonteCarloRepor
   io::write_plot(fig, path);
 }
 
-}  // namespace kanedyn::attitude
+}  // namespace kanedyn::io

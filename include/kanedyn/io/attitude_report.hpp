@@ -1,0 +1,36 @@
+// Output of the attitude program: summary table, JSON (stable keys, docs/attitude.md), CSV, plots.
+#pragma once
+
+#include "kanedyn/attitude/monte_carlo.hpp"
+#include "kanedyn/attitude/study.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace kanedyn::io {
+
+// One controller's Monte Carlo cases and their statistics, as the reports below take them.
+struct MonteCarloReport {
+  std::string name;
+  attitude::Controller law;
+  std::vector<attitude::MonteCarloSample> samples;
+  attitude::MonteCarloStats stats;
+};
+
+nlohmann::json studies_json(const attitude::Scenario& scenario, const std::vector<attitude::Study>& studies);
+void print_studies(std::ostream& os, const attitude::Scenario& scenario, const std::vector<attitude::Study>& studies);
+// Long format: one row per (controller, sample).
+void write_csv(const std::string& path, const std::vector<attitude::Study>& studies);
+// Principal angle, ε, ω, torque, V (law 3) and integral state, the controllers overlaid.
+void plot_studies(const std::string& path, const attitude::Scenario& scenario, const std::vector<attitude::Study>& studies);
+
+nlohmann::json monte_carlo_json(const attitude::MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports);
+void print_monte_carlo(std::ostream& os, const attitude::MonteCarloSpec& spec,
+                       const std::vector<MonteCarloReport>& reports);
+// Histogram of the final error, and final error against λ_max(J) with J_max marked.
+void plot_monte_carlo(const std::string& path, const std::vector<MonteCarloReport>& reports);
+
+}  // namespace kanedyn::io
