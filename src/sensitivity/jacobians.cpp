@@ -1,5 +1,6 @@
 #include "kanedyn/sensitivity/jacobians.hpp"
 
+#include "kanedyn/io/suggest.hpp"
 #include "kanedyn/kane/constraints.hpp"
 
 #include <algorithm>
@@ -93,9 +94,7 @@ const Variable& find_variable(const std::vector<Variable>& variables, const std:
   }
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  const std::string near = symbolic::nearest_of(name, names);
-  throw Error(context + ": unknown variable '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
-              " (expected one of: " + list + ")");
+  throw Error(context + ": unknown variable '" + name + "'" + io::did_you_mean(name, names) + " (expected one of: " + list + ")");
 }
 
 Workspace::Workspace(const kane::System& s, const impulse::Problem& p, const Tangents& t, std::size_t max_variables)
