@@ -1,4 +1,5 @@
 #include "kanedyn/io/plot.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include "kanedyn/error.hpp"
 
