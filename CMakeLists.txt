@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(kanedyn VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -10,6 +11,10 @@ endif()
 
 option(KANEDYN_BUILD_TESTS "Build the test suite" ON)
 option(KANEDYN_BUILD_BENCH "Build the benchmarks" ON)
+option(KANEDYN_WERROR "Treat compiler warnings as errors (ON in CI)" OFF)
+set(KANEDYN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
+option(BUILD_SHARED_LIBS "Build kanedyn as a shared library instead of a static one" OFF)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
@@ -20,21 +25,29 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(SUNDIALS QUIET)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+include(KanedynWarnings)
+include(KanedynSanitize)
 
 # The library: every module's sources under src/ (one stage per file).
 file(GLOB_RECURSE KANEDYN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(kanedyn ${KANEDYN_SOURCES})
-target_include_directories(kanedyn PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(kanedyn PUBLIC PkgConfig::GINAC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PkgConfig::NLOPT)
+add_library(kanedyn::kanedyn ALIAS kanedyn)
+target_include_directories(kanedyn PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# PUBLIC: what include/kanedyn/ includes (GiNaC, Eigen, nlohmann/json); PRIVATE: the rest.
+target_link_libraries(kanedyn PUBLIC PkgConfig::GINAC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(kanedyn PRIVATE yaml-cpp PkgConfig::NLOPT)
 if(TARGET SUNDIALS::cvode)
-  target_link_libraries(kanedyn PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial)
+  target_link_libraries(kanedyn PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
 endif()
+kanedyn_sanitize(kanedyn)
 
 file(GLOB KANEDYN_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/kanedyn/*.cpp)
 add_executable(kanedyn_cli ${KANEDYN_APP_SOURCES})
 set_target_properties(kanedyn_cli PROPERTIES OUTPUT_NAME kanedyn RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(kanedyn_cli PRIVATE kanedyn CLI11::CLI11)
+
+include(KanedynInstall)
 
 if(KANEDYN_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under KANEDYN_SANITIZE: leaks LeakSanitizer must not report (tests/sanitizer/lsan.supp), and UBSan
+# stops at the first error with a stack.
+set(KANEDYN_TEST_ENVIRONMENT "")
+if(KANEDYN_SANITIZE)
+  set(KANEDYN_TEST_ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0"
+      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()
+
 # One test program per folder of tests/ (kane, io, cli, attitude, ...).
 file(GLOB KANEDYN_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${KANEDYN_TEST_DIRS})
@@ -8,6 +17,10 @@ foreach(dir ${KANEDYN_TEST_DIRS})
     file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(sources)
       get_filename_component(module ${dir} NAME)
+      # The no-allocation tests replace operator new, which AddressSanitizer owns.
+      if(KANEDYN_SANITIZE MATCHES "address" AND module MATCHES "noalloc")
+        continue()
+      endif()
       add_executable(test_${module} ${sources})
       target_link_libraries(test_${module} PRIVATE kanedyn GTest::gtest_main)
       target_compile_definitions(test_${module} PRIVATE
@@ -15,7 +28,23 @@ foreach(dir ${KANEDYN_TEST_DIRS})
         KANEDYN_CLI="$<TARGET_FILE:kanedyn_cli>")
       add_dependencies(test_${module} kanedyn_cli)
       # Test names carry the module (ctest -R mechanisms), as DEVELOPERS.md documents.
-      gtest_discover_tests(test_${module} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+      gtest_discover_tests(test_${module} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+                           ENVIRONMENT "${KANEDYN_TEST_ENVIRONMENT}")
     endif()
   endif()
 endforeach()
+
+# The installed package seen from outside: install into a fresh prefix, then build and run a tiny
+# consumer project (tests/install/consumer) that solves the four-bar through find_package(kanedyn).
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND}
+                 -DKANEDYN_BUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+                 -DMODEL=${CMAKE_SOURCE_DIR}/examples/fourbar.yaml
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 -DBUILD_TYPE=$<CONFIG>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 ENVIRONMENT "${KANEDYN_TEST_ENVIRONMENT}")

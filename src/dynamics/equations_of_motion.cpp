@@ -92,8 +92,10 @@ void evaluate_rhs(const Equations& eq, Workspace& ws, double t, const double* y,
     if (!(pivots.minCoeff() > kSingularPivotRatio * pivots.maxCoeff()))
       throw Error("at t = " + std::to_string(t) + ": " +
                   kane::diagnose_singular_constraints(ws.C_all, ws.partition, s.description().speed_names));
-    p.A.noalias() = p.lu.solve(p.C_I);
-    p.A *= -1.0;
+    if (!ind.empty()) {  // empty when the constraints take every speed (a ball resting on the ground)
+      p.A.noalias() = p.lu.solve(p.C_I);
+      p.A *= -1.0;
+    }
     ws.top.noalias() = p.lu.solve(ws.g_all);
   }
   // Rows of A1 (dependent speeds), then of A2 Q: row k of A2 is e_ind(k) + sum_i A(i, k) e_dep(i).
