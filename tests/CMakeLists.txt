@@ -1,13 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Under KANEDYN_SANITIZE: leaks LeakSanitizer must not report (tests/sanitizer/lsan.supp), and UBSan
-# stops at the first error with a stack.
+# Under KANEDYN_SANITIZE: the leaks LeakSanitizer must not report (tests/sanitizer/lsan.supp). One
+# variable only: gtest_discover_tests flattens a list-valued ENVIRONMENT.
 set(KANEDYN_TEST_ENVIRONMENT "")
 if(KANEDYN_SANITIZE)
-  set(KANEDYN_TEST_ENVIRONMENT
-      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0"
-      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  set(KANEDYN_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0")
 endif()
 
 # One test program per folder of tests/ (kane, io, cli, attitude, ...).
