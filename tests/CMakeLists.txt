@@ -25,6 +25,12 @@ foreach(dir ${KANEDYN_TEST_DIRS})
         KANEDYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
         KANEDYN_CLI="$<TARGET_FILE:kanedyn_cli>")
       add_dependencies(test_${module} kanedyn_cli)
+      # The build-time test discovery runs the program too: give it (and every test run) the
+      # suppressions through the emulator, the one launcher gtest_discover_tests honours.
+      if(KANEDYN_SANITIZE)
+        set_target_properties(test_${module} PROPERTIES
+                              CROSSCOMPILING_EMULATOR "${CMAKE_COMMAND};-E;env;${KANEDYN_TEST_ENVIRONMENT}")
+      endif()
       # Test names carry the module (ctest -R mechanisms), as DEVELOPERS.md documents.
       gtest_discover_tests(test_${module} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
                            ENVIRONMENT "${KANEDYN_TEST_ENVIRONMENT}")
