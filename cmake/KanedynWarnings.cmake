@@ -6,6 +6,8 @@ add_compile_options(
   -Wall -Wextra -Wshadow -Wnon-virtual-dtor
   -Wno-unused-parameter
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
-  # GCC 12 with -fsanitize=address reports false maybe-uninitialized in libstdc++'s <regex>.
-  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<BOOL:${KANEDYN_SANITIZE}>>:-Wno-maybe-uninitialized>
   $<$<BOOL:${KANEDYN_WERROR}>:-Werror>)
+# GCC 12 with -fsanitize=address reports false maybe-uninitialized inside libstdc++'s <regex>.
+if(KANEDYN_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
