@@ -1,6 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under KANEDYN_SANITIZE: the leaks LeakSanitizer must not report (tests/sanitizer/lsan.supp). One
+# variable only: gtest_discover_tests flattens a list-valued ENVIRONMENT.
+set(KANEDYN_TEST_ENVIRONMENT "")
+if(KANEDYN_SANITIZE)
+  set(KANEDYN_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0")
+endif()
+
 # One test program per folder of tests/ (kane, io, cli, attitude, ...).
 file(GLOB KANEDYN_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${KANEDYN_TEST_DIRS})
@@ -8,14 +15,40 @@ foreach(dir ${KANEDYN_TEST_DIRS})
     file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(sources)
       get_filename_component(module ${dir} NAME)
+      # The no-allocation tests replace operator new, which AddressSanitizer owns.
+      if(KANEDYN_SANITIZE MATCHES "address" AND module MATCHES "noalloc")
+        continue()
+      endif()
       add_executable(test_${module} ${sources})
       target_link_libraries(test_${module} PRIVATE kanedyn GTest::gtest_main)
       target_compile_definitions(test_${module} PRIVATE
         KANEDYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
         KANEDYN_CLI="$<TARGET_FILE:kanedyn_cli>")
       add_dependencies(test_${module} kanedyn_cli)
+      # The build-time test discovery runs the program too: give it (and every test run) the
+      # suppressions through the emulator, the one launcher gtest_discover_tests honours.
+      if(KANEDYN_SANITIZE)
+        set_target_properties(test_${module} PROPERTIES
+                              CROSSCOMPILING_EMULATOR "${CMAKE_COMMAND};-E;env;${KANEDYN_TEST_ENVIRONMENT}")
+      endif()
       # Test names carry the module (ctest -R mechanisms), as DEVELOPERS.md documents.
-      gtest_discover_tests(test_${module} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+      gtest_discover_tests(test_${module} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+                           ENVIRONMENT "${KANEDYN_TEST_ENVIRONMENT}")
     endif()
   endif()
 endforeach()
+
+# The installed package seen from outside: install into a fresh prefix, then build and run a tiny
+# consumer project (tests/install/consumer) that solves the four-bar through find_package(kanedyn).
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND}
+                 -DKANEDYN_BUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+                 -DMODEL=${CMAKE_SOURCE_DIR}/examples/fourbar.yaml
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 -DBUILD_TYPE=$<CONFIG>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 ENVIRONMENT "${KANEDYN_TEST_ENVIRONMENT}")

@@ -90,5 +90,7 @@ TEST(Integrator, AdamsRefusesAPostStepHook) {
   Settings s = settings(Method::adams);
   s.post_step = [](double, double*, double*) {};
   EXPECT_THROW(make_integrator(s, 2, kRotation, {}), kanedyn::Error);
-  EXPECT_THROW(make_integrator(Settings{Method::rk4}, 2, kRotation, {}), kanedyn::Error);  // rk4 without a step
+  Settings rk4_without_step;
+  rk4_without_step.method = Method::rk4;
+  EXPECT_THROW(make_integrator(rk4_without_step, 2, kRotation, {}), kanedyn::Error);
 }

@@ -82,8 +82,8 @@ INSTANTIATE_TEST_SUITE_P(All24, Sequences,
                                            "space-123", "space-132", "space-213", "space-231", "space-312",
                                            "space-321", "space-121", "space-131", "space-212", "space-232",
                                            "space-313", "space-323"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& test_param) {
+                           std::string n = test_param.param;
                            n[n.find('-')] = '_';
                            return n;
                          });
