@@ -49,14 +49,14 @@ Model& model(const std::string& key) {
                                                 : io::load_model_from_string(chain_yaml(std::stoi(key)), "chain.yaml");
   Model m{compile_model(d), nullptr, {}};
   m.eq = &m.compiled.equations();
-  dynamics::Workspace ws(*m.eq);
+  dynamics::DynamicsWorkspace ws(*m.eq);
   m.start = dynamics::initial_state(*m.eq, ws);
   return cache.emplace(key, std::move(m)).first->second;
 }
 
 void rhs(benchmark::State& bs, const std::string& key) {
   Model& m = model(key);
-  dynamics::Workspace ws(*m.eq);
+  dynamics::DynamicsWorkspace ws(*m.eq);
   ws.state.parameters = m.start.parameters;
   Eigen::VectorXd y(m.eq->state_size()), yd(m.eq->state_size());
   y << m.start.q, m.start.u;
@@ -69,7 +69,7 @@ void rhs(benchmark::State& bs, const std::string& key) {
 
 void baseline(benchmark::State& bs, const std::string& key) {
   Model& m = model(key);
-  kane::Workspace ws(m.compiled.system());
+  kane::KinematicsWorkspace ws(m.compiled.system());
   for (auto _ : bs) {
     kane::evaluate_kinematics(m.compiled.system(), ws, m.start);
     kane::assemble_mass_matrix(m.compiled.system(), ws);

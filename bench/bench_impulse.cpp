@@ -21,11 +21,11 @@ struct Prepared {
   const kane::System* system;
   kane::State state;
   const impulse::Problem* problem;
-  std::unique_ptr<impulse::Workspace> ws;
+  std::unique_ptr<impulse::ImpulseWorkspace> ws;
   impulse::Result result;
   explicit Prepared(model::Description d)
       : model(compile_model(std::move(d))), system(&model.system()), state(file_state(model)), problem(&model.impulse()) {
-    ws = std::make_unique<impulse::Workspace>(*system, *problem);
+    ws = std::make_unique<impulse::ImpulseWorkspace>(*system, *problem);
     impulse::solve(*system, *ws, state, *problem, result);
   }
 };

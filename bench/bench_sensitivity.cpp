@@ -20,7 +20,7 @@ const DesignStudy& fourbar() {
 
 void BM_FourBarSolve(benchmark::State& bs) {
   const auto& s = fourbar();
-  impulse::Workspace ws(s.system, s.problem);
+  impulse::ImpulseWorkspace ws(s.system, s.problem);
   impulse::Result r;
   for (auto _ : bs) {
     impulse::solve(s.system, ws, s.state, s.problem, r);
@@ -31,7 +31,7 @@ BENCHMARK(BM_FourBarSolve);
 
 void BM_FourBarJacobiansAll(benchmark::State& bs) {
   const auto& s = fourbar();
-  sensitivity::Workspace ws(s.system, s.problem, s.tangents, s.variables.size());
+  sensitivity::SensitivityWorkspace ws(s.system, s.problem, s.tangents, s.variables.size());
   sensitivity::Jacobians J;
   for (auto _ : bs) {
     sensitivity::jacobians(s.system, ws, s.state, s.problem, s.tangents, s.variables, J);
@@ -44,7 +44,7 @@ BENCHMARK(BM_FourBarJacobiansAll);
 void BM_FourBarJacobianQ1(benchmark::State& bs) {
   const auto& s = fourbar();
   const auto& q1 = sensitivity::state_variable(s.system, s.tangents, s.variables, "q1", "bench");
-  sensitivity::Workspace ws(s.system, s.problem, s.tangents, 1);
+  sensitivity::SensitivityWorkspace ws(s.system, s.problem, s.tangents, 1);
   sensitivity::Jacobians J;
   for (auto _ : bs) {
     sensitivity::jacobians(s.system, ws, s.state, s.problem, s.tangents, {&q1, 1}, J);
@@ -57,7 +57,7 @@ BENCHMARK(BM_FourBarJacobianQ1);
 void BM_SweepPoint(benchmark::State& bs) {
   const auto& s = fourbar();
   const auto& q1 = sensitivity::state_variable(s.system, s.tangents, s.variables, "q1", "bench");
-  sensitivity::Workspace ws(s.system, s.problem, s.tangents, 1);
+  sensitivity::SensitivityWorkspace ws(s.system, s.problem, s.tangents, 1);
   kane::State st = s.state;
   impulse::Result r;
   int i = 0, dir = 1;

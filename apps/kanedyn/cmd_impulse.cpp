@@ -24,7 +24,7 @@ void run_impulse(const ImpulseOptions& o) {
                        : compiled.impulse().with_method(o.method == "minimal" ? impulse::Method::minimal : impulse::Method::nonminimal);
   const kane::State state = kanedyn::file_state(compiled);
   const kane::System& system = compiled.system();
-  impulse::Workspace ws(system, problem);
+  impulse::ImpulseWorkspace ws(system, problem);
   const impulse::Result result = impulse::solve(system, ws, state, problem);
   if (o.json) {
     std::cout << io::impulse_json(system, state, problem, result).dump(2) << "\n";

@@ -24,7 +24,7 @@ void run_simulate(const SimulateOptions& o) {
   const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets));
   const dynamics::Equations& eq = compiled.equations();
   const model::Description& d = compiled.description();
-  dynamics::Workspace ws(eq);
+  dynamics::DynamicsWorkspace ws(eq);
   const kane::State start = dynamics::initial_state(eq, ws);
 
   // Progress on stderr, only once a run has taken more than a second.

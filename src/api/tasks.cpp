@@ -18,7 +18,7 @@ CompiledModel loads(const std::string& yaml, const std::string& name, const Over
 kane::State file_state(const CompiledModel& model) {
   const model::Description& d = model.description();
   if (!d.state) throw Error(Location{d.file, 0, 0}, "the model has no 'state:' section giving the configuration at the impulse");
-  kane::Workspace ws(model.system());
+  kane::KinematicsWorkspace ws(model.system());
   return kane::prepare_state(model.system(), ws);
 }
 
@@ -26,16 +26,16 @@ impulse::Result solve_impulse(const CompiledModel& model, const kane::State& sta
   const impulse::Problem& own = model.impulse();
   if (method && *method != own.method()) {
     const impulse::Problem other = own.with_method(*method);
-    impulse::Workspace ws(model.system(), other);
+    impulse::ImpulseWorkspace ws(model.system(), other);
     return impulse::solve(model.system(), ws, state, other);
   }
-  impulse::Workspace ws(model.system(), own);
+  impulse::ImpulseWorkspace ws(model.system(), own);
   return impulse::solve(model.system(), ws, state, own);
 }
 
 dynamics::Result simulate(const CompiledModel& model, const dynamics::Options& options) {
   const dynamics::Equations& eq = model.equations();
-  dynamics::Workspace ws(eq);
+  dynamics::DynamicsWorkspace ws(eq);
   const kane::State start = dynamics::initial_state(eq, ws);
   return dynamics::simulate(eq, start, options);
 }
@@ -47,7 +47,7 @@ std::vector<sensitivity::Variable> sensitivity_variables(const CompiledModel& mo
 sensitivity::Jacobians jacobians(const CompiledModel& model, const kane::State& state,
                                  const std::vector<sensitivity::Variable>& variables) {
   const std::vector<sensitivity::Variable> all = variables.empty() ? sensitivity_variables(model) : variables;
-  sensitivity::Workspace ws(model.system(), model.impulse(), model.tangents(), all.size());
+  sensitivity::SensitivityWorkspace ws(model.system(), model.impulse(), model.tangents(), all.size());
   sensitivity::Jacobians out;
   sensitivity::jacobians(model.system(), ws, state, model.impulse(), model.tangents(), all, out);
   return out;

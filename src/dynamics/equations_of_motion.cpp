@@ -15,7 +15,7 @@ Index idx(std::size_t i) { return static_cast<Index>(i); }
 constexpr double kSingularPivotRatio = 1e-13;
 }  // namespace
 
-Workspace::Workspace(const Equations& eq)
+DynamicsWorkspace::DynamicsWorkspace(const Equations& eq)
     : kin(eq.system()),
       state(kane::make_state(eq.system())),
       inputs(Eigen::VectorXd::Zero(idx(eq.num_inputs()))),
@@ -33,7 +33,7 @@ Workspace::Workspace(const Equations& eq)
   set_mode(eq, *this, Mode{});
 }
 
-void set_mode(const Equations& eq, Workspace& ws, Mode mode) {
+void set_mode(const Equations& eq, DynamicsWorkspace& ws, Mode mode) {
   const kane::System& s = eq.system();
   ws.mode = std::move(mode);
   ws.partition = s.partition();
@@ -55,7 +55,7 @@ void set_mode(const Equations& eq, Workspace& ws, Mode mode) {
   ws.mu = Eigen::VectorXd::Zero(m);
 }
 
-void evaluate_rhs(const Equations& eq, Workspace& ws, double t, const double* y, double* ydot) {
+void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const double* y, double* ydot) {
   const kane::System& s = eq.system();
   const Index nq = idx(s.nq()), nu = idx(s.nu());
   ws.state.q = Eigen::Map<const Eigen::VectorXd>(y, nq);
@@ -124,7 +124,7 @@ void evaluate_rhs(const Equations& eq, Workspace& ws, double t, const double* y,
   Eigen::Map<Eigen::VectorXd>(ydot + nq, nu) = ws.udot;
 }
 
-void constraint_multipliers(const Equations& eq, Workspace& ws) {
+void constraint_multipliers(const Equations& eq, DynamicsWorkspace& ws) {
   const auto& dep = ws.partition.dependent;
   if (dep.empty()) return;
   ws.residual.noalias() = ws.kin.Q * ws.udot;
@@ -134,7 +134,7 @@ void constraint_multipliers(const Equations& eq, Workspace& ws) {
   ws.mu.noalias() = ws.constraints.lu.transpose().solve(ws.residual_D);
 }
 
-double energy(const Equations& eq, const Workspace& ws, const Eigen::VectorXd& u) {
+double energy(const Equations& eq, const DynamicsWorkspace& ws, const Eigen::VectorXd& u) {
   return kane::kinetic_energy(eq.system(), ws.kin, u) + ws.out[idx(eq.V_offset())];
 }
 

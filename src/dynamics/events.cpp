@@ -52,7 +52,7 @@ std::vector<int> root_directions(const Equations& eq) {
   return dir;
 }
 
-void evaluate_roots(const Equations& eq, Workspace& ws, double t, const double* y, double* g) {
+void evaluate_roots(const Equations& eq, DynamicsWorkspace& ws, double t, const double* y, double* g) {
   evaluate_rhs(eq, ws, t, y, ws.ydot.data());
   eq.event_tape().evaluate({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.event_slots,
                            {ws.event_out.data(), static_cast<std::size_t>(ws.event_out.size())});
@@ -117,7 +117,7 @@ JumpProblems::Entry& JumpProblems::get(const Equations& eq, const Mode& after, i
   if (it != entries_.end()) return it->second;
   Entry e;
   e.problem = std::make_unique<impulse::Problem>(jump_problem(eq, after, impact_contact));
-  e.workspace = std::make_unique<impulse::Workspace>(eq.system(), *e.problem);
+  e.workspace = std::make_unique<impulse::ImpulseWorkspace>(eq.system(), *e.problem);
   return entries_.emplace(key, std::move(e)).first->second;
 }
 
@@ -126,7 +126,7 @@ namespace {
 // One instant's crossings: the state being changed, the log it writes, and what changed.
 struct Instant {
   const Equations& eq;
-  Workspace& ws;
+  DynamicsWorkspace& ws;
   JumpProblems& jumps;
   double t;
   Eigen::VectorXd& y;
@@ -196,7 +196,7 @@ void handle_events(Instant& in, const std::vector<int>& roots) {
 
 // The independent speed a closing contact's gap moves most (through the dependent speeds too):
 // the one its resting constraint eliminates. ind.size() when the gap moves with none.
-std::size_t resting_speed(const Workspace& ws, const Eigen::VectorXd& C_gap) {
+std::size_t resting_speed(const DynamicsWorkspace& ws, const Eigen::VectorXd& C_gap) {
   const auto& dep = ws.partition.dependent;
   const auto& ind = ws.partition.independent;
   std::size_t best = ind.size();
@@ -213,7 +213,7 @@ std::size_t resting_speed(const Workspace& ws, const Eigen::VectorXd& C_gap) {
 // rest (gap = 0 becomes a constraint) and releases at once if it would pull.
 void handle_closing_contacts(Instant& in, const std::vector<int>& roots) {
   const Equations& eq = in.eq;
-  Workspace& ws = in.ws;
+  DynamicsWorkspace& ws = in.ws;
   const std::size_t ne = eq.spec().events.size(), nc = eq.spec().contacts.size();
   for (std::size_t c = 0; c < nc; ++c) {
     if (!roots[ne + c]) continue;
@@ -264,7 +264,7 @@ void handle_releases(Instant& in, const std::vector<int>& roots) {
 
 }  // namespace
 
-Crossings handle_roots(const Equations& eq, Workspace& ws, JumpProblems& jumps, double t, Eigen::VectorXd& y,
+Crossings handle_roots(const Equations& eq, DynamicsWorkspace& ws, JumpProblems& jumps, double t, Eigen::VectorXd& y,
                        const std::vector<int>& roots, std::vector<EventRecord>& log) {
   Instant in{eq, ws, jumps, t, y, log, {}};
   handle_events(in, roots);

@@ -31,7 +31,7 @@ Eigen::VectorXd stack(const kane::State& st) {
 }
 }  // namespace
 
-kane::State initial_state(const Equations& eq, Workspace& ws) {
+kane::State initial_state(const Equations& eq, DynamicsWorkspace& ws) {
   const kane::System& s = eq.system();
   kane::State st = kane::prepare_state(s, ws.kin);
   set_mode(eq, ws, active_mode(eq));
@@ -54,7 +54,7 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
   const kane::System& s = eq.system();
   const model::SimulateSpec& spec = eq.spec();
   const Index nq = static_cast<Index>(s.nq()), nu = static_cast<Index>(s.nu());
-  Workspace ws(eq);
+  DynamicsWorkspace ws(eq);
   ws.state.parameters = initial.parameters;
   set_mode(eq, ws, active_mode(eq));
 

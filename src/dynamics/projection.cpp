@@ -13,7 +13,7 @@ namespace {
 Index idx(std::size_t i) { return static_cast<Index>(i); }
 
 // f (holonomic rows in force: the model's, then the active switchable ones) and df/dq at ws.state.
-void holonomic(const Equations& eq, Workspace& ws, Eigen::VectorXd& f, Eigen::MatrixXd& J) {
+void holonomic(const Equations& eq, DynamicsWorkspace& ws, Eigen::VectorXd& f, Eigen::MatrixXd& J) {
   const kane::System& s = eq.system();
   const Index nq = idx(s.nq()), mh = idx(s.num_holonomic());
   kane::holonomic_residual(s, ws.kin, ws.state);  // fills ws.kin.hol = [f | df/dq col-major]
@@ -35,7 +35,7 @@ void holonomic(const Equations& eq, Workspace& ws, Eigen::VectorXd& f, Eigen::Ma
 }
 }  // namespace
 
-Residual constraint_residual(const Equations& eq, Workspace& ws, double t, const Eigen::VectorXd& y) {
+Residual constraint_residual(const Equations& eq, DynamicsWorkspace& ws, double t, const Eigen::VectorXd& y) {
   Eigen::VectorXd ydot(y.size());
   evaluate_rhs(eq, ws, t, y.data(), ydot.data());
   Residual r;
@@ -48,7 +48,7 @@ Residual constraint_residual(const Equations& eq, Workspace& ws, double t, const
   return r;
 }
 
-Residual project(const Equations& eq, Workspace& ws, double t, Eigen::VectorXd& y) {
+Residual project(const Equations& eq, DynamicsWorkspace& ws, double t, Eigen::VectorXd& y) {
   const Index nq = idx(eq.nq());
   Eigen::VectorXd ydot(y.size()), f;
   Eigen::MatrixXd J;

@@ -14,7 +14,7 @@ namespace {
 Index idx(std::size_t i) { return static_cast<Index>(i); }
 }  // namespace
 
-Workspace::Workspace(const kane::System& s, const Problem& p) : kin(s), slots(p.tape().make_slots()) {
+ImpulseWorkspace::ImpulseWorkspace(const kane::System& s, const Problem& p) : kin(s), slots(p.tape().make_slots()) {
   const Index nu = idx(s.nu()), m = idx(p.after().dependent.size()), k = idx(p.impacts().size());
   const Index pdof = nu - m;
   out = Eigen::VectorXd::Zero(idx(p.tape().num_outputs()));
@@ -48,7 +48,7 @@ Workspace::Workspace(const kane::System& s, const Problem& p) : kin(s), slots(p.
 namespace {
 
 // Stage 1: everything that depends on the configuration only.
-void evaluate_configuration(const kane::System& s, Workspace& ws, const kane::State& st, const Problem& p) {
+void evaluate_configuration(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, const Problem& p) {
   kane::evaluate_kinematics(s, ws.kin, st);
   kane::assemble_mass_matrix(s, ws.kin);
   p.tape().evaluate({ws.kin.inputs.data(), static_cast<std::size_t>(ws.kin.inputs.size())}, ws.slots,
@@ -91,7 +91,7 @@ void evaluate_configuration(const kane::System& s, Workspace& ws, const kane::St
 
 // Nonminimal: T = [A1; A2 Q] in (dependent rows, then independent rows) order, columns in the
 // user's speed order; E0 = [B; A2 (Q u1 + I_applied)]; H = [0; A2 G].
-void build_nonminimal(const kane::System& s, Workspace& ws, const kane::State& st, const Problem& p) {
+void build_nonminimal(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, const Problem& p) {
   const auto& dep = p.after().dependent;
   const auto& ind = p.after().independent;
   const Index m = idx(dep.size());
@@ -122,7 +122,7 @@ void build_nonminimal(const kane::System& s, Workspace& ws, const kane::State& s
 }
 
 // Minimal: Q~ = sum m v~^T v~ from the nonholonomic partial velocities, P~(t1) + I~ on the right.
-void build_minimal(const kane::System& s, Workspace& ws, const kane::State& st, const Problem& p) {
+void build_minimal(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, const Problem& p) {
   const auto& dep = p.after().dependent;
   const auto& ind = p.after().independent;
   const Index nu = idx(s.nu());
@@ -165,7 +165,7 @@ void build_minimal(const kane::System& s, Workspace& ws, const kane::State& st, 
   ws.H.noalias() = ws.Nmat.transpose() * ws.G;
 }
 
-std::string mass_diagnosis(const kane::System& s, const Workspace& ws, const Problem& p) {
+std::string mass_diagnosis(const kane::System& s, const ImpulseWorkspace& ws, const Problem& p) {
   // T is singular when the mass matrix is singular on the admissible motions: some combination of
   // independent speeds moves no mass.
   const auto& ind = p.after().independent;
@@ -189,7 +189,7 @@ std::string mass_diagnosis(const kane::System& s, const Workspace& ws, const Pro
 
 }  // namespace
 
-void solve(const kane::System& s, Workspace& ws, const kane::State& st, const Problem& p, Result& res) {
+void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, const Problem& p, Result& res) {
   evaluate_configuration(s, ws, st, p);
   const bool minimal = p.method() == Method::minimal;
   if (minimal)
@@ -298,7 +298,7 @@ void solve(const kane::System& s, Workspace& ws, const kane::State& st, const Pr
   }
 }
 
-Result solve(const kane::System& s, Workspace& ws, const kane::State& st, const Problem& p) {
+Result solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, const Problem& p) {
   // Check activated holonomic constraints hold at the state before solving.
   Result res;
   solve(s, ws, st, p, res);

@@ -21,7 +21,7 @@ void ModelReader::impulse(const YAML::Node& node) {
     if (!list.IsSequence()) throw Error(at(list), "impacts must be a list of {name, points: [A, B], normal, restitution}");
     for (std::size_t i = 0; i < list.size(); ++i) {
       const YAML::Node v = list[i];
-      model::Impact im;
+      model::ImpactSpec im;
       im.where = at(v);
       im.name = "impact" + std::to_string(i + 1);
       if (!v.IsMap()) throw Error(at(v), "impact must be {name, points: [A, B], normal: [..], restitution: e}");

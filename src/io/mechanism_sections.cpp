@@ -399,7 +399,7 @@ model::ConstraintSet ModelReader::constraint_set(const YAML::Node& node, const s
 void ModelReader::state(const YAML::Node& node) {
   if (!node.IsMap()) throw Error(at(node), "state must be a mapping with coordinates:, speeds:, solve:, time:");
   check_keys(node, {"time", "coordinates", "solve", "speeds"}, "state", file_);
-  model::State s;
+  model::StateSpec s;
   s.where = at(node);
   if (node["time"]) s.time = read_number(node["time"], "state time", file_);
   if (const double* o = override_for("time")) s.time = *o;

@@ -16,7 +16,7 @@ using Eigen::Index;
 // residual this far below it is round-off, not an unsolved constraint.
 constexpr double kRoundOffResidual = 1e-11;
 
-void evaluate_holonomic(const System& s, Workspace& ws, const Eigen::VectorXd& q, const State& st) {
+void evaluate_holonomic(const System& s, KinematicsWorkspace& ws, const Eigen::VectorXd& q, const State& st) {
   const Index nq = static_cast<Index>(s.nq());
   ws.inputs.head(nq) = q;
   ws.inputs[nq] = st.t;
@@ -28,7 +28,7 @@ void evaluate_holonomic(const System& s, Workspace& ws, const Eigen::VectorXd& q
 // max_i |f_i| / (1 + sum_j |df_i/dq_j q_j|): the residual relative to the size of the constraint's
 // terms (for a constraint homogeneous in q, sum_j q_j df/dq_j is its degree times its terms), so
 // that a mechanism measured in millimetres converges like one measured in metres.
-double relative_residual(const System& s, const Workspace& ws, const Eigen::VectorXd& q) {
+double relative_residual(const System& s, const KinematicsWorkspace& ws, const Eigen::VectorXd& q) {
   const Index m = static_cast<Index>(s.num_holonomic()), nq = static_cast<Index>(s.nq());
   double worst = 0;
   for (Index i = 0; i < m; ++i) {
@@ -40,7 +40,7 @@ double relative_residual(const System& s, const Workspace& ws, const Eigen::Vect
   return worst;
 }
 
-double max_abs_f(const System& s, const Workspace& ws) {
+double max_abs_f(const System& s, const KinematicsWorkspace& ws) {
   double r = 0;
   for (std::size_t i = 0; i < s.num_holonomic(); ++i) {
     const double v = ws.hol[static_cast<Index>(i)];
@@ -50,7 +50,7 @@ double max_abs_f(const System& s, const Workspace& ws) {
 }
 // Why df/dq of the solved coordinates is singular: redundant constraints, or coordinates the
 // constraints do not determine.
-std::string singular_jacobian(const System& s, const Workspace& ws, const std::vector<std::size_t>& solve) {
+std::string singular_jacobian(const System& s, const KinematicsWorkspace& ws, const std::vector<std::size_t>& solve) {
   const auto& d = s.description();
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(ws.F_s.transpose());
   qr.setThreshold(1e-10);
@@ -70,7 +70,7 @@ std::string singular_jacobian(const System& s, const Workspace& ws, const std::v
 }
 }  // namespace
 
-std::pair<double, std::size_t> holonomic_residual(const System& s, Workspace& ws, const State& st) {
+std::pair<double, std::size_t> holonomic_residual(const System& s, KinematicsWorkspace& ws, const State& st) {
   evaluate_holonomic(s, ws, st.q, st);
   double worst = 0;
   std::size_t at = 0;
@@ -81,7 +81,7 @@ std::pair<double, std::size_t> holonomic_residual(const System& s, Workspace& ws
   return {worst, at};
 }
 
-NewtonReport solve_configuration(const System& s, Workspace& ws, State& st, const std::vector<std::size_t>& solve,
+NewtonReport solve_configuration(const System& s, KinematicsWorkspace& ws, State& st, const std::vector<std::size_t>& solve,
                                  const NewtonOptions& opt) {
   const Index m = static_cast<Index>(s.num_holonomic());
   KANEDYN_THROW_UNLESS(static_cast<Index>(solve.size()) == m, "solve ", solve.size(), " coordinates for ", m,
@@ -138,11 +138,11 @@ NewtonReport solve_configuration(const System& s, Workspace& ws, State& st, cons
   return report;
 }
 
-State prepare_state(const System& s, Workspace& ws) {
+State prepare_state(const System& s, KinematicsWorkspace& ws) {
   const model::Description& d = s.description();
   State st = make_state(s);
   if (!d.state) return st;
-  const model::State& spec = *d.state;
+  const model::StateSpec& spec = *d.state;
   st.t = spec.time;
   std::vector<std::size_t> solve;
   for (const auto& name : spec.solve) solve.push_back(static_cast<std::size_t>(d.coordinate_index(name)));

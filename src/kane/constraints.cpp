@@ -59,12 +59,12 @@ void partition_constraints(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eig
   s.B *= -1.0;
 }
 
-void partition_constraints(const System& system, Workspace& ws) {
+void partition_constraints(const System& system, KinematicsWorkspace& ws) {
   partition_constraints(C(system, ws), c(system, ws), system.partition(), system.description().speed_names,
                         ws.constraints);
 }
 
-void complete_dependent_speeds(const System& system, const Workspace& ws, Eigen::VectorXd& u) {
+void complete_dependent_speeds(const System& system, const KinematicsWorkspace& ws, Eigen::VectorXd& u) {
   const auto& dep = system.dependent();
   const auto& ind = system.independent();
   for (std::size_t i = 0; i < dep.size(); ++i) {

@@ -4,7 +4,7 @@
 
 namespace kanedyn::kane {
 
-Workspace::Workspace(const System& s)
+KinematicsWorkspace::KinematicsWorkspace(const System& s)
     : inputs(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.num_tape_inputs()))),
       kin_slots(s.kinematic_tape().make_slots()),
       hol_slots(s.holonomic_tape().make_slots()),
@@ -27,40 +27,40 @@ void PartitionScratch::resize(Eigen::Index m, Eigen::Index nu) {
   lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m);
 }
 
-void load_inputs(const System& s, Workspace& ws, const State& st) {
+void load_inputs(const System& s, KinematicsWorkspace& ws, const State& st) {
   const auto nq = static_cast<Eigen::Index>(s.nq());
   ws.inputs.head(nq) = st.q;
   ws.inputs[nq] = st.t;
   ws.inputs.tail(st.parameters.size()) = st.parameters;
 }
 
-void evaluate_kinematics(const System& s, Workspace& ws, const State& st) {
+void evaluate_kinematics(const System& s, KinematicsWorkspace& ws, const State& st) {
   load_inputs(s, ws, st);
   s.kinematic_tape().evaluate({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.kin_slots,
                               {ws.kin.data(), static_cast<std::size_t>(ws.kin.size())});
 }
 
 using Eigen::Index;
-Eigen::Map<const Eigen::MatrixXd> W(const System& s, const Workspace& ws) {
+Eigen::Map<const Eigen::MatrixXd> W(const System& s, const KinematicsWorkspace& ws) {
   return {ws.kin.data() + s.W_offset(), static_cast<Index>(s.nq()), static_cast<Index>(s.nu())};
 }
-Eigen::Map<const Eigen::VectorXd> X(const System& s, const Workspace& ws) {
+Eigen::Map<const Eigen::VectorXd> X(const System& s, const KinematicsWorkspace& ws) {
   return {ws.kin.data() + s.X_offset(), static_cast<Index>(s.nq())};
 }
-Eigen::Map<const Eigen::MatrixXd> C(const System& s, const Workspace& ws) {
+Eigen::Map<const Eigen::MatrixXd> C(const System& s, const KinematicsWorkspace& ws) {
   return {ws.kin.data() + s.C_offset(), static_cast<Index>(s.num_constraints()), static_cast<Index>(s.nu())};
 }
-Eigen::Map<const Eigen::VectorXd> c(const System& s, const Workspace& ws) {
+Eigen::Map<const Eigen::VectorXd> c(const System& s, const KinematicsWorkspace& ws) {
   return {ws.kin.data() + s.c_offset(), static_cast<Index>(s.num_constraints())};
 }
-Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> J(const System& s, const Workspace& ws, std::size_t point) {
+Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> J(const System& s, const KinematicsWorkspace& ws, std::size_t point) {
   return {ws.kin.data() + s.points()[point].J, 3, static_cast<Index>(s.nu())};
 }
-Eigen::Map<const Eigen::Vector3d> v_t(const System& s, const Workspace& ws, std::size_t point) {
+Eigen::Map<const Eigen::Vector3d> v_t(const System& s, const KinematicsWorkspace& ws, std::size_t point) {
   return Eigen::Map<const Eigen::Vector3d>(ws.kin.data() + s.points()[point].v_t);
 }
 
-void assemble_mass_matrix(const System& s, Workspace& ws) {
+void assemble_mass_matrix(const System& s, KinematicsWorkspace& ws) {
   ws.Q.setZero();
   const Index nu = static_cast<Index>(s.nu());
   auto add_block = [&](const double* J, double m, std::size_t first, std::size_t last) {
@@ -88,7 +88,7 @@ void assemble_mass_matrix(const System& s, Workspace& ws) {
   }
 }
 
-double kinetic_energy(const System& s, const Workspace& ws, const Eigen::VectorXd& u) {
+double kinetic_energy(const System& s, const KinematicsWorkspace& ws, const Eigen::VectorXd& u) {
   double T = 0;
   for (const auto& p : s.particles()) {
     const Eigen::Vector3d v = J(s, ws, p.point) * u + v_t(s, ws, p.point);

@@ -98,7 +98,7 @@ const Variable& find_variable(const std::vector<Variable>& variables, const std:
   throw Error(context + ": unknown variable '" + name + "'" + io::did_you_mean(name, names) + " (expected one of: " + list + ")");
 }
 
-Workspace::Workspace(const kane::System& s, const impulse::Problem& p, const Tangents& t, std::size_t max_variables)
+SensitivityWorkspace::SensitivityWorkspace(const kane::System& s, const impulse::Problem& p, const Tangents& t, std::size_t max_variables)
     : impulse(s, p), slots(t.tape().make_slots()) {
   std::size_t activated_holonomic = 0;
   for (const auto& row : p.activated()) {
@@ -139,11 +139,11 @@ Workspace::Workspace(const kane::System& s, const impulse::Problem& p, const Tan
   from.reserve(max_variables);
 }
 
-void jacobians(const kane::System& s, Workspace& ws, const kane::State& st, const impulse::Problem& p,
+void jacobians(const kane::System& s, SensitivityWorkspace& ws, const kane::State& st, const impulse::Problem& p,
                const Tangents& t, std::span<const Variable> vars, Jacobians& out) {
   impulse::solve(s, ws.impulse, st, p, out.result);
-  impulse::Workspace& iw = ws.impulse;
-  kane::Workspace& kw = iw.kin;
+  impulse::ImpulseWorkspace& iw = ws.impulse;
+  kane::KinematicsWorkspace& kw = iw.kin;
   const bool minimal = p.method() == impulse::Method::minimal;
   const Index nu = idx(s.nu()), nq = idx(s.nq()), m0 = idx(s.num_constraints()), ma = idx(p.num_activated());
   const Index m = m0 + ma, k = idx(p.impacts().size()), nv = idx(vars.size()), ncol = nv + nu;

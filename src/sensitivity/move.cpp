@@ -27,7 +27,7 @@ void set(kane::State& st, std::span<const Variable> vars, std::span<const double
 // Newton from the current solved coordinates; if it fails (the jump left the basin of this
 // assembly), move to the midpoint first and continue from there: continuation on the branch
 // (allocating only then).
-void move(const kane::System& s, Workspace& ws, kane::State& st, const Tangents& t,
+void move(const kane::System& s, SensitivityWorkspace& ws, kane::State& st, const Tangents& t,
           std::span<const Variable> vars, std::span<const double> from, std::span<const double> to, int depth) {
   ws.q_saved = st.q;
   try {
@@ -45,7 +45,7 @@ void move(const kane::System& s, Workspace& ws, kane::State& st, const Tangents&
 }
 }  // namespace
 
-void move_state(const kane::System& s, Workspace& ws, kane::State& st, const Tangents& t,
+void move_state(const kane::System& s, SensitivityWorkspace& ws, kane::State& st, const Tangents& t,
                 std::span<const Variable> vars, std::span<const double> values) {
   KANEDYN_THROW_UNLESS(vars.size() == values.size(), vars.size(), " variables, ", values.size(), " values");
   if (t.solved().empty()) {

@@ -55,13 +55,13 @@ OptimizeResult optimize(const kane::System& s, const impulse::Problem& p, const 
     const Objective& objective;
     const std::vector<Variable>& vars;
     kane::State st;
-    Workspace ws;
+    SensitivityWorkspace ws;
     Jacobians J;
     ObjectiveScratch scratch;
     Eigen::VectorXd g;
     int evaluations = 0;
     std::exception_ptr error;
-  } ctx{s, p, t, objective, vars, state, Workspace(s, p, t, n), {}, ObjectiveScratch(objective), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n)), 0, nullptr};
+  } ctx{s, p, t, objective, vars, state, SensitivityWorkspace(s, p, t, n), {}, ObjectiveScratch(objective), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n)), 0, nullptr};
 
   nlopt::opt opt(algorithm, static_cast<unsigned>(n));
   opt.set_lower_bounds(lower);

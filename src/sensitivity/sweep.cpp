@@ -93,7 +93,7 @@ SweepResult sweep(const kane::System& s, const impulse::Problem& p, const Tangen
   auto run = [&](std::size_t chunk) {
     const Index first = n * static_cast<Index>(chunk) / static_cast<Index>(threads);
     const Index last = n * static_cast<Index>(chunk + 1) / static_cast<Index>(threads);
-    Workspace ws(s, p, t, 1);
+    SensitivityWorkspace ws(s, p, t, 1);
     Jacobians J;
     kane::State st = state;
     double at = state_value(st, var);

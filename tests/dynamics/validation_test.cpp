@@ -178,7 +178,7 @@ simulate: {duration: 1}
 )";
   const CompiledModel m = loads(yaml, "euler.yaml");
   const dynamics::Equations& eq = m.equations();
-  dynamics::Workspace ws(eq);
+  dynamics::DynamicsWorkspace ws(eq);
   Eigen::Matrix3d J;
   J << 1.3, 0.1, 0.15, 0.1, 2.1, -0.2, 0.15, -0.2, 2.9;
   std::srand(7);

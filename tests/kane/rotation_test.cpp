@@ -28,7 +28,7 @@ struct Evaluated {
   Eigen::Vector3d w_B;
 };
 
-Evaluated evaluate(const kane::System& s, kane::Workspace& ws, const kane::State& st) {
+Evaluated evaluate(const kane::System& s, kane::KinematicsWorkspace& ws, const kane::State& st) {
   kane::evaluate_kinematics(s, ws, st);
   const kane::BodyLayout& b = s.bodies()[0];
   Evaluated e;
@@ -39,7 +39,7 @@ Evaluated evaluate(const kane::System& s, kane::Workspace& ws, const kane::State
 }
 
 // Central difference of R along q' = u (speeds default to u = q'); h^2 truncation ~1e-10.
-Eigen::Vector3d numeric_w_B(const kane::System& s, kane::Workspace& ws, const kane::State& st) {
+Eigen::Vector3d numeric_w_B(const kane::System& s, kane::KinematicsWorkspace& ws, const kane::State& st) {
   const double h = 1e-5;
   kane::State plus = st, minus = st;
   plus.q += h * st.u;
@@ -64,7 +64,7 @@ TEST_P(Sequences, MatrixAndAngularVelocity) {
       model_with("{sequence: " + seq + ", angles: [a, b, c]}", "a, b, c", "a: 0.3, b: -0.7, c: 1.1"), "rot.yaml");
   const CompiledModel m = compile_model(d);
   const kane::System& s = m.system();
-  kane::Workspace ws(s);
+  kane::KinematicsWorkspace ws(s);
   kane::State st = kane::prepare_state(s, ws);
   st.u << 0.4, -0.9, 0.25;
   const Eigen::Matrix3d R1 = axis_rotation(digits[0] - '1', a), R2 = axis_rotation(digits[1] - '1', b),
@@ -93,7 +93,7 @@ TEST(Rotations, SimpleRotationAboutAnArbitraryAxis) {
       io::load_model_from_string(model_with("{axis: [1, 2, 2], angle: 2*th}", "th", "th: 0.4"), "rot.yaml");
   const CompiledModel m = compile_model(d);
   const kane::System& s = m.system();
-  kane::Workspace ws(s);
+  kane::KinematicsWorkspace ws(s);
   kane::State st = kane::prepare_state(s, ws);
   st.u << 0.7;
   const Evaluated e = evaluate(s, ws, st);
@@ -114,7 +114,7 @@ TEST(Rotations, QuaternionEqualsAxisAngleAndItsRate) {
       io::load_model_from_string(model_with("{quaternion: [e0, e1, e2, e3]}", "e0, e1, e2, e3", values), "rot.yaml");
   const CompiledModel m = compile_model(d);
   const kane::System& s = m.system();
-  kane::Workspace ws(s);
+  kane::KinematicsWorkspace ws(s);
   kane::State st = kane::prepare_state(s, ws);
   const Evaluated at_rest = evaluate(s, ws, st);
   EXPECT_LT((at_rest.R - Eigen::AngleAxisd(angle, k).toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-14);
@@ -145,7 +145,7 @@ state:
   model::Description d = io::load_model_from_string(text, "nested.yaml");
   const CompiledModel m = compile_model(d);
   const kane::System& s = m.system();
-  kane::Workspace ws(s);
+  kane::KinematicsWorkspace ws(s);
   kane::State st = kane::prepare_state(s, ws);
   st.u << 0.6, 1.7;
   const Evaluated e = evaluate(s, ws, st);

@@ -24,7 +24,7 @@ std::vector<kane::State> sweep(const kane::State& base, int n) {
 
 std::vector<Eigen::VectorXd> solve_all(const kane::System& sys, const impulse::Problem& p,
                                        const std::vector<kane::State>& states) {
-  impulse::Workspace ws(sys, p);
+  impulse::ImpulseWorkspace ws(sys, p);
   impulse::Result r;
   std::vector<Eigen::VectorXd> out;
   for (const auto& st : states) {

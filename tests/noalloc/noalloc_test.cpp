@@ -42,7 +42,7 @@ TEST_P(NoAllocSolve, AfterWarmUp) {
   const kane::System& system = m.system();
   kane::State state = file_state(m);
   const impulse::Problem problem = m.impulse().with_method(method);
-  impulse::Workspace ws(system, problem);
+  impulse::ImpulseWorkspace ws(system, problem);
   impulse::Result result;
   impulse::solve(system, ws, state, problem, result);  // warm-up: sizes the result's buffers
   const Eigen::VectorXd first = result.u_after;

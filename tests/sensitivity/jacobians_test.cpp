@@ -30,7 +30,7 @@ class Fixture {
         spec_(*d_.impulse),
         problem_(&model_.impulse()),
         tangents_(&model_.tangents()) {
-    sws_ = std::make_unique<sensitivity::Workspace>(system_, *problem_, *tangents_, 1);
+    sws_ = std::make_unique<sensitivity::SensitivityWorkspace>(system_, *problem_, *tangents_, 1);
   }
 
   static model::Description with_method(model::Description d, std::optional<impulse::Method> method) {
@@ -55,7 +55,7 @@ class Fixture {
     // an oracle independent of the tangents.
     const impulse::Result r = [&] {
       if (v.kind != sensitivity::VariableKind::restitution && v.kind != sensitivity::VariableKind::applied) {
-        impulse::Workspace ws(system_, *problem_);
+        impulse::ImpulseWorkspace ws(system_, *problem_);
         return impulse::solve(system_, ws, st, *problem_);
       }
       model::Description changed = d_;
@@ -86,7 +86,7 @@ class Fixture {
   // leaves ~1e-12; round-off is at most (Newton tolerance 1e-13 + solve round-off 1e-15) / h ~ 1e-10.
   void check_all(double tolerance = 1e-6) {
     const auto vars = sensitivity::all_variables(system_, *problem_, *tangents_);
-    sensitivity::Workspace ws(system_, *problem_, *tangents_, vars.size());
+    sensitivity::SensitivityWorkspace ws(system_, *problem_, *tangents_, vars.size());
     sensitivity::Jacobians J;
     sensitivity::jacobians(system_, ws, state_, *problem_, *tangents_, vars, J);
     ASSERT_GT(vars.size(), 0u);
@@ -122,7 +122,7 @@ class Fixture {
   model::ImpulseSpec spec_;
   const impulse::Problem* problem_;
   const sensitivity::Tangents* tangents_;
-  std::unique_ptr<sensitivity::Workspace> sws_;
+  std::unique_ptr<sensitivity::SensitivityWorkspace> sws_;
   sensitivity::Jacobians last_;
 };
 
@@ -157,7 +157,7 @@ TEST(Jacobians, SledWithActivatedKnifeEdgeAgreesWithFiniteDifferences) {
   const auto vars = sensitivity::all_variables(f.system_, *f.problem_, *f.tangents_);
   const auto& v = sensitivity::find_variable(vars, "impulse:H:x", "test");
   const auto j = std::find_if(vars.begin(), vars.end(), [&](const auto& x) { return x.name == v.name; }) - vars.begin();
-  kane::Workspace kw(f.system_);
+  kane::KinematicsWorkspace kw(f.system_);
   kane::evaluate_kinematics(f.system_, kw, f.state_);
   const Eigen::VectorXd I = kane::J(f.system_, kw, static_cast<std::size_t>(f.d_.point_index("H"))).row(0).transpose();
   const Eigen::VectorXd via_I = f.last_.d_speeds_d_generalized_impulse * I;

@@ -59,7 +59,7 @@ TEST(Sweep, FourBarStrikerPositionDoesNotEnterTheImpulse) {
   // x3 (the striker's x) is a parameter: P3's partial velocities do not contain it and the normal
   // is j, so keeping the striker under P1 (x3 = L1 cos q1) changes nothing in the impulse.
   const DesignStudy s = fourbar();
-  sensitivity::Workspace ws(s.system, s.problem, s.tangents, s.variables.size());
+  sensitivity::SensitivityWorkspace ws(s.system, s.problem, s.tangents, s.variables.size());
   sensitivity::Jacobians J;
   sensitivity::jacobians(s.system, ws, s.state, s.problem, s.tangents, s.variables, J);
   const auto j = std::find_if(s.variables.begin(), s.variables.end(), [](const auto& v) { return v.name == "x3"; }) -
@@ -121,7 +121,7 @@ TEST(Optimize, ObjectiveOfImpulseAndEnergiesHasTheChainRuleGradient) {
   const DesignStudy s = fourbar();
   const auto& q1 = sensitivity::state_variable(s.system, s.tangents, s.variables, "q1", "--over");
   const sensitivity::Objective objective(s.system, s.problem, "R^2/KE_after + sin(u1)*energy_lost", "--maximize");
-  sensitivity::Workspace ws(s.system, s.problem, s.tangents, 1);
+  sensitivity::SensitivityWorkspace ws(s.system, s.problem, s.tangents, 1);
   sensitivity::ObjectiveScratch scratch(objective);
   sensitivity::Jacobians J;
   Eigen::VectorXd g(1);

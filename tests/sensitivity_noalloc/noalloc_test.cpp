@@ -29,7 +29,7 @@ TEST_P(NoAllocSensitivity, SweepPointAndJacobiansAfterWarmUp) {
   const auto [file, name] = GetParam();
   const DesignStudy s = design_study(std::string(KANEDYN_SOURCE_DIR) + "/" + file);
   const auto* v = &sensitivity::state_variable(s.system, s.tangents, s.variables, name, "test");
-  sensitivity::Workspace ws(s.system, s.problem, s.tangents, s.variables.size());
+  sensitivity::SensitivityWorkspace ws(s.system, s.problem, s.tangents, s.variables.size());
   kane::State st = s.state;
   sensitivity::Jacobians J;
   double x = st.q[static_cast<Eigen::Index>(v->index)];

@@ -57,19 +57,19 @@ struct Solved {
   model::Description description;
   CompiledModel model;
   const kane::System* system;
-  std::unique_ptr<kane::Workspace> kws;  // the System's own workspace, for kinematic checks
+  std::unique_ptr<kane::KinematicsWorkspace> kws;  // the System's own workspace, for kinematic checks
   kane::State state;
   const impulse::Problem* problem;
-  std::unique_ptr<impulse::Workspace> ws;
+  std::unique_ptr<impulse::ImpulseWorkspace> ws;
   impulse::Result result;
 
   // `state_from`: use these (q, u, t, parameters) instead of the file's state (a variant of the
   // same model, whose own state section would describe the same instant differently).
   explicit Solved(model::Description d, const kane::State* state_from = nullptr)
       : description(d), model(compile_model(std::move(d))), system(&model.system()), problem(&model.impulse()) {
-    kws = std::make_unique<kane::Workspace>(*system);
+    kws = std::make_unique<kane::KinematicsWorkspace>(*system);
     state = state_from ? *state_from : file_state(model);
-    ws = std::make_unique<impulse::Workspace>(*system, *problem);
+    ws = std::make_unique<impulse::ImpulseWorkspace>(*system, *problem);
     result = impulse::solve(*system, *ws, state, *problem);
   }
 

@@ -20,10 +20,10 @@ struct Mode {
 };
 
 // Scratch for one thread's evaluations. m = rows of the model's own constraints + active rows.
-struct Workspace {
-  explicit Workspace(const Equations& eq);
+struct DynamicsWorkspace {
+  explicit DynamicsWorkspace(const Equations& eq);
 
-  kane::Workspace kin;             // W, X, C, c, partials; Q          (evaluate_rhs: kinematics, mass matrix)
+  kane::KinematicsWorkspace kin;             // W, X, C, c, partials; Q          (evaluate_rhs: kinematics, mass matrix)
   kane::State state;               // q, t, parameters of the evaluation (evaluate_rhs; parameters: caller)
   Eigen::VectorXd inputs;          // [q | t | parameters | u]          (evaluate_rhs, evaluate_roots)
   std::vector<double> slots;       // dynamics tape registers            (evaluate_rhs)
@@ -48,17 +48,17 @@ struct Workspace {
 };
 
 // Puts the mode in force: sizes the per-mode buffers (the only allocation, at events).
-void set_mode(const Equations& eq, Workspace& ws, Mode mode);
+void set_mode(const Equations& eq, DynamicsWorkspace& ws, Mode mode);
 
 // y = [q; u] at time t into ydot = [q'; u'] (each nq + nu). ws.state.parameters must be set.
 // Throws kanedyn::Error when the constraints in force cannot be solved for their dependent speeds.
-void evaluate_rhs(const Equations& eq, Workspace& ws, double t, const double* y, double* ydot);
+void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const double* y, double* ydot);
 
 // After evaluate_rhs: ws.mu, the multiplier of each constraint row in force (model rows first).
 // For a contact at rest, mu > 0 pushes the points apart and mu < 0 would pull.
-void constraint_multipliers(const Equations& eq, Workspace& ws);
+void constraint_multipliers(const Equations& eq, DynamicsWorkspace& ws);
 
 // Kinetic plus potential energy (gravity, springs) at the last evaluate_rhs.
-double energy(const Equations& eq, const Workspace& ws, const Eigen::VectorXd& u);
+double energy(const Equations& eq, const DynamicsWorkspace& ws, const Eigen::VectorXd& u);
 
 }  // namespace kanedyn::dynamics

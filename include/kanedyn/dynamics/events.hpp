@@ -29,7 +29,7 @@ std::size_t num_roots(const Equations& eq);
 std::vector<int> root_directions(const Equations& eq);
 // Disarmed roots (an event whose constraints are all in force, a gap of a resting contact, the
 // force of an open contact) read 1 and never cross.
-void evaluate_roots(const Equations& eq, Workspace& ws, double t, const double* y, double* g);
+void evaluate_roots(const Equations& eq, DynamicsWorkspace& ws, double t, const double* y, double* g);
 
 // The impulse problem of a jump into mode `after` (with the impact of contact `impact_contact`,
 // or none when -1), assembled numerically from the Equations' jump tape: nothing is compiled.
@@ -40,7 +40,7 @@ class JumpProblems {
  public:
   struct Entry {
     std::unique_ptr<impulse::Problem> problem;
-    std::unique_ptr<impulse::Workspace> workspace;
+    std::unique_ptr<impulse::ImpulseWorkspace> workspace;
   };
   Entry& get(const Equations& eq, const Mode& after, int impact_contact);
 
@@ -56,7 +56,7 @@ struct Crossings {
 
 // Applies the crossings flagged in roots (from Integrator::advance) at time t to y and ws.mode, in
 // order: events, contacts that close (impact or rest), resting contacts that release.
-Crossings handle_roots(const Equations& eq, Workspace& ws, JumpProblems& jumps, double t, Eigen::VectorXd& y,
+Crossings handle_roots(const Equations& eq, DynamicsWorkspace& ws, JumpProblems& jumps, double t, Eigen::VectorXd& y,
                        const std::vector<int>& roots, std::vector<EventRecord>& log);
 
 }  // namespace kanedyn::dynamics

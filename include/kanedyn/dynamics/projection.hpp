@@ -16,9 +16,9 @@ struct Residual {
 };
 
 // At y = [q; u], time t, under ws.mode.
-Residual constraint_residual(const Equations& eq, Workspace& ws, double t, const Eigen::VectorXd& y);
+Residual constraint_residual(const Equations& eq, DynamicsWorkspace& ws, double t, const Eigen::VectorXd& y);
 
 // Projects y in place; returns the residual after. Throws kanedyn::Error if Gauss-Newton fails.
-Residual project(const Equations& eq, Workspace& ws, double t, Eigen::VectorXd& y);
+Residual project(const Equations& eq, DynamicsWorkspace& ws, double t, Eigen::VectorXd& y);
 
 }  // namespace kanedyn::dynamics

@@ -33,7 +33,7 @@ struct Options {
 
 // The state that starts the run: the model's prepared state with `simulate.active` in force (its
 // dependent speeds completed). Throws kanedyn::Error if an active holonomic constraint is violated.
-kane::State initial_state(const Equations& eq, Workspace& ws);
+kane::State initial_state(const Equations& eq, DynamicsWorkspace& ws);
 
 Result simulate(const Equations& eq, const kane::State& initial, const Options& options = {});
 

@@ -34,10 +34,10 @@ struct Result {
 };
 
 // Scratch for one thread: the System's workspace plus the problem's own buffers.
-struct Workspace {
-  Workspace(const kane::System& system, const Problem& problem);
+struct ImpulseWorkspace {
+  ImpulseWorkspace(const kane::System& system, const Problem& problem);
 
-  kane::Workspace kin;                 // kinematics, Q                     (evaluate_kinematics, assemble_mass_matrix)
+  kane::KinematicsWorkspace kin;                 // kinematics, Q                     (evaluate_kinematics, assemble_mass_matrix)
   std::vector<double> slots;           // problem tape registers
   Eigen::VectorXd out;                 // problem tape outputs
   Eigen::MatrixXd C_all;               // (m + m_a) x nu, rows after the instant
@@ -65,9 +65,9 @@ struct Workspace {
 // Solves the problem at `state` (q, t, parameters, and the speeds before the instant, which must
 // satisfy the constraints in force before it). Throws kanedyn::Error on a singular T or on
 // redundant impacts / constraints, naming them.
-Result solve(const kane::System& system, Workspace& ws, const kane::State& state, const Problem& problem);
+Result solve(const kane::System& system, ImpulseWorkspace& ws, const kane::State& state, const Problem& problem);
 
 // The same, writing into an existing Result whose buffers are reused (no allocation once sized).
-void solve(const kane::System& system, Workspace& ws, const kane::State& state, const Problem& problem, Result& result);
+void solve(const kane::System& system, ImpulseWorkspace& ws, const kane::State& state, const Problem& problem, Result& result);
 
 }  // namespace kanedyn::impulse

@@ -19,15 +19,15 @@ struct NewtonReport {
 
 // Solves for the coordinates `solve` (indices into q, one per holonomic constraint) from their
 // current values in state.q. Throws kanedyn::Error if Newton does not converge.
-NewtonReport solve_configuration(const System& system, Workspace& ws, State& state,
+NewtonReport solve_configuration(const System& system, KinematicsWorkspace& ws, State& state,
                                  const std::vector<std::size_t>& solve, const NewtonOptions& options = {});
 
 // max |f(q, t)| over the holonomic constraints, and which constraint attains it.
-std::pair<double, std::size_t> holonomic_residual(const System& system, Workspace& ws, const State& state);
+std::pair<double, std::size_t> holonomic_residual(const System& system, KinematicsWorkspace& ws, const State& state);
 
 // The state described by the model file: coordinates (with `solve:` found by Newton), time,
 // parameters, independent speeds and the dependent speeds that follow. Throws kanedyn::Error with
 // the state's location when the constraints are violated or cannot be solved.
-State prepare_state(const System& system, Workspace& ws);
+State prepare_state(const System& system, KinematicsWorkspace& ws);
 
 }  // namespace kanedyn::kane

@@ -16,10 +16,10 @@ void partition_constraints(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eig
                            PartitionScratch& scratch);
 
 // The system's own constraints at ws.kin, into ws.constraints.
-void partition_constraints(const System& system, Workspace& ws);
+void partition_constraints(const System& system, KinematicsWorkspace& ws);
 
 // u_D = A u_I + B in place, from ws.constraints.
-void complete_dependent_speeds(const System& system, const Workspace& ws, Eigen::VectorXd& u);
+void complete_dependent_speeds(const System& system, const KinematicsWorkspace& ws, Eigen::VectorXd& u);
 
 // The reason C_D is singular, as a message: redundant rows, or a bad choice of dependent speeds
 // (with a choice that works).

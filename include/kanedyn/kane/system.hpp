@@ -1,6 +1,6 @@
 // System: the compiled, immutable kinematics of a model (numeric; no GiNaC). Made once by
 // kane::compile_system (compile_system.hpp) from a Description and its Derivation, shared freely
-// between threads; every evaluation writes only into a Workspace.
+// between threads; every evaluation writes only into a KinematicsWorkspace.
 #pragma once
 
 #include "kanedyn/compile/tape.hpp"
@@ -103,8 +103,8 @@ struct PartitionScratch {
 };
 
 // Scratch for one thread's evaluations of a System. Fields are filled by the stage named.
-struct Workspace {
-  explicit Workspace(const System& system);
+struct KinematicsWorkspace {
+  explicit KinematicsWorkspace(const System& system);
 
   Eigen::VectorXd inputs;          // [q | t | parameters]               (evaluate_kinematics)
   std::vector<double> kin_slots;   // kinematic tape registers            (evaluate_kinematics)
@@ -119,24 +119,24 @@ struct Workspace {
 };
 
 // Copies (q, t, parameters) into ws.inputs, the input vector of every tape.
-void load_inputs(const System& system, Workspace& ws, const State& state);
+void load_inputs(const System& system, KinematicsWorkspace& ws, const State& state);
 
 // Evaluates the kinematic tape at (q, t, parameters) into ws.kin.
-void evaluate_kinematics(const System& system, Workspace& ws, const State& state);
+void evaluate_kinematics(const System& system, KinematicsWorkspace& ws, const State& state);
 
 // Views into ws.kin.
-Eigen::Map<const Eigen::MatrixXd> W(const System& s, const Workspace& ws);
-Eigen::Map<const Eigen::VectorXd> X(const System& s, const Workspace& ws);
-Eigen::Map<const Eigen::MatrixXd> C(const System& s, const Workspace& ws);
-Eigen::Map<const Eigen::VectorXd> c(const System& s, const Workspace& ws);
-Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> J(const System& s, const Workspace& ws, std::size_t point);
-Eigen::Map<const Eigen::Vector3d> v_t(const System& s, const Workspace& ws, std::size_t point);
+Eigen::Map<const Eigen::MatrixXd> W(const System& s, const KinematicsWorkspace& ws);
+Eigen::Map<const Eigen::VectorXd> X(const System& s, const KinematicsWorkspace& ws);
+Eigen::Map<const Eigen::MatrixXd> C(const System& s, const KinematicsWorkspace& ws);
+Eigen::Map<const Eigen::VectorXd> c(const System& s, const KinematicsWorkspace& ws);
+Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> J(const System& s, const KinematicsWorkspace& ws, std::size_t point);
+Eigen::Map<const Eigen::Vector3d> v_t(const System& s, const KinematicsWorkspace& ws, std::size_t point);
 
 // Q = sum over particles m J^T J + over bodies (m Jc^T Jc + Wb^T I Wb), from ws.kin into ws.Q.
-void assemble_mass_matrix(const System& system, Workspace& ws);
+void assemble_mass_matrix(const System& system, KinematicsWorkspace& ws);
 
 // Kinetic energy at speeds u from the evaluated kinematics (includes explicit-time terms).
-double kinetic_energy(const System& system, const Workspace& ws, const Eigen::VectorXd& u);
+double kinetic_energy(const System& system, const KinematicsWorkspace& ws, const Eigen::VectorXd& u);
 
 State make_state(const System& system);  // zeros, default parameters
 

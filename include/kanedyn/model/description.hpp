@@ -97,7 +97,7 @@ struct SpeedDefinition {
   Location where;
 };
 
-struct State {
+struct StateSpec {
   double time = 0;
   std::map<std::string, double> coordinates;
   std::vector<std::string> solve;
@@ -105,7 +105,7 @@ struct State {
   Location where;
 };
 
-struct Impact {
+struct ImpactSpec {
   std::string name;
   std::string point_a, point_b;  // the normal points from B towards A; A receives +lambda n
   Vector normal;
@@ -121,7 +121,7 @@ struct AppliedImpulse {
 };
 
 struct ImpulseSpec {
-  std::vector<Impact> impacts;
+  std::vector<ImpactSpec> impacts;
   std::vector<AppliedImpulse> applied;
   ConstraintSet activate;
   impulse::Method method = impulse::Method::nonminimal;
@@ -225,7 +225,7 @@ struct Description {
   std::vector<Body> bodies;
   ConstraintSet constraints;
 
-  std::optional<State> state;
+  std::optional<StateSpec> state;
   std::optional<ImpulseSpec> impulse;
   Loads loads;
   std::optional<SimulateSpec> simulate;

@@ -51,11 +51,11 @@ struct Jacobians {
 };
 
 // Scratch for one thread; sized for up to max_variables variables at a time.
-struct Workspace {
-  Workspace(const kane::System& system, const impulse::Problem& problem, const Tangents& tangents,
+struct SensitivityWorkspace {
+  SensitivityWorkspace(const kane::System& system, const impulse::Problem& problem, const Tangents& tangents,
             std::size_t max_variables);
 
-  impulse::Workspace impulse;
+  impulse::ImpulseWorkspace impulse;
   std::vector<double> slots;     // tangent tape registers
   Eigen::MatrixXd D;             // rows x bases: partial derivatives
   Eigen::MatrixXd chain;         // bases x nv: d base / d variable (solved coordinates follow)
@@ -76,7 +76,7 @@ struct Workspace {
 // Solves the problem at `state` (as impulse::solve) and differentiates the result with respect to
 // each of `variables`. state.u must satisfy the constraints in force before the instant, and
 // state.q the holonomic constraints. No allocation once `out` and `ws` are sized.
-void jacobians(const kane::System& system, Workspace& ws, const kane::State& state, const impulse::Problem& problem,
+void jacobians(const kane::System& system, SensitivityWorkspace& ws, const kane::State& state, const impulse::Problem& problem,
                const Tangents& tangents, std::span<const Variable> variables, Jacobians& out);
 
 }  // namespace kanedyn::sensitivity

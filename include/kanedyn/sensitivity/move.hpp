@@ -14,7 +14,7 @@ namespace kanedyn::sensitivity {
 // restores the constraints. Throws kanedyn::Error if Newton fails there, or for a variable that is
 // not part of the state (a restitution or an applied impulse belongs to the problem). A jump
 // Newton cannot make from the current solution is split in halves (continuation, up to 2^10).
-void move_state(const kane::System& system, Workspace& ws, kane::State& state, const Tangents& tangents,
+void move_state(const kane::System& system, SensitivityWorkspace& ws, kane::State& state, const Tangents& tangents,
                 std::span<const Variable> variables, std::span<const double> values);
 
 }  // namespace kanedyn::sensitivity

@@ -1,6 +1,6 @@
 // Stage: sweep. The impulse problem on a grid of one state variable (an independent coordinate, a
 // parameter or a speed before), the constraints solved at each point by Newton from the previous
-// point's solution. The grid is cut into one contiguous chunk per thread (std::thread, a Workspace
+// point's solution. The grid is cut into one contiguous chunk per thread (std::thread, a SensitivityWorkspace
 // each); each chunk's first point is reached from the model's state by continuation in steps of a
 // few grid steps, so every chunk stays on the state's assembly branch.
 #pragma once
