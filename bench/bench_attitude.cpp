@@ -1,8 +1,8 @@
 // Attitude simulation speed: the library's RK4 and CVODE runs and Monte Carlo, against a plain
 // hand-written RK4 loop of the same closed loop (velocity-free PI, constant disturbance) in the
 // same process. Figures: docs/performance.md, "Attitude".
-#include "kanedyn/attitude/simulate.hpp"
 #include "kanedyn/attitude/monte_carlo.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -23,14 +23,17 @@ Plant plant() {
   p.disturbance.constant = kD;
   return p;
 }
-StateVector start() { return initial_state(kLaw, from_axis_angle(Vector3d(1, 1, 1), 2.0), Vector3d(0.05, -0.05, 0.02)); }
+StateVector start() {
+  return initial_state(kLaw, from_axis_angle(Vector3d(1, 1, 1), 2.0), Vector3d(0.05, -0.05, 0.02));
+}
 
 void BM_Rk4Run(benchmark::State& state) {
   const Plant p = plant();
   PlantWorkspace ws(p);
   const IntegratorOptions o{Method::rk4, kDuration, kStep, 0, 1.0};
   for (auto _ : state) benchmark::DoNotOptimize(simulate(p, kLaw, start(), o, ws).samples.back().s[0]);
-  state.counters["simulated_s_per_s"] = benchmark::Counter(kDuration * double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["simulated_s_per_s"] =
+      benchmark::Counter(kDuration * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Rk4Run)->Unit(benchmark::kMillisecond);
 
@@ -39,7 +42,8 @@ void BM_CvodeRun(benchmark::State& state) {
   PlantWorkspace ws(p);
   const IntegratorOptions o{Method::bdf, kDuration, kStep, 1e-9, 1.0};
   for (auto _ : state) benchmark::DoNotOptimize(simulate(p, kLaw, start(), o, ws).samples.back().s[0]);
-  state.counters["simulated_s_per_s"] = benchmark::Counter(kDuration * double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["simulated_s_per_s"] =
+      benchmark::Counter(kDuration * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_CvodeRun)->Unit(benchmark::kMillisecond);
 
@@ -48,12 +52,15 @@ void rhs(const double* s, double* f, const double (*J)[3], const double (*Ji)[3]
   const double eta = s[0], e0 = s[1], e1 = s[2], e2 = s[3], w0 = s[4], w1 = s[5], w2 = s[6];
   const double y0 = s[7] + kLaw.b * e0, y1 = s[8] + kLaw.b * e1, y2 = s[9] + kLaw.b * e2;
   // Gᵀ y = η y - ε × y
-  const double g0 = eta * y0 - (e1 * y2 - e2 * y1), g1 = eta * y1 - (e2 * y0 - e0 * y2), g2 = eta * y2 - (e0 * y1 - e1 * y0);
-  const double u[3] = {-kLaw.kp * e0 - kLaw.ki * s[10] - 0.5 * kLaw.kd * g0, -kLaw.kp * e1 - kLaw.ki * s[11] - 0.5 * kLaw.kd * g1,
+  const double g0 = eta * y0 - (e1 * y2 - e2 * y1), g1 = eta * y1 - (e2 * y0 - e0 * y2),
+               g2 = eta * y2 - (e0 * y1 - e1 * y0);
+  const double u[3] = {-kLaw.kp * e0 - kLaw.ki * s[10] - 0.5 * kLaw.kd * g0,
+                       -kLaw.kp * e1 - kLaw.ki * s[11] - 0.5 * kLaw.kd * g1,
                        -kLaw.kp * e2 - kLaw.ki * s[12] - 0.5 * kLaw.kd * g2};
   const double h0 = J[0][0] * w0 + J[0][1] * w1 + J[0][2] * w2, h1 = J[1][0] * w0 + J[1][1] * w1 + J[1][2] * w2,
                h2 = J[2][0] * w0 + J[2][1] * w1 + J[2][2] * w2;
-  const double m[3] = {u[0] + kD[0] - (w1 * h2 - w2 * h1), u[1] + kD[1] - (w2 * h0 - w0 * h2), u[2] + kD[2] - (w0 * h1 - w1 * h0)};
+  const double m[3] = {u[0] + kD[0] - (w1 * h2 - w2 * h1), u[1] + kD[1] - (w2 * h0 - w0 * h2),
+                       u[2] + kD[2] - (w0 * h1 - w1 * h0)};
   f[0] = -0.5 * (e0 * w0 + e1 * w1 + e2 * w2);
   f[1] = 0.5 * (eta * w0 + e1 * w2 - e2 * w1);
   f[2] = 0.5 * (eta * w1 + e2 * w0 - e0 * w2);
@@ -88,7 +95,8 @@ void BM_ReferenceLoop(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(s[0]);
   }
-  state.counters["simulated_s_per_s"] = benchmark::Counter(kDuration * double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["simulated_s_per_s"] =
+      benchmark::Counter(kDuration * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ReferenceLoop)->Unit(benchmark::kMillisecond);
 

@@ -2,9 +2,9 @@
 // force tape, LU of [A1; A2 Q]) and a 10 s simulation, for an N-link planar chain under gravity
 // (relative joint angles, point masses) and for the four-bar under gravity. Baseline in the same
 // run: the kinematic tape plus mass-matrix assembly alone, the part the impulse solver also pays.
-#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/kanedyn.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -19,14 +19,16 @@ using namespace kanedyn;
 // Planar chain of n links of length 1 / n, point masses at the joints, released horizontally.
 std::string chain_yaml(int n) {
   std::ostringstream y;
-  y << "kanedyn: 1\nname: chain " << n << "\nparameters: {l: " << 1.0 / n << ", m: " << 1.0 / n << ", g: 9.81}\ncoordinates: [";
+  y << "kanedyn: 1\nname: chain " << n << "\nparameters: {l: " << 1.0 / n << ", m: " << 1.0 / n
+    << ", g: 9.81}\ncoordinates: [";
   for (int i = 1; i <= n; ++i) y << (i > 1 ? ", " : "") << "q" << i;
   y << "]\nframes:\n  N: inertial\n";
   for (int i = 1; i <= n; ++i)
     y << "  F" << i << ": {parent: " << (i == 1 ? std::string("N") : "F" + std::to_string(i - 1))
       << ", rotation: {axis: [0, 0, 1], angle: q" << i << "}}\n";
   y << "points:\n  P0: {fixed_in: N}\n";
-  for (int i = 1; i <= n; ++i) y << "  P" << i << ": {from: P" << i - 1 << ", position: [l, 0, 0], frame: F" << i << "}\n";
+  for (int i = 1; i <= n; ++i)
+    y << "  P" << i << ": {from: P" << i - 1 << ", position: [l, 0, 0], frame: F" << i << "}\n";
   y << "particles:\n";
   for (int i = 1; i <= n; ++i) y << "  P" << i << ": {mass: m}\n";
   y << "loads: {gravity: [0, -g, 0]}\nstate:\n  coordinates: {";
@@ -45,8 +47,9 @@ Model& model(const std::string& key) {
   static std::map<std::string, Model> cache;
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
-  const model::Description d = key == "fourbar" ? io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar_gravity.yaml")
-                                                : io::load_model_from_string(chain_yaml(std::stoi(key)), "chain.yaml");
+  const model::Description d = key == "fourbar"
+                                   ? io::load_model(std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar_gravity.yaml")
+                                   : io::load_model_from_string(chain_yaml(std::stoi(key)), "chain.yaml");
   Model m{compile_model(d), nullptr, {}};
   m.eq = &m.compiled.equations();
   dynamics::DynamicsWorkspace ws(*m.eq);

@@ -24,7 +24,10 @@ struct Prepared {
   std::unique_ptr<impulse::ImpulseWorkspace> ws;
   impulse::Result result;
   explicit Prepared(model::Description d)
-      : model(compile_model(std::move(d))), system(&model.system()), state(file_state(model)), problem(&model.impulse()) {
+      : model(compile_model(std::move(d))),
+        system(&model.system()),
+        state(file_state(model)),
+        problem(&model.impulse()) {
     ws = std::make_unique<impulse::ImpulseWorkspace>(*system, *problem);
     impulse::solve(*system, *ws, state, *problem, result);
   }
@@ -88,7 +91,8 @@ BENCHMARK(BM_ChainDerive)->RangeMultiplier(2)->Range(2, 64)->Unit(benchmark::kMi
 
 void BM_ChainSolve(benchmark::State& bs) {
   const int n = static_cast<int>(bs.range(0));
-  Prepared p(io::load_model_from_string(testing_support::chain_model(n, testing_support::ChainAngles::relative), "chain.yaml"));
+  Prepared p(io::load_model_from_string(testing_support::chain_model(n, testing_support::ChainAngles::relative),
+                                        "chain.yaml"));
   for (auto _ : bs) {
     impulse::solve(*p.system, *p.ws, p.state, *p.problem, p.result);
     benchmark::DoNotOptimize(p.result.u_after.data());

@@ -3,8 +3,8 @@
 // sweep point (Newton from the previous point, then the solve) on one core; and whole sweeps of
 // 200 points on one and two threads.
 #include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/sensitivity/move.hpp"
 #include "kanedyn/kanedyn.hpp"
+#include "kanedyn/sensitivity/move.hpp"
 #include "kanedyn/sensitivity/sweep.hpp"
 
 #include <benchmark/benchmark.h>
@@ -79,7 +79,8 @@ void BM_Sweep200(benchmark::State& bs) {
   const auto& q1 = sensitivity::state_variable(s.system, s.tangents, s.variables, "q1", "bench");
   const sensitivity::Range range{"q1", 0.0, 1.2, 200};
   for (auto _ : bs) {
-    auto r = sensitivity::sweep(s.system, s.problem, s.tangents, s.state, q1, range, static_cast<std::size_t>(bs.range(0)), false);
+    auto r = sensitivity::sweep(s.system, s.problem, s.tangents, s.state, q1, range,
+                                static_cast<std::size_t>(bs.range(0)), false);
     benchmark::DoNotOptimize(r.u_after.data());
   }
   bs.SetItemsProcessed(bs.iterations() * 200);

@@ -22,8 +22,8 @@ struct AttitudeOptions {
 void warn_inertia_bound(const attitude::Scenario& sc, const attitude::ControllerSpec& c) {
   if (!attitude::outside_inertia_bound(sc.plant.body, c.law)) return;
   std::cerr << "kanedyn: warning: controller '" << c.name << "' (" << attitude::type_name(c.law)
-            << "): lambda_max(J) = " << sc.plant.body.lambda_max << " kg m^2 is not below its inertia bound J_max = "
-            << *attitude::inertia_bound_formula(c.law)
+            << "): lambda_max(J) = " << sc.plant.body.lambda_max
+            << " kg m^2 is not below its inertia bound J_max = " << *attitude::inertia_bound_formula(c.law)
             << " kg m^2; the linearized closed loop is unstable (integral action bounds the admissible inertia)\n";
 }
 
@@ -40,7 +40,8 @@ void run_attitude(const AttitudeOptions& o) {
       if (const auto bound = attitude::inertia_bound_formula(c.law); bound && spec.principal_moments[1] >= *bound)
         std::cerr << "kanedyn: warning: controller '" << c.name << "' (" << attitude::type_name(c.law)
                   << "): the sampled principal moments reach " << spec.principal_moments[1]
-                  << " kg m^2, beyond its inertia bound J_max = " << *bound << " kg m^2; those cases are expected to diverge\n";
+                  << " kg m^2, beyond its inertia bound J_max = " << *bound
+                  << " kg m^2; those cases are expected to diverge\n";
       attitude::IntegratorOptions io = sc.integrator;
       io.output_step = std::max(io.output_step, sc.integrator.duration / 1000);  // settling resolution
       auto samples = attitude::monte_carlo(sc.plant, c.law, io, sc.settling, spec, &std::cerr);
@@ -65,7 +66,8 @@ void run_attitude(const AttitudeOptions& o) {
 
 void add_attitude_command(CLI::App& app) {
   auto o = std::make_shared<AttitudeOptions>();
-  CLI::App* cmd = app.add_subcommand("attitude", "Attitude stabilization without rate measurement: run and analyse the scenario's controllers");
+  CLI::App* cmd = app.add_subcommand(
+      "attitude", "Attitude stabilization without rate measurement: run and analyse the scenario's controllers");
   cmd->add_option("scenario", o->scenario, "scenario file (YAML, docs/attitude.md)")->required();
   cmd->add_flag("--json", o->json, "print the results as JSON (stable keys, docs/attitude.md)");
   cmd->add_option("--csv", o->csv, "write the time histories to this CSV file");

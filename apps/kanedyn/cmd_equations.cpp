@@ -16,7 +16,8 @@ void add_equations_command(CLI::App& app) {
     bool latex = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("equations", "Print the derived kinematics, partial velocities, Q and constraint matrices");
+  CLI::App* cmd =
+      app.add_subcommand("equations", "Print the derived kinematics, partial velocities, Q and constraint matrices");
   cmd->add_option("model", o->model, "model file (YAML)")->required();
   cmd->add_option("--set", o->sets, "override a parameter value: NAME=VALUE (repeatable)");
   cmd->add_flag("--latex", o->latex, "print LaTeX (align* blocks) instead of plain text");

@@ -21,7 +21,8 @@ void run_impulse(const ImpulseOptions& o) {
   const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets));
   const impulse::Problem problem =
       o.method.empty() ? compiled.impulse()
-                       : compiled.impulse().with_method(o.method == "minimal" ? impulse::Method::minimal : impulse::Method::nonminimal);
+                       : compiled.impulse().with_method(o.method == "minimal" ? impulse::Method::minimal
+                                                                              : impulse::Method::nonminimal);
   const kane::State state = kanedyn::file_state(compiled);
   const kane::System& system = compiled.system();
   impulse::ImpulseWorkspace ws(system, problem);
@@ -37,7 +38,8 @@ void run_impulse(const ImpulseOptions& o) {
 
 void add_impulse_command(CLI::App& app) {
   auto o = std::make_shared<ImpulseOptions>();
-  CLI::App* cmd = app.add_subcommand("impulse", "Solve the model's impulse problem (impacts, applied impulses, activation)");
+  CLI::App* cmd =
+      app.add_subcommand("impulse", "Solve the model's impulse problem (impacts, applied impulses, activation)");
   cmd->add_option("model", o->model, "model file (YAML)")->required();
   cmd->add_option("--set", o->sets, "override a parameter or state value: NAME=VALUE (repeatable)");
   cmd->add_flag("--json", o->json, "print the result as JSON (stable keys, see docs/model-format.md)");

@@ -23,7 +23,8 @@ void run_optimize(const OptimizeCliOptions& o) {
     throw Error("optimize: give exactly one of --maximize EXPR or --minimize EXPR");
   const DesignStudy study = design_study(o.model, io::parse_overrides(o.sets));
   const std::string option = o.maximize.empty() ? "--minimize" : "--maximize";
-  const sensitivity::Objective objective(study.system, study.problem, o.maximize.empty() ? o.minimize : o.maximize, option);
+  const sensitivity::Objective objective(study.system, study.problem, o.maximize.empty() ? o.minimize : o.maximize,
+                                         option);
   std::vector<sensitivity::Bound> bounds;
   for (const auto& text : o.over) {
     const sensitivity::Range range = sensitivity::parse_range(text, "--over", false);
@@ -47,16 +48,22 @@ void run_optimize(const OptimizeCliOptions& o) {
 
 void add_optimize_command(CLI::App& app) {
   auto o = std::make_shared<OptimizeCliOptions>();
-  CLI::App* cmd = app.add_subcommand("optimize", "Minimize or maximize an objective of the impulse problem over bounded state variables");
+  CLI::App* cmd = app.add_subcommand(
+      "optimize", "Minimize or maximize an objective of the impulse problem over bounded state variables");
   cmd->add_option("model", o->model, "model file (YAML)")->required();
-  cmd->add_option("--maximize", o->maximize, "objective: an expression in exit speeds (speed names), impulses (impact names), KE_before, KE_after, energy_lost");
+  cmd->add_option(
+      "--maximize", o->maximize,
+      "objective: an expression in exit speeds (speed names), impulses (impact names), KE_before, KE_after, energy_lost");
   cmd->add_option("--minimize", o->minimize, "objective to minimize (as --maximize)");
-  cmd->add_option("--over", o->over, "NAME=FROM:TO: an independent coordinate, parameter or independent speed before, with bounds (repeatable)")
+  cmd->add_option(
+         "--over", o->over,
+         "NAME=FROM:TO: an independent coordinate, parameter or independent speed before, with bounds (repeatable)")
       ->required();
   cmd->add_option("--algorithm", o->algorithm, "NLopt gradient method: slsqp (LD_SLSQP) or mma (LD_MMA)")
       ->check(CLI::IsMember({"slsqp", "mma"}));
   cmd->add_option("--plot", o->plot, "plot the objective along each search variable (.svg or .png)");
-  cmd->add_option("--plot-points", o->plot_points, "points per plotted curve (default 201)")->check(CLI::Range(2, 100000));
+  cmd->add_option("--plot-points", o->plot_points, "points per plotted curve (default 201)")
+      ->check(CLI::Range(2, 100000));
   cmd->add_flag("--json", o->json, "print the result as JSON");
   cmd->add_option("--set", o->sets, "override a parameter or state value: NAME=VALUE (repeatable)");
   cmd->callback([o] { run_optimize(*o); });

@@ -27,10 +27,12 @@ void run_sensitivity(const SensitivityOptions& o) {
 
 void add_sensitivity_command(CLI::App& app) {
   auto o = std::make_shared<SensitivityOptions>();
-  CLI::App* cmd = app.add_subcommand("sensitivity", "Jacobians of the exit speeds and impulses of the model's impulse problem");
+  CLI::App* cmd =
+      app.add_subcommand("sensitivity", "Jacobians of the exit speeds and impulses of the model's impulse problem");
   cmd->add_option("model", o->model, "model file (YAML)")->required();
   cmd->add_option("--set", o->sets, "override a parameter or state value: NAME=VALUE (repeatable)");
-  cmd->add_flag("--json", o->json, "print {d_speeds_after: {SPEED: {VARIABLE: value}}, d_impulses: {IMPULSE: {VARIABLE: value}}, ...}");
+  cmd->add_flag("--json", o->json,
+                "print {d_speeds_after: {SPEED: {VARIABLE: value}}, d_impulses: {IMPULSE: {VARIABLE: value}}, ...}");
   cmd->callback([o] { run_sensitivity(*o); });
 }
 

@@ -1,8 +1,8 @@
 #include "commands.hpp"
 
 #include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/io/simulate_report.hpp"
+#include "kanedyn/kanedyn.hpp"
 
 #include <chrono>
 #include <fstream>
@@ -65,7 +65,8 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--json", o->json, "print the summary as JSON (stable keys, see docs/dynamics.md)");
   cmd->add_option("--csv", o->csv, "write the time series (t, q, u, energy, residuals) to FILE");
   cmd->add_option("--plot", o->plot, "plot signals to FILE.svg or FILE.png (gnuplot)");
-  cmd->add_option("--signals", o->signals, "signals to plot (CSV column names; default: the coordinates)")->delimiter(',');
+  cmd->add_option("--signals", o->signals, "signals to plot (CSV column names; default: the coordinates)")
+      ->delimiter(',');
   cmd->callback([o] { run_simulate(*o); });
 }
 

@@ -25,11 +25,11 @@ void run_sweep(const SweepOptions& o) {
   const sensitivity::Variable& var =
       sensitivity::state_variable(study.system, study.tangents, study.variables, range.name, "--vary");
   const auto start = std::chrono::steady_clock::now();
-  const sensitivity::SweepResult r =
-      sensitivity::sweep(study.system, study.problem, study.tangents, study.state, var, range, o.threads, o.derivatives);
+  const sensitivity::SweepResult r = sensitivity::sweep(study.system, study.problem, study.tangents, study.state, var,
+                                                        range, o.threads, o.derivatives);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cerr << "kanedyn: sweep of " << var.name << " over " << range.count << " points in " << seconds * 1e3 << " ms on "
-            << o.threads << " thread(s)\n";
+  std::cerr << "kanedyn: sweep of " << var.name << " over " << range.count << " points in " << seconds * 1e3
+            << " ms on " << o.threads << " thread(s)\n";
   if (o.csv.empty()) {
     io::write_csv(std::cout, study.system, study.problem, r);
   } else {
@@ -43,13 +43,16 @@ void run_sweep(const SweepOptions& o) {
 
 void add_sweep_command(CLI::App& app) {
   auto o = std::make_shared<SweepOptions>();
-  CLI::App* cmd = app.add_subcommand("sweep", "Evaluate the impulse problem on a grid of one state variable (CSV and a plot)");
+  CLI::App* cmd =
+      app.add_subcommand("sweep", "Evaluate the impulse problem on a grid of one state variable (CSV and a plot)");
   cmd->add_option("model", o->model, "model file (YAML)")->required();
-  cmd->add_option("--vary", o->vary, "NAME=FROM:TO:COUNT: an independent coordinate, a parameter or an independent speed before")
+  cmd->add_option("--vary", o->vary,
+                  "NAME=FROM:TO:COUNT: an independent coordinate, a parameter or an independent speed before")
       ->required();
   cmd->add_option("--csv", o->csv, "write the table here (default: standard output)");
   cmd->add_option("--plot", o->plot, "plot the exit speeds, impulses and energies against the variable (.svg or .png)");
-  cmd->add_option("--threads", o->threads, "threads, each with its own workspace (default 2)")->check(CLI::Range(1, 64));
+  cmd->add_option("--threads", o->threads, "threads, each with its own workspace (default 2)")
+      ->check(CLI::Range(1, 64));
   cmd->add_flag("--derivatives", o->derivatives, "add the analytic derivatives along the variable to the table");
   cmd->add_option("--set", o->sets, "override a parameter or state value: NAME=VALUE (repeatable)");
   cmd->callback([o] { run_sweep(*o); });

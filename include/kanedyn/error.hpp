@@ -28,8 +28,7 @@ class Error : public std::runtime_error {
 };
 
 namespace detail {
-[[noreturn]] void throw_unless_failed(const char* condition, const char* file, int line,
-                                      const std::string& values);
+[[noreturn]] void throw_unless_failed(const char* condition, const char* file, int line, const std::string& values);
 template <typename... Args>
 std::string join_values(const Args&... args) {
   std::ostringstream os;
@@ -42,9 +41,9 @@ std::string join_values(const Args&... args) {
 
 // Internal invariant check in the manner of DRAKE_THROW_UNLESS: prints the failing condition and
 // the values given after it.
-#define KANEDYN_THROW_UNLESS(condition, ...)                                              \
-  do {                                                                                    \
-    if (!(condition))                                                                     \
-      ::kanedyn::detail::throw_unless_failed(#condition, __FILE__, __LINE__,              \
+#define KANEDYN_THROW_UNLESS(condition, ...)                                               \
+  do {                                                                                     \
+    if (!(condition))                                                                      \
+      ::kanedyn::detail::throw_unless_failed(#condition, __FILE__, __LINE__,               \
                                              ::kanedyn::detail::join_values(__VA_ARGS__)); \
   } while (false)

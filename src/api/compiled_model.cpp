@@ -35,7 +35,8 @@ const impulse::Problem& CompiledModel::impulse() const {
 
 const dynamics::Equations& CompiledModel::equations() const {
   if (!equations_)
-    throw Error(file_of(description()), "the model has no 'simulate:' section (duration:, integrator:, contacts:, events:)");
+    throw Error(file_of(description()),
+                "the model has no 'simulate:' section (duration:, integrator:, contacts:, events:)");
   return *equations_;
 }
 
@@ -55,8 +56,8 @@ CompiledModel compile_model(model::Description description, const CompileOptions
   if (d->impulse) {
     impulse::CompiledProblem cp = impulse::compile_problem(*m.system_, symbolic->derivation, *d->impulse);
     if (options.tangents)
-      m.tangents_ = std::make_shared<const sensitivity::Tangents>(
-          sensitivity::compile_tangents(cs, cp, solved_coordinates(*d)));
+      m.tangents_ =
+          std::make_shared<const sensitivity::Tangents>(sensitivity::compile_tangents(cs, cp, solved_coordinates(*d)));
     m.problem_ = std::make_shared<const impulse::Problem>(std::move(cp.problem));
   } else if (options.tangents) {
     m.impulse();  // throws the missing-section message

@@ -17,12 +17,14 @@ CompiledModel loads(const std::string& yaml, const std::string& name, const Over
 
 kane::State file_state(const CompiledModel& model) {
   const model::Description& d = model.description();
-  if (!d.state) throw Error(Location{d.file, 0, 0}, "the model has no 'state:' section giving the configuration at the impulse");
+  if (!d.state)
+    throw Error(Location{d.file, 0, 0}, "the model has no 'state:' section giving the configuration at the impulse");
   kane::KinematicsWorkspace ws(model.system());
   return kane::prepare_state(model.system(), ws);
 }
 
-impulse::Result solve_impulse(const CompiledModel& model, const kane::State& state, std::optional<impulse::Method> method) {
+impulse::Result solve_impulse(const CompiledModel& model, const kane::State& state,
+                              std::optional<impulse::Method> method) {
   const impulse::Problem& own = model.impulse();
   if (method && *method != own.method()) {
     const impulse::Problem other = own.with_method(*method);
@@ -71,8 +73,8 @@ sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& ra
   const std::vector<sensitivity::Variable> variables = sensitivity_variables(model);
   const sensitivity::Variable& variable =
       sensitivity::state_variable(model.system(), model.tangents(), variables, range.name, option);
-  return sensitivity::sweep(model.system(), model.impulse(), model.tangents(), file_state(model), variable, range, threads,
-                            derivatives);
+  return sensitivity::sweep(model.system(), model.impulse(), model.tangents(), file_state(model), variable, range,
+                            threads, derivatives);
 }
 
 }  // namespace kanedyn

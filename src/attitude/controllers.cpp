@@ -16,15 +16,23 @@ struct Overloaded : F... {
 };
 
 std::vector<std::pair<const char*, double>> gains(const Controller& c) {
-  return std::visit(Overloaded{
-                        [](const FullStatePd& g) { return std::vector<std::pair<const char*, double>>{{"kp", g.kp}, {"kd", g.kd}}; },
-                        [](const FullStatePid& g) { return std::vector<std::pair<const char*, double>>{{"kp", g.kp}, {"kd", g.kd}, {"ki", g.ki}}; },
-                        [](const VelocityFreePd& g) { return std::vector<std::pair<const char*, double>>{{"kp", g.kp}, {"kd", g.kd}, {"a", g.a}, {"b", g.b}}; },
-                        [](const VelocityFreePi& g) {
-                          return std::vector<std::pair<const char*, double>>{{"kp", g.kp}, {"kd", g.kd}, {"ki", g.ki}, {"a", g.a}, {"b", g.b}};
-                        },
-                    },
-                    c);
+  return std::visit(
+      Overloaded{
+          [](const FullStatePd& g) {
+            return std::vector<std::pair<const char*, double>>{{"kp", g.kp}, {"kd", g.kd}};
+          },
+          [](const FullStatePid& g) {
+            return std::vector<std::pair<const char*, double>>{{"kp", g.kp}, {"kd", g.kd}, {"ki", g.ki}};
+          },
+          [](const VelocityFreePd& g) {
+            return std::vector<std::pair<const char*, double>>{{"kp", g.kp}, {"kd", g.kd}, {"a", g.a}, {"b", g.b}};
+          },
+          [](const VelocityFreePi& g) {
+            return std::vector<std::pair<const char*, double>>{
+                {"kp", g.kp}, {"kd", g.kd}, {"ki", g.ki}, {"a", g.a}, {"b", g.b}};
+          },
+      },
+      c);
 }
 }  // namespace
 

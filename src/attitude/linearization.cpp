@@ -108,8 +108,8 @@ Linearization linearize(const MatrixXd& A) {
   for (int i = 0; i < A.rows(); ++i) {
     const std::complex<double> l = es.eigenvalues()[i];
     const double mag = std::abs(l);
-    lin.modes.push_back({l, mag > 0 ? -l.real() / mag : 1.0,
-                         l.real() != 0 ? -1 / l.real() : std::numeric_limits<double>::infinity()});
+    lin.modes.push_back(
+        {l, mag > 0 ? -l.real() / mag : 1.0, l.real() != 0 ? -1 / l.real() : std::numeric_limits<double>::infinity()});
     lin.spectral_abscissa = std::max(lin.spectral_abscissa, l.real());
   }
   std::stable_sort(lin.modes.begin(), lin.modes.end(), [](const Mode& a, const Mode& b) {

@@ -20,7 +20,8 @@ double lyapunov_rate(const VelocityFreePd& law, const StateVector& s) {
   return -law.kd * law.a / law.b * filter_output(law, s).squaredNorm();
 }
 
-LyapunovCheck check_lyapunov(const RigidBody& body, const VelocityFreePd& law, const Trajectory& run, double tolerance) {
+LyapunovCheck check_lyapunov(const RigidBody& body, const VelocityFreePd& law, const Trajectory& run,
+                             double tolerance) {
   LyapunovCheck c{{}, -std::numeric_limits<double>::infinity(), true};
   c.V.reserve(run.samples.size());
   for (const Sample& smp : run.samples) {

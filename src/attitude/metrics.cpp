@@ -16,8 +16,8 @@ Metrics compute_metrics(const Trajectory& run, const SettlingThreshold& th) {
   std::size_t k = run.samples.size();
   while (k > 0) {
     const Sample& s = run.samples[k - 1];
-    const bool inside = principal_angle(q_inv * quaternion_of(s.s)) * deg <= th.angle_deg &&
-                        s.s.segment<3>(slot::w).norm() <= th.rate;
+    const bool inside =
+        principal_angle(q_inv * quaternion_of(s.s)) * deg <= th.angle_deg && s.s.segment<3>(slot::w).norm() <= th.rate;
     if (!inside) break;
     --k;
   }

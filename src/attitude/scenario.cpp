@@ -24,15 +24,20 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
   Scenario load(const YAML::Node& root) {
-    if (!root.IsMap()) throw Error(Location{file_, 1, 1}, "a scenario file is a YAML map with 'kanedyn: 1' and 'attitude:'");
+    if (!root.IsMap())
+      throw Error(Location{file_, 1, 1}, "a scenario file is a YAML map with 'kanedyn: 1' and 'attitude:'");
     check_keys(root, {"kanedyn", "name", "description", "attitude"}, "the scenario", file_);
-    if (!root["kanedyn"]) throw Error(Location{file_, 1, 1}, "missing 'kanedyn: 1' (the format version) at the top of the scenario");
+    if (!root["kanedyn"])
+      throw Error(Location{file_, 1, 1}, "missing 'kanedyn: 1' (the format version) at the top of the scenario");
     if (read_number(root["kanedyn"], "kanedyn (format version)", file_) != 1)
-      throw Error(at(root["kanedyn"]), "unsupported format version " + root["kanedyn"].Scalar() + "; this kanedyn reads version 1");
+      throw Error(at(root["kanedyn"]),
+                  "unsupported format version " + root["kanedyn"].Scalar() + "; this kanedyn reads version 1");
     const YAML::Node& a = root["attitude"];
-    if (!a || !a.IsMap()) throw Error(Location{file_, 1, 1}, "missing 'attitude:' section (a map with inertia, initial, controllers, ...)");
-    check_keys(a, {"inertia", "initial", "disturbance", "saturation", "duration", "step", "tolerance", "output_step",
-                   "settling", "controllers", "monte_carlo"},
+    if (!a || !a.IsMap())
+      throw Error(Location{file_, 1, 1}, "missing 'attitude:' section (a map with inertia, initial, controllers, ...)");
+    check_keys(a,
+               {"inertia", "initial", "disturbance", "saturation", "duration", "step", "tolerance", "output_step",
+                "settling", "controllers", "monte_carlo"},
                "the attitude section", file_);
     Scenario s;
     s.file = file_;
@@ -40,7 +45,8 @@ class Reader {
     s.plant.body = inertia(required(a, "inertia", "the attitude section"));
     if (const YAML::Node& n = a["initial"]) initial(n, s);
     if (const YAML::Node& n = a["disturbance"]) s.plant.disturbance = disturbance(n);
-    if (const YAML::Node& n = a["saturation"]) s.plant.torque_limit_B = positive_vector(n, "saturation (torque limit per axis, N m)");
+    if (const YAML::Node& n = a["saturation"])
+      s.plant.torque_limit_B = positive_vector(n, "saturation (torque limit per axis, N m)");
     integrator(a, s.integrator);
     if (const YAML::Node& n = a["settling"]) {
       check_keys(n, {"angle_deg", "rate"}, "settling", file_);
@@ -100,7 +106,8 @@ class Reader {
       if (!n.IsSequence() || n.size() != 3) throw Error(at(n), what + " must have 3 rows");
       for (int i = 0; i < 3; ++i) J.row(i) = vector3(n[i], "inertia row " + std::to_string(i + 1)).transpose();
     }
-    if (const std::string problem = model::inertia_problem(J); !problem.empty()) throw Error(at(n), "inertia" + problem);
+    if (const std::string problem = model::inertia_problem(J); !problem.empty())
+      throw Error(at(n), "inertia" + problem);
     try {
       return make_rigid_body(J);
     } catch (const Error& e) {
@@ -111,22 +118,29 @@ class Reader {
   void initial(const YAML::Node& n, Scenario& s) {
     check_keys(n, {"axis", "angle", "quaternion", "scalar", "mrp", "euler", "rates"}, "initial", file_);
     const int forms = !!n["axis"] + !!n["quaternion"] + !!n["mrp"] + !!n["euler"];
-    if (forms > 1) throw Error(at(n), "initial: give the attitude in one form only (axis/angle, quaternion, mrp or euler)");
+    if (forms > 1)
+      throw Error(at(n), "initial: give the attitude in one form only (axis/angle, quaternion, mrp or euler)");
     if (n["angle"] && !n["axis"]) throw Error(at(n["angle"]), "initial.angle needs initial.axis");
-    if (n["scalar"] && !n["quaternion"]) throw Error(at(n["scalar"]), "initial.scalar applies to initial.quaternion only");
+    if (n["scalar"] && !n["quaternion"])
+      throw Error(at(n["scalar"]), "initial.scalar applies to initial.quaternion only");
     try {
       if (n["axis"]) {
         if (!n["angle"]) throw Error(at(n["axis"]), "initial.axis needs initial.angle (rad)");
-        s.q0_NB = from_axis_angle(vector3(n["axis"], "initial.axis"), read_number(n["angle"], "initial.angle (rad)", file_));
+        s.q0_NB =
+            from_axis_angle(vector3(n["axis"], "initial.axis"), read_number(n["angle"], "initial.angle (rad)", file_));
       } else if (const YAML::Node& q = n["quaternion"]) {
         ScalarPosition where = ScalarPosition::first;
         if (const YAML::Node& sc = n["scalar"]) {
           const std::string v = sc.as<std::string>();
           if (v != "first" && v != "last")
-            throw Error(at(sc), "initial.scalar must be 'first' (kanedyn's convention, [η, ε1, ε2, ε3]) or 'last' ([ε1, ε2, ε3, η]), got '" + v + "'");
+            throw Error(
+                at(sc),
+                "initial.scalar must be 'first' (kanedyn's convention, [η, ε1, ε2, ε3]) or 'last' ([ε1, ε2, ε3, η]), got '" +
+                    v + "'");
           where = v == "first" ? ScalarPosition::first : ScalarPosition::last;
         }
-        if (!q.IsSequence() || q.size() != 4) throw Error(at(q), "initial.quaternion must be a list of 4 numbers [η, ε1, ε2, ε3]");
+        if (!q.IsSequence() || q.size() != 4)
+          throw Error(at(q), "initial.quaternion must be a list of 4 numbers [η, ε1, ε2, ε3]");
         std::array<double, 4> c;
         for (int i = 0; i < 4; ++i) c[i] = read_number(q[i], "initial.quaternion", file_);
         try {
@@ -138,7 +152,8 @@ class Reader {
         s.q0_NB = from_mrp(vector3(n["mrp"], "initial.mrp"));
       } else if (const YAML::Node& e = n["euler"]) {
         check_keys(e, {"sequence", "angles"}, "initial.euler", file_);
-        if (!e["sequence"] || !e["angles"]) throw Error(at(e), "initial.euler needs 'sequence' (e.g. zyx) and 'angles' (rad)");
+        if (!e["sequence"] || !e["angles"])
+          throw Error(at(e), "initial.euler needs 'sequence' (e.g. zyx) and 'angles' (rad)");
         EulerSequence seq;
         try {
           seq = euler_sequence(e["sequence"].as<std::string>());
@@ -168,11 +183,14 @@ class Reader {
     }
     if (const YAML::Node& e = n["expression"]) {
       if (!e.IsSequence() || e.size() != 3)
-        throw Error(at(e), "disturbance.expression must be a list of 3 expressions in t (N m), e.g. [\"0.01*sin(0.1*t)\", 0, 0]");
+        throw Error(
+            at(e),
+            "disturbance.expression must be a list of 3 expressions in t (N m), e.g. [\"0.01*sin(0.1*t)\", 0, 0]");
       std::array<std::string, 3> texts;
       std::array<Location, 3> where;
       for (int i = 0; i < 3; ++i) {
-        if (!e[i].IsScalar()) throw Error(at(e[i]), "disturbance.expression " + std::to_string(i + 1) + " must be an expression in t");
+        if (!e[i].IsScalar())
+          throw Error(at(e[i]), "disturbance.expression " + std::to_string(i + 1) + " must be an expression in t");
         texts[i] = e[i].Scalar();
         where[i] = at(e[i]);
         if (e[i].Tag() == "!") where[i].column += 1;  // the mark of a quoted scalar is at its quote
@@ -208,17 +226,24 @@ class Reader {
     if (!n) return;
     check_keys(n, {"principal_moments", "rates", "disturbance"}, "monte_carlo", file_);
     if (const YAML::Node& p = n["principal_moments"]) {
-      if (!p.IsSequence() || p.size() != 2) throw Error(at(p), "monte_carlo.principal_moments must be [lo, hi] (kg m^2)");
-      m.principal_moments = {positive(p[0], "monte_carlo.principal_moments lo"), positive(p[1], "monte_carlo.principal_moments hi")};
-      if (m.principal_moments[1] < m.principal_moments[0]) throw Error(at(p), "monte_carlo.principal_moments: lo must not exceed hi");
+      if (!p.IsSequence() || p.size() != 2)
+        throw Error(at(p), "monte_carlo.principal_moments must be [lo, hi] (kg m^2)");
+      m.principal_moments = {positive(p[0], "monte_carlo.principal_moments lo"),
+                             positive(p[1], "monte_carlo.principal_moments hi")};
+      if (m.principal_moments[1] < m.principal_moments[0])
+        throw Error(at(p), "monte_carlo.principal_moments: lo must not exceed hi");
     }
     if (n["rates"]) m.max_rate = read_number(n["rates"], "monte_carlo.rates (rad/s, max per component)", file_);
-    if (n["disturbance"]) m.max_disturbance = read_number(n["disturbance"], "monte_carlo.disturbance (N m, max per component)", file_);
+    if (n["disturbance"])
+      m.max_disturbance = read_number(n["disturbance"], "monte_carlo.disturbance (N m, max per component)", file_);
   }
 
   ControllerSpec controller(const YAML::Node& n) {
     if (!n.IsMap()) throw Error(at(n), "each controller must be a map {name, type, gains...}");
-    if (!n["type"]) throw Error(at(n), "controller is missing 'type' (one of: full-state-pd, full-state-pid, velocity-free-pd, velocity-free-pi)");
+    if (!n["type"])
+      throw Error(
+          at(n),
+          "controller is missing 'type' (one of: full-state-pd, full-state-pid, velocity-free-pd, velocity-free-pi)");
     const std::string type = n["type"].as<std::string>();
     const std::vector<std::string> types{"full-state-pd", "full-state-pid", "velocity-free-pd", "velocity-free-pi"};
     const std::map<std::string, std::vector<std::string>> gains{{"full-state-pd", {"kp", "kd"}},
@@ -226,8 +251,9 @@ class Reader {
                                                                 {"velocity-free-pd", {"kp", "kd", "a", "b"}},
                                                                 {"velocity-free-pi", {"kp", "kd", "ki", "a", "b"}}};
     if (!gains.count(type))
-      throw Error(at(n["type"]), "unknown controller type '" + type + "'" + io::did_you_mean(type, types) +
-                                     " (expected one of: full-state-pd, full-state-pid, velocity-free-pd, velocity-free-pi)");
+      throw Error(at(n["type"]),
+                  "unknown controller type '" + type + "'" + io::did_you_mean(type, types) +
+                      " (expected one of: full-state-pd, full-state-pid, velocity-free-pd, velocity-free-pi)");
     ControllerSpec spec;
     spec.name = n["name"] ? n["name"].as<std::string>() : type;
     const std::string what = "controller '" + spec.name + "' (" + type + ")";

@@ -12,10 +12,11 @@ namespace kanedyn::attitude {
 namespace {
 
 template <class Law>
-Trajectory run(const Plant& plant, const Law& law, const StateVector& s0, const IntegratorOptions& o, PlantWorkspace& ws) {
+Trajectory run(const Plant& plant, const Law& law, const StateVector& s0, const IntegratorOptions& o,
+               PlantWorkspace& ws) {
   const bool rk4 = o.method == Method::rk4;
-  KANEDYN_THROW_UNLESS(o.duration > 0 && (rk4 ? o.step > 0 : o.tolerance > 0), "duration ", o.duration, " step ", o.step,
-                       " tolerance ", o.tolerance);
+  KANEDYN_THROW_UNLESS(o.duration > 0 && (rk4 ? o.step > 0 : o.tolerance > 0), "duration ", o.duration, " step ",
+                       o.step, " tolerance ", o.tolerance);
   Trajectory out;
   const Eigen::Vector3d u0 = closed_loop(plant, law, 0.0, s0, ws).u_B;
   out.peak_torque = u0.cwiseAbs().maxCoeff();
@@ -44,14 +45,14 @@ Trajectory run(const Plant& plant, const Law& law, const StateVector& s0, const 
     u_prev = u.norm();
     t_prev = t;
   };
-  const auto integrator = integrate::make_integrator(
-      settings, StateVector::RowsAtCompileTime,
-      [&](double t, const double* y, double* rate) {
-        ++out.rhs_evaluations;
-        Eigen::Map<StateVector> ydot(rate);
-        ydot = closed_loop(plant, law, t, Eigen::Map<const StateVector>(y), ws).rate;
-      },
-      {});
+  const auto integrator =
+      integrate::make_integrator(settings, StateVector::RowsAtCompileTime,
+                                 [&](double t, const double* y, double* rate) {
+                                   ++out.rhs_evaluations;
+                                   Eigen::Map<StateVector> ydot(rate);
+                                   ydot = closed_loop(plant, law, t, Eigen::Map<const StateVector>(y), ws).rate;
+                                 },
+                                 {});
 
   Eigen::VectorXd y = s0;
   std::vector<int> roots;

@@ -8,8 +8,14 @@ bool outside_inertia_bound(const RigidBody& body, const Controller& law) {
 }
 
 Study run_study(const Scenario& sc, const ControllerSpec& spec) {
-  Study st{spec.name, spec.law, {}, {}, linearize(sc.plant.body, spec.law), inertia_bound_formula(spec.law),
-           inertia_bound_bisection(sc.plant.body.J_B, spec.law), std::nullopt};
+  Study st{spec.name,
+           spec.law,
+           {},
+           {},
+           linearize(sc.plant.body, spec.law),
+           inertia_bound_formula(spec.law),
+           inertia_bound_bisection(sc.plant.body.J_B, spec.law),
+           std::nullopt};
   PlantWorkspace ws(sc.plant);
   st.run = simulate(sc.plant, spec.law, initial_state(spec.law, sc.q0_NB, sc.w0_NB_B), sc.integrator, ws);
   st.metrics = compute_metrics(st.run, sc.settling);

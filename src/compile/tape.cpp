@@ -7,10 +7,10 @@
 namespace kanedyn::compile {
 
 void Tape::evaluate(std::span<const double> inputs, std::span<double> slots, std::span<double> outputs) const {
-  KANEDYN_THROW_UNLESS(inputs.size() == num_inputs_ && slots.size() == initial_slots_.size() &&
-                           outputs.size() == outputs_.size(),
-                       "inputs ", inputs.size(), "/", num_inputs_, ", slots ", slots.size(), "/",
-                       initial_slots_.size(), ", outputs ", outputs.size(), "/", outputs_.size());
+  KANEDYN_THROW_UNLESS(
+      inputs.size() == num_inputs_ && slots.size() == initial_slots_.size() && outputs.size() == outputs_.size(),
+      "inputs ", inputs.size(), "/", num_inputs_, ", slots ", slots.size(), "/", initial_slots_.size(), ", outputs ",
+      outputs.size(), "/", outputs_.size());
   double* s = slots.data();
   for (std::size_t i = 0; i < num_inputs_; ++i) s[i] = inputs[i];
   double* out = s + first_code_slot_;
@@ -18,14 +18,30 @@ void Tape::evaluate(std::span<const double> inputs, std::span<double> slots, std
     const double x = s[in.a];
     double r = 0;
     switch (in.op) {
-      case Op::add: r = x + s[in.b]; break;
-      case Op::sub: r = x - s[in.b]; break;
-      case Op::mul: r = x * s[in.b]; break;
-      case Op::div: r = x / s[in.b]; break;
-      case Op::neg: r = -x; break;
-      case Op::square: r = x * x; break;
-      case Op::cube: r = x * x * x; break;
-      case Op::recip: r = 1.0 / x; break;
+      case Op::add:
+        r = x + s[in.b];
+        break;
+      case Op::sub:
+        r = x - s[in.b];
+        break;
+      case Op::mul:
+        r = x * s[in.b];
+        break;
+      case Op::div:
+        r = x / s[in.b];
+        break;
+      case Op::neg:
+        r = -x;
+        break;
+      case Op::square:
+        r = x * x;
+        break;
+      case Op::cube:
+        r = x * x * x;
+        break;
+      case Op::recip:
+        r = 1.0 / x;
+        break;
       case Op::powi: {
         int n = in.b;
         double base = n < 0 ? 1.0 / x : x;
@@ -38,22 +54,54 @@ void Tape::evaluate(std::span<const double> inputs, std::span<double> slots, std
         }
         break;
       }
-      case Op::pow: r = std::pow(x, s[in.b]); break;
-      case Op::sqrt: r = std::sqrt(x); break;
-      case Op::rsqrt: r = 1.0 / std::sqrt(x); break;
-      case Op::sin: r = std::sin(x); break;
-      case Op::cos: r = std::cos(x); break;
-      case Op::tan: r = std::tan(x); break;
-      case Op::asin: r = std::asin(x); break;
-      case Op::acos: r = std::acos(x); break;
-      case Op::atan: r = std::atan(x); break;
-      case Op::atan2: r = std::atan2(x, s[in.b]); break;
-      case Op::sinh: r = std::sinh(x); break;
-      case Op::cosh: r = std::cosh(x); break;
-      case Op::tanh: r = std::tanh(x); break;
-      case Op::exp: r = std::exp(x); break;
-      case Op::log: r = std::log(x); break;
-      case Op::abs: r = std::fabs(x); break;
+      case Op::pow:
+        r = std::pow(x, s[in.b]);
+        break;
+      case Op::sqrt:
+        r = std::sqrt(x);
+        break;
+      case Op::rsqrt:
+        r = 1.0 / std::sqrt(x);
+        break;
+      case Op::sin:
+        r = std::sin(x);
+        break;
+      case Op::cos:
+        r = std::cos(x);
+        break;
+      case Op::tan:
+        r = std::tan(x);
+        break;
+      case Op::asin:
+        r = std::asin(x);
+        break;
+      case Op::acos:
+        r = std::acos(x);
+        break;
+      case Op::atan:
+        r = std::atan(x);
+        break;
+      case Op::atan2:
+        r = std::atan2(x, s[in.b]);
+        break;
+      case Op::sinh:
+        r = std::sinh(x);
+        break;
+      case Op::cosh:
+        r = std::cosh(x);
+        break;
+      case Op::tanh:
+        r = std::tanh(x);
+        break;
+      case Op::exp:
+        r = std::exp(x);
+        break;
+      case Op::log:
+        r = std::log(x);
+        break;
+      case Op::abs:
+        r = std::fabs(x);
+        break;
     }
     *out++ = r;
   }

@@ -84,10 +84,8 @@ std::int32_t TapeBuilder::compile(const GiNaC::ex& e) {
         term = -term;
       }
       std::int32_t t = compile(term);
-      if (slot < 0)
-        slot = negative ? emit(Op::neg, t) : t;
-      else
-        slot = emit(negative ? Op::sub : Op::add, slot, t);
+      if (slot < 0) slot = negative ? emit(Op::neg, t) : t;
+      else slot = emit(negative ? Op::sub : Op::add, slot, t);
     }
   } else if (GiNaC::is_a<GiNaC::mul>(e)) {
     // Factors with negative exponents divide; a coefficient of -1 negates.
@@ -111,10 +109,8 @@ std::int32_t TapeBuilder::compile(const GiNaC::ex& e) {
       acc = acc < 0 ? t : emit(Op::mul, acc, t);
     }
     if (num < 0) num = den < 0 ? constant(1.0) : -1;
-    if (num < 0)
-      slot = emit(Op::recip, den);
-    else
-      slot = den < 0 ? num : emit(Op::div, num, den);
+    if (num < 0) slot = emit(Op::recip, den);
+    else slot = den < 0 ? num : emit(Op::div, num, den);
     if (negate) slot = emit(Op::neg, slot);
   } else if (GiNaC::is_a<GiNaC::power>(e)) {
     slot = power(compile(e.op(0)), e.op(1));

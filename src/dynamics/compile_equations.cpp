@@ -95,7 +95,8 @@ CompiledEquations EquationsCompiler::run(const kane::System& system, const kane:
   for (const auto& e : spec.events) roots.place(e.when.value);
   for (const auto& c : spec.contacts) roots.place(c.gap.value);
   eq.event_tape_ = compile::TapeBuilder::from(inputs, &der.graph, roots);
-  eq.jump_tape_ = std::make_shared<const compile::Tape>(compile::TapeBuilder::from(kane::tape_inputs(d), &der.graph, jump));
+  eq.jump_tape_ =
+      std::make_shared<const compile::Tape>(compile::TapeBuilder::from(kane::tape_inputs(d), &der.graph, jump));
   return out;
 }
 

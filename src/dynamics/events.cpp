@@ -47,7 +47,9 @@ std::size_t num_roots(const Equations& eq) { return eq.spec().events.size() + 2 
 std::vector<int> root_directions(const Equations& eq) {
   std::vector<int> dir;
   for (const auto& e : eq.spec().events)
-    dir.push_back(e.direction == model::EventDirection::rising ? 1 : e.direction == model::EventDirection::falling ? -1 : 0);
+    dir.push_back(e.direction == model::EventDirection::rising    ? 1
+                  : e.direction == model::EventDirection::falling ? -1
+                                                                  : 0);
   dir.insert(dir.end(), 2 * eq.spec().contacts.size(), -1);  // gaps close, forces turn to pulling
   return dir;
 }
@@ -112,7 +114,8 @@ impulse::Problem jump_problem(const Equations& eq, const Mode& after, int impact
 
 JumpProblems::Entry& JumpProblems::get(const Equations& eq, const Mode& after, int impact_contact) {
   std::string key = std::to_string(impact_contact);
-  for (std::size_t i = 0; i < after.rows.size(); ++i) key += ":" + std::to_string(after.rows[i]) + "/" + std::to_string(after.dependent[i]);
+  for (std::size_t i = 0; i < after.rows.size(); ++i)
+    key += ":" + std::to_string(after.rows[i]) + "/" + std::to_string(after.dependent[i]);
   auto it = entries_.find(key);
   if (it != entries_.end()) return it->second;
   Entry e;
@@ -186,10 +189,8 @@ void handle_events(Instant& in, const std::vector<int>& roots) {
       if (eq.rows()[r].event == static_cast<int>(e) && position(m, r) < 0)
         insert(m, r, static_cast<std::size_t>(eq.rows()[r].dependent)), added = true;
     EventRecord& rec = in.record(ev.name, added ? "activate" : removed ? "deactivate" : "crossing");
-    if (added)
-      in.jump(std::move(m), -1, rec);
-    else if (removed)
-      in.switch_mode(std::move(m), rec);
+    if (added) in.jump(std::move(m), -1, rec);
+    else if (removed) in.switch_mode(std::move(m), rec);
     if (ev.terminal) in.result.stop = true;
   }
 }
@@ -230,8 +231,9 @@ void handle_closing_contacts(Instant& in, const std::vector<int>& roots) {
     }
     const std::size_t best = resting_speed(ws, C_gap);
     if (best == ws.partition.independent.size())
-      throw Error(contact.where, "contact '" + contact.name + "' cannot come to rest at t = " + std::to_string(in.t) +
-                                     ": its gap does not move with any independent speed (the constraints in force already fix it)");
+      throw Error(contact.where,
+                  "contact '" + contact.name + "' cannot come to rest at t = " + std::to_string(in.t) +
+                      ": its gap does not move with any independent speed (the constraints in force already fix it)");
     Mode m = ws.mode;
     insert(m, r, ws.partition.independent[best]);
     EventRecord& rec = in.record(contact.name, "rest");

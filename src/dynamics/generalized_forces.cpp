@@ -16,7 +16,9 @@ class ForceDeriver {
  public:
   ForceDeriver(const model::Description& d, kane::Derivation& der) : d_(d), der_(der), g_(der.graph), D(d, der) {}
 
-  Vec3 name(const Vec3& v, const std::string& hint) { return {g_.name(v[0], hint), g_.name(v[1], hint), g_.name(v[2], hint)}; }
+  Vec3 name(const Vec3& v, const std::string& hint) {
+    return {g_.name(v[0], hint), g_.name(v[1], hint), g_.name(v[2], hint)};
+  }
 
   // The full field sum_r partial_r u_r + remainder, named per component.
   Vec3 value(const kane::LinearInSpeeds& f, const std::string& hint) {
@@ -64,7 +66,8 @@ class ForceDeriver {
       const Vec3 alpha = name({D(wv[0]), D(wv[1]), D(wv[2])}, "alB");
       const auto& I = body.inertia;  // Ixx, Iyy, Izz, Ixy, Iyz, Izx
       auto times_I = [&](const Vec3& x) -> Vec3 {
-        return {I[0].value * x[0] + I[3].value * x[1] + I[5].value * x[2], I[3].value * x[0] + I[1].value * x[1] + I[4].value * x[2],
+        return {I[0].value * x[0] + I[3].value * x[1] + I[5].value * x[2],
+                I[3].value * x[0] + I[1].value * x[1] + I[4].value * x[2],
                 I[5].value * x[0] + I[4].value * x[1] + I[2].value * x[2]};
       };
       const Vec3 Iw = name(times_I(wv), "IwB");

@@ -68,7 +68,8 @@ CompiledProblem compile_problem(const kane::System& system, const kane::Derivati
   parts.tape = std::make_shared<const compile::Tape>(compile::TapeBuilder::from(kane::tape_inputs(d), &der.graph, out));
 
   parts.after = system.partition();
-  for (const auto& name : spec.activate.dependent) parts.after.dependent.push_back(static_cast<std::size_t>(d.speed_index(name)));
+  for (const auto& name : spec.activate.dependent)
+    parts.after.dependent.push_back(static_cast<std::size_t>(d.speed_index(name)));
   parts.after.independent.clear();
   for (std::size_t r = 0; r < nu; ++r)
     if (std::find(parts.after.dependent.begin(), parts.after.dependent.end(), r) == parts.after.dependent.end())

@@ -58,7 +58,8 @@ void evaluate_configuration(const kane::System& s, ImpulseWorkspace& ws, const k
   ws.c_all.head(m0) = kane::c(s, ws.kin);
   for (std::size_t i = 0; i < p.activated().size(); ++i) {
     const ActivatedRow& row = p.activated()[i];
-    for (Index r = 0; r < nu; ++r) ws.C_all(m0 + idx(i), r) = ws.out[idx(row.C + static_cast<std::size_t>(r) * row.stride)];
+    for (Index r = 0; r < nu; ++r)
+      ws.C_all(m0 + idx(i), r) = ws.out[idx(row.C + static_cast<std::size_t>(r) * row.stride)];
     ws.c_all[m0 + idx(i)] = ws.out[idx(row.c)];
   }
   kane::partition_constraints(ws.C_all, ws.c_all, p.after(), s.description().speed_names, ws.partition);
@@ -135,8 +136,8 @@ void build_minimal(const kane::System& s, ImpulseWorkspace& ws, const kane::Stat
   }
   ws.T.setZero();
   ws.E0.setZero();
-  auto add_mass = [&](const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic>>& Jp,
-                      const Eigen::Vector3d& vt, double m) {
+  auto add_mass = [&](const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic>>& Jp, const Eigen::Vector3d& vt,
+                      double m) {
     ws.Jt.noalias() = Jp * ws.Nmat;  // v~_r, r = 1..p
     ws.T.noalias() += m * ws.Jt.transpose() * ws.Jt;
     // Right-hand side: P~(t1) less the part of P~(t2) fixed by B and the explicit-time terms.
@@ -151,7 +152,7 @@ void build_minimal(const kane::System& s, ImpulseWorkspace& ws, const kane::Stat
     Eigen::Map<const Eigen::Matrix3d> I(ws.kin.kin.data() + b.inertia);
     Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Wb(ws.kin.kin.data() + b.Wb, 3, nu);
     Eigen::Map<const Eigen::Vector3d> wt(ws.kin.kin.data() + b.w_t);
-    ws.Jt.noalias() = Wb * ws.Nmat;  // w~_r in body components
+    ws.Jt.noalias() = Wb * ws.Nmat;             // w~_r in body components
     for (Index j = 0; j < ws.Jt.cols(); ++j) {  // Jt^T I Jt without a heap temporary for I Jt
       const Eigen::Vector3d Iw = I * ws.Jt.col(j);
       for (Index i = 0; i < ws.Jt.cols(); ++i) ws.T(i, j) += ws.Jt.col(i).dot(Iw);
@@ -171,7 +172,8 @@ std::string mass_diagnosis(const kane::System& s, const ImpulseWorkspace& ws, co
   const auto& ind = p.after().independent;
   Eigen::MatrixXd N = Eigen::MatrixXd::Zero(idx(s.nu()), idx(ind.size()));
   for (std::size_t k = 0; k < ind.size(); ++k) N(idx(ind[k]), idx(k)) = 1.0;
-  for (std::size_t i = 0; i < p.after().dependent.size(); ++i) N.row(idx(p.after().dependent[i])) = ws.partition.A.row(idx(i));
+  for (std::size_t i = 0; i < p.after().dependent.size(); ++i)
+    N.row(idx(p.after().dependent[i])) = ws.partition.A.row(idx(i));
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(N.transpose() * ws.kin.Q * N);
   std::ostringstream os;
   os << "T is singular: the mass matrix vanishes along an admissible motion";
@@ -192,10 +194,8 @@ std::string mass_diagnosis(const kane::System& s, const ImpulseWorkspace& ws, co
 void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, const Problem& p, Result& res) {
   evaluate_configuration(s, ws, st, p);
   const bool minimal = p.method() == Method::minimal;
-  if (minimal)
-    build_minimal(s, ws, st, p);
-  else
-    build_nonminimal(s, ws, st, p);
+  if (minimal) build_minimal(s, ws, st, p);
+  else build_nonminimal(s, ws, st, p);
 
   ws.T_lu.compute(ws.T);
   if (!(pivot_ratio(ws.T_lu) > kSingularPivotRatio)) throw Error(mass_diagnosis(s, ws, p));
@@ -279,7 +279,8 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
   // Row by row: (C u + c) as an expression would evaluate the product into a heap temporary.
   res.constraint_residual = 0.0;
   for (Index i = 0; i < ws.C_all.rows(); ++i)
-    res.constraint_residual = std::max(res.constraint_residual, std::abs(ws.C_all.row(i).dot(res.u_after) + ws.c_all[i]));
+    res.constraint_residual =
+        std::max(res.constraint_residual, std::abs(ws.C_all.row(i).dot(res.u_after) + ws.c_all[i]));
 
   res.warnings.clear();
   for (Index c = 0; c < k; ++c)
@@ -307,7 +308,8 @@ Result solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st,
     const double f = ws.out[idx(*row.f)];
     if (std::abs(f) > 1e-9) {
       std::ostringstream os;
-      os << "activated holonomic constraint '" << row.name << "' does not hold at the state (residual " << f << "); a constraint can only activate where it is satisfied";
+      os << "activated holonomic constraint '" << row.name << "' does not hold at the state (residual " << f
+         << "); a constraint can only activate where it is satisfied";
       throw Error(os.str());
     }
   }

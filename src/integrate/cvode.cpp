@@ -94,19 +94,19 @@ class Cvode final : public Integrator {
   std::size_t n_;
   Function f_;
   RootFunctions roots_;
-  std::vector<int> found_;               // CVODE's root information of the last root return
+  std::vector<int> found_;  // CVODE's root information of the last root return
   SUNContext ctx_ = nullptr;
-  N_Vector y_ = nullptr;                 // CVODE's solution vector
-  N_Vector dky_ = nullptr;               // the interpolated state at t_stop (observer runs only)
+  N_Vector y_ = nullptr;    // CVODE's solution vector
+  N_Vector dky_ = nullptr;  // the interpolated state at t_stop (observer runs only)
   void* mem_ = nullptr;
   SUNMatrix A_ = nullptr;
   SUNLinearSolver ls_ = nullptr;
   SUNNonlinearSolver nls_ = nullptr;
-  Eigen::VectorXd projected_;            // the post-step hook's copy of y inside the projection
-  std::string message_;                  // CVODE's last error message
-  std::exception_ptr pending_;           // an exception thrown inside a callback
-  long total_before_reset_ = 0;          // steps before the last reset (CVODE counts from it)
-  double t_reached_ = 0;                 // stepwise: time of the last step seen by the observer
+  Eigen::VectorXd projected_;    // the post-step hook's copy of y inside the projection
+  std::string message_;          // CVODE's last error message
+  std::exception_ptr pending_;   // an exception thrown inside a callback
+  long total_before_reset_ = 0;  // steps before the last reset (CVODE counts from it)
+  double t_reached_ = 0;         // stepwise: time of the last step seen by the observer
   std::optional<PendingRoot> pending_root_;
 
   double advance_normal(double t_stop, Eigen::VectorXd& y, std::vector<int>& roots) {
@@ -168,8 +168,9 @@ class Cvode final : public Integrator {
     roots.assign(found_.begin(), found_.end());
   }
   void check(int flag, const char* what) {
-    if (flag < 0) throw Error(std::string("CVODE: ") + what + " failed (" + std::to_string(flag) + ")" +
-                              (message_.empty() ? "" : ": " + message_));
+    if (flag < 0)
+      throw Error(std::string("CVODE: ") + what + " failed (" + std::to_string(flag) + ")" +
+                  (message_.empty() ? "" : ": " + message_));
   }
   void rethrow() {
     if (pending_) std::rethrow_exception(std::exchange(pending_, nullptr));

@@ -12,7 +12,8 @@ std::unique_ptr<Integrator> make_integrator(const Settings& s, std::size_t n, Fu
       return make_rk4(s, n, std::move(rhs), std::move(roots));
     case Method::adams:
       if (s.post_step)
-        throw Error("integrator method adams cannot apply a post-step projection (CVODE projects only with bdf); use bdf or rk4");
+        throw Error(
+            "integrator method adams cannot apply a post-step projection (CVODE projects only with bdf); use bdf or rk4");
       [[fallthrough]];
     case Method::bdf:
       return make_cvode(s, n, std::move(rhs), std::move(roots));

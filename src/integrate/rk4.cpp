@@ -19,8 +19,19 @@ bool crossed(double before, double after, int direction) {
 class Rk4 final : public Integrator {
  public:
   Rk4(const Settings& s, std::size_t n, Function rhs, RootFunctions roots)
-      : s_(s), f_(std::move(rhs)), roots_(std::move(roots)), y_(n), k1_(n), k2_(n), k3_(n), k4_(n), tmp_(n), trial_(n),
-        g0_(roots_.count), g1_(roots_.count), gm_(roots_.count) {
+      : s_(s),
+        f_(std::move(rhs)),
+        roots_(std::move(roots)),
+        y_(n),
+        k1_(n),
+        k2_(n),
+        k3_(n),
+        k4_(n),
+        tmp_(n),
+        trial_(n),
+        g0_(roots_.count),
+        g1_(roots_.count),
+        gm_(roots_.count) {
     if (!(s.step > 0)) throw Error("rk4 needs a positive step");
   }
 
@@ -95,7 +106,8 @@ class Rk4 final : public Integrator {
       step(t_, y_, mid, trial_);
       roots_.evaluate(t_ + mid, trial_.data(), gm_.data());
       bool in_first = false;
-      for (std::size_t i = 0; i < roots_.count; ++i) in_first = in_first || crossed(g0_[i], gm_[i], roots_.direction[i]);
+      for (std::size_t i = 0; i < roots_.count; ++i)
+        in_first = in_first || crossed(g0_[i], gm_[i], roots_.direction[i]);
       (in_first ? hi : lo) = mid;
     }
     step(t_, y_, hi, trial_);

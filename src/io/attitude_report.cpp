@@ -14,22 +14,22 @@
 
 namespace kanedyn::io {
 
+using attitude::has_integral;
+using attitude::inertia_bound_formula;
 using attitude::IntegratorOptions;
 using attitude::Linearization;
-using integrate::Method;
 using attitude::Mode;
 using attitude::MonteCarloSpec;
 using attitude::MonteCarloStats;
+using attitude::principal_angle;
 using attitude::Quaternion;
+using attitude::quaternion_of;
 using attitude::Sample;
 using attitude::Scenario;
 using attitude::Study;
-using attitude::VelocityFreePd;
-using attitude::has_integral;
-using attitude::inertia_bound_formula;
-using attitude::principal_angle;
-using attitude::quaternion_of;
 using attitude::type_name;
+using attitude::VelocityFreePd;
+using integrate::Method;
 namespace slot = attitude::slot;
 using nlohmann::json;
 
@@ -74,8 +74,10 @@ json studies_json(const Scenario& sc, const std::vector<Study>& studies) {
     runs.push_back({
         {"name", st.name},
         {"type", type_name(st.law)},
-        {"final", {{"time", last.t}, {"quaternion", {q.eta, q.eps[0], q.eps[1], q.eps[2]}},
-                   {"rates", {last.s[slot::w], last.s[slot::w + 1], last.s[slot::w + 2]}}}},
+        {"final",
+         {{"time", last.t},
+          {"quaternion", {q.eta, q.eps[0], q.eps[1], q.eps[2]}},
+          {"rates", {last.s[slot::w], last.s[slot::w + 1], last.s[slot::w + 2]}}}},
         {"steady_state_error_deg", st.metrics.steady_state_error_deg},
         {"settling_time", optional_number(st.metrics.settling_time)},
         {"settling_threshold", {{"angle_deg", sc.settling.angle_deg}, {"rate", sc.settling.rate}}},
@@ -100,8 +102,8 @@ json studies_json(const Scenario& sc, const std::vector<Study>& studies) {
 void print_studies(std::ostream& os, const Scenario& sc, const std::vector<Study>& studies) {
   os << "Scenario: " << (sc.name.empty() ? sc.file : sc.name) << "\n"
      << "  " << method_text(sc.integrator) << "; lambda_max(J) = " << fixed(sc.plant.body.lambda_max, 6)
-     << " kg m^2; settled: within " << sc.settling.angle_deg << " deg of the final attitude and |w| <= "
-     << sc.settling.rate << " rad/s\n\n";
+     << " kg m^2; settled: within " << sc.settling.angle_deg
+     << " deg of the final attitude and |w| <= " << sc.settling.rate << " rad/s\n\n";
   os << std::left << std::setw(12) << "controller" << std::setw(18) << "type" << std::right << std::setw(14)
      << "ss err [deg]" << std::setw(14) << "settling [s]" << std::setw(14) << "peak |u_i|" << std::setw(14)
      << "int |u| dt" << std::setw(14) << "J_max" << std::setw(10) << "V nonincr" << std::setw(12) << "|q| drift"
@@ -115,20 +117,22 @@ void print_studies(std::ostream& os, const Scenario& sc, const std::vector<Study
        << (st.lyapunov ? (st.lyapunov->nonincreasing ? "yes" : "NO") : "-") << std::setw(12)
        << fixed(st.run.max_norm_drift, 2) << "\n";
   }
-  const bool has_vfpd = std::any_of(studies.begin(), studies.end(), [](const Study& st) { return st.lyapunov.has_value(); });
+  const bool has_vfpd =
+      std::any_of(studies.begin(), studies.end(), [](const Study& st) { return st.lyapunov.has_value(); });
   if (has_vfpd && !(sc.plant.disturbance.is_constant() && sc.plant.disturbance.constant.isZero()))
     os << "(V nonincr: V is a Lyapunov function of the velocity-free PD only for d = 0; with this disturbance it need not decrease)\n";
   for (const Study& st : studies) {
     const Linearization& lin = st.linearization;
-    os << "\nLinearization of '" << st.name << "' at rest (" << lin.A.rows() << " states): "
-       << (lin.stable() ? "stable" : "UNSTABLE") << ", spectral abscissa " << fixed(lin.spectral_abscissa, 5);
+    os << "\nLinearization of '" << st.name << "' at rest (" << lin.A.rows()
+       << " states): " << (lin.stable() ? "stable" : "UNSTABLE") << ", spectral abscissa "
+       << fixed(lin.spectral_abscissa, 5);
     if (st.inertia_bound)
       os << "; J_max = " << fixed(*st.inertia_bound, 8) << " kg m^2 (formula), "
          << (st.inertia_bound_bisection ? fixed(*st.inertia_bound_bisection, 8) : "none") << " (eigenvalue bisection)";
-    else
-      os << "; stable for every inertia";
+    else os << "; stable for every inertia";
     os << "\n  " << std::left << std::setw(30) << "eigenvalue [1/s]" << std::right << std::setw(10) << "damping"
-       << std::setw(20) << "time constant [s]" << "\n";
+       << std::setw(20) << "time constant [s]"
+       << "\n";
     for (const Mode& m : lin.modes)
       os << "  " << std::left << std::setw(30) << complex_text(m.eigenvalue) << std::right << std::setw(10)
          << fixed(m.damping_ratio, 4) << std::setw(20) << fixed(m.time_constant, 5) << "\n";
@@ -146,8 +150,8 @@ void write_csv(const std::string& path, const std::vector<Study>& studies) {
       const Sample& s = st.run.samples[k];
       out << st.name << "," << s.t;
       for (int i = 0; i < 13; ++i) out << "," << s.s[i];
-      out << "," << s.u_B[0] << "," << s.u_B[1] << "," << s.u_B[2] << ","
-          << principal_angle(quaternion_of(s.s)) * kDeg << ",";
+      out << "," << s.u_B[0] << "," << s.u_B[1] << "," << s.u_B[2] << "," << principal_angle(quaternion_of(s.s)) * kDeg
+          << ",";
       if (vfpd && st.lyapunov) out << st.lyapunov->V[k];
       out << "\n";
     }
@@ -162,7 +166,8 @@ void plot_studies(const std::string& path, const Scenario& sc, const std::vector
   io::Panel eps{"quaternion vector part", "t [s]", "epsilon", {}};
   io::Panel w{"angular velocity (body)", "t [s]", "omega [rad/s]", {}};
   io::Panel u{"control torque (body)", "t [s]", "u [N m]", {}};
-  io::Panel V{"Lyapunov function of the velocity-free PD (d = 0 form)", "t [s]", "V [J]", {}, io::PlotStyle::lines, true};
+  io::Panel V{
+      "Lyapunov function of the velocity-free PD (d = 0 form)", "t [s]", "V [J]", {}, io::PlotStyle::lines, true};
   io::Panel xi{"integral state xi = int eps dt", "t [s]", "xi [s]", {}};
   const char* axis[] = {"1", "2", "3"};
   for (const Study& st : studies) {
@@ -177,7 +182,8 @@ void plot_studies(const std::string& path, const Scenario& sc, const std::vector
       }
       return s;
     };
-    angle.series.push_back(series(st.name, [&](std::size_t k) { return principal_angle(quaternion_of(S[k].s)) * kDeg; }));
+    angle.series.push_back(
+        series(st.name, [&](std::size_t k) { return principal_angle(quaternion_of(S[k].s)) * kDeg; }));
     for (int i = 0; i < 3; ++i) {
       eps.series.push_back(series(st.name + " eps" + axis[i], [&](std::size_t k) { return S[k].s[slot::eps + i]; }));
       w.series.push_back(series(st.name + " w" + axis[i], [&](std::size_t k) { return S[k].s[slot::w + i]; }));
@@ -195,18 +201,22 @@ json monte_carlo_json(const MonteCarloSpec& spec, const std::vector<MonteCarloRe
   json laws = json::array();
   for (const auto& r : reports) {
     const MonteCarloStats& s = r.stats;
-    laws.push_back({{"name", r.name},
-                    {"type", type_name(r.law)},
-                    {"inertia_bound", optional_number(inertia_bound_formula(r.law))},
-                    {"runs", s.runs},
-                    {"converged", s.converged},
-                    {"convergence_rate", s.runs ? double(s.converged) / double(s.runs) : 0.0},
-                    {"bound_violations", s.violations},
-                    {"converged_despite_violation", s.converged_despite_violation},
-                    {"steady_state_error_deg", {{"mean", s.error_mean_deg}, {"median", s.error_median_deg},
-                                                {"p95", s.error_p95_deg}, {"max", s.error_max_deg}}},
-                    {"settling_time", {{"mean", optional_number(s.settling_mean)}, {"max", optional_number(s.settling_max)}}},
-                    {"peak_torque_max", s.peak_torque_max}});
+    laws.push_back(
+        {{"name", r.name},
+         {"type", type_name(r.law)},
+         {"inertia_bound", optional_number(inertia_bound_formula(r.law))},
+         {"runs", s.runs},
+         {"converged", s.converged},
+         {"convergence_rate", s.runs ? double(s.converged) / double(s.runs) : 0.0},
+         {"bound_violations", s.violations},
+         {"converged_despite_violation", s.converged_despite_violation},
+         {"steady_state_error_deg",
+          {{"mean", s.error_mean_deg},
+           {"median", s.error_median_deg},
+           {"p95", s.error_p95_deg},
+           {"max", s.error_max_deg}}},
+         {"settling_time", {{"mean", optional_number(s.settling_mean)}, {"max", optional_number(s.settling_max)}}},
+         {"peak_torque_max", s.peak_torque_max}});
   }
   return {{"monte_carlo",
            {{"runs", spec.runs},
@@ -219,13 +229,15 @@ json monte_carlo_json(const MonteCarloSpec& spec, const std::vector<MonteCarloRe
 
 void print_monte_carlo(std::ostream& os, const MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports) {
   os << "Monte Carlo: " << spec.runs << " runs, seed " << spec.seed << "; principal moments uniform in ["
-     << spec.principal_moments[0] << ", " << spec.principal_moments[1] << "] kg m^2 with random axes; attitude uniform on SO(3); "
+     << spec.principal_moments[0] << ", " << spec.principal_moments[1]
+     << "] kg m^2 with random axes; attitude uniform on SO(3); "
      << "rates uniform in +-" << spec.max_rate << " rad/s; constant disturbance uniform in +-" << spec.max_disturbance
      << " N m per axis\n\n";
   os << std::left << std::setw(12) << "controller" << std::right << std::setw(11) << "converged" << std::setw(12)
-     << "J_max" << std::setw(12) << "violations" << std::setw(16) << "err mean [deg]" << std::setw(15) << "err p95 [deg]"
-     << std::setw(15) << "err max [deg]" << std::setw(15) << "settle mean" << std::setw(14) << "settle max"
-     << std::setw(14) << "peak |u_i|" << "\n";
+     << "J_max" << std::setw(12) << "violations" << std::setw(16) << "err mean [deg]" << std::setw(15)
+     << "err p95 [deg]" << std::setw(15) << "err max [deg]" << std::setw(15) << "settle mean" << std::setw(14)
+     << "settle max" << std::setw(14) << "peak |u_i|"
+     << "\n";
   for (const auto& r : reports) {
     const MonteCarloStats& s = r.stats;
     const auto bound = inertia_bound_formula(r.law);
@@ -245,8 +257,12 @@ void plot_monte_carlo(const std::string& path, const std::vector<MonteCarloRepor
   fig.title = "Monte Carlo";
   fig.columns = 2;
   io::Panel hist{"final attitude error (converged runs)", "log10(error [deg])", "runs", {}, io::PlotStyle::boxes};
-  io::Panel scatter{"final error against the largest principal moment", "lambda_max(J) [kg m^2]", "final error [deg]",
-                    {}, io::PlotStyle::points, true};
+  io::Panel scatter{"final error against the largest principal moment",
+                    "lambda_max(J) [kg m^2]",
+                    "final error [deg]",
+                    {},
+                    io::PlotStyle::points,
+                    true};
   for (const auto& r : reports) {
     std::vector<double> logs;
     io::Series pts{r.name, {}, {}};

@@ -26,7 +26,8 @@ std::string render(const ex& e, EquationStyle style) {
 ex tidy(const kane::Derivation& derivation, const ex& e) {
   ex r = derivation.graph.inline_all(e).expand();
   r = r.subs(GiNaC::pow(GiNaC::sin(GiNaC::wild()), 2) == 1 - GiNaC::pow(GiNaC::cos(GiNaC::wild()), 2),
-             GiNaC::subs_options::algebraic).expand();
+             GiNaC::subs_options::algebraic)
+          .expand();
   return r.normal();
 }
 
@@ -45,8 +46,9 @@ static void print_engine_quantities(std::ostream& os, const CompiledModel& compi
   auto end_block = [&] { os << (tex ? "\\end{align*}\n\n" : "\n"); };
   auto speed_tex = [&](const std::string& name) { return name; };
 
-  os << (tex ? "% " : "") << d.name << "\n" << (tex ? "% " : "") << s.nq() << " coordinates, " << s.nu() << " speeds, "
-     << s.num_constraints() << " constraints (" << s.num_holonomic() << " holonomic), " << s.nu() - s.num_constraints()
+  os << (tex ? "% " : "") << d.name << "\n"
+     << (tex ? "% " : "") << s.nq() << " coordinates, " << s.nu() << " speeds, " << s.num_constraints()
+     << " constraints (" << s.num_holonomic() << " holonomic), " << s.nu() - s.num_constraints()
      << " degrees of freedom\n\n";
 
   begin_block("Kinematical equations q' = W u + X");
@@ -70,7 +72,9 @@ static void print_engine_quantities(std::ostream& os, const CompiledModel& compi
     const auto& v = der.points[k].v_NP_N;
     for (std::size_t r = 0; r < s.nu(); ++r) {
       if (v.partial[r][0].is_zero() && v.partial[r][1].is_zero() && v.partial[r][2].is_zero()) continue;
-      os << "  " << (tex ? "v_{" + std::to_string(r + 1) + "}^{" + d.points[k].name + "}" : "v_" + d.speed_names[r] + "(" + d.points[k].name + ")")
+      os << "  "
+         << (tex ? "v_{" + std::to_string(r + 1) + "}^{" + d.points[k].name + "}"
+                 : "v_" + d.speed_names[r] + "(" + d.points[k].name + ")")
          << eq << vec(v.partial[r]) << end;
     }
   }
@@ -78,7 +82,9 @@ static void print_engine_quantities(std::ostream& os, const CompiledModel& compi
     const auto& w = der.bodies[b].w_NB_B;
     for (std::size_t r = 0; r < s.nu(); ++r) {
       if (w.partial[r][0].is_zero() && w.partial[r][1].is_zero() && w.partial[r][2].is_zero()) continue;
-      os << "  " << (tex ? "\\omega_{" + std::to_string(r + 1) + "}^{" + d.bodies[b].name + "}" : "w_" + d.speed_names[r] + "(" + d.bodies[b].name + ", body components)")
+      os << "  "
+         << (tex ? "\\omega_{" + std::to_string(r + 1) + "}^{" + d.bodies[b].name + "}"
+                 : "w_" + d.speed_names[r] + "(" + d.bodies[b].name + ", body components)")
          << eq << vec(w.partial[r]) << end;
     }
   }
@@ -106,12 +112,15 @@ static void print_engine_quantities(std::ostream& os, const CompiledModel& compi
         }
         q = tidy(der, q);
         if (q.is_zero()) continue;
-        os << "  " << (tex ? "Q_{" + std::to_string(r + 1) + std::to_string(c + 1) + "}" : "Q[" + speed_tex(d.speed_names[r]) + "," + d.speed_names[c] + "]")
+        os << "  "
+           << (tex ? "Q_{" + std::to_string(r + 1) + std::to_string(c + 1) + "}"
+                   : "Q[" + speed_tex(d.speed_names[r]) + "," + d.speed_names[c] + "]")
            << eq << render(q, style) << end;
       }
     end_block();
   } else {
-    os << (tex ? "% " : "") << "Q: " << s.nu() << " x " << s.nu() << ", assembled numerically from the compiled partial velocities\n\n";
+    os << (tex ? "% " : "") << "Q: " << s.nu() << " x " << s.nu()
+       << ", assembled numerically from the compiled partial velocities\n\n";
   }
 
   if (s.num_constraints() == 0) return;
@@ -132,7 +141,8 @@ static void print_engine_quantities(std::ostream& os, const CompiledModel& compi
   GiNaC::matrix CD(m, m), CI(m, s.nu() - m), c(m, 1);
   for (std::size_t i = 0; i < m; ++i) {
     for (std::size_t k = 0; k < m; ++k) CD(i, k) = der.graph.inline_all(der.C[i][s.dependent()[k]]);
-    for (std::size_t k = 0; k < s.independent().size(); ++k) CI(i, k) = der.graph.inline_all(der.C[i][s.independent()[k]]);
+    for (std::size_t k = 0; k < s.independent().size(); ++k)
+      CI(i, k) = der.graph.inline_all(der.C[i][s.independent()[k]]);
     c(i, 0) = -der.graph.inline_all(der.c[i]);
   }
   const ex det = CD.determinant();
@@ -146,13 +156,16 @@ static void print_engine_quantities(std::ostream& os, const CompiledModel& compi
   begin_block("Constraint matrices of Eq. (17): u_D = A u_I + B");
   for (std::size_t i = 0; i < m; ++i)
     for (std::size_t k = 0; k < s.independent().size(); ++k)
-      os << "  " << (tex ? "A_{" + std::to_string(i + 1) + std::to_string(k + 1) + "}" : "A[" + d.speed_names[s.dependent()[i]] + "," + d.speed_names[s.independent()[k]] + "]")
+      os << "  "
+         << (tex ? "A_{" + std::to_string(i + 1) + std::to_string(k + 1) + "}"
+                 : "A[" + d.speed_names[s.dependent()[i]] + "," + d.speed_names[s.independent()[k]] + "]")
          << eq << render(A(i, k).normal(), style) << end;
   for (std::size_t i = 0; i < m; ++i)
     os << "  " << (tex ? "B_{" + std::to_string(i + 1) + "}" : "B[" + d.speed_names[s.dependent()[i]] + "]") << eq
        << render(B(i, 0).normal(), style) << end;
   end_block();
-  os << (tex ? "% " : "") << "Impulse relations (Eq. 29-32): T = [A1; A2 Q], A1 = [-A I], A2 = [I A^T], E = [A1 u(t1); A2 (Q u(t1) + I)]\n";
+  os << (tex ? "% " : "")
+     << "Impulse relations (Eq. 29-32): T = [A1; A2 Q], A1 = [-A I], A2 = [I A^T], E = [A1 u(t1); A2 (Q u(t1) + I)]\n";
 }
 
 // Continuous motion: F from the loads, L of F* = -Q u' - L, and the nonminimal equations.
@@ -161,16 +174,19 @@ static void print_dynamics(std::ostream& os, const CompiledModel& compiled, Equa
   const auto& d = s.description();
   const bool tex = style == EquationStyle::latex;
   const std::string c = tex ? "% " : "";
-  os << "\n" << c << "Equations of motion (nonminimal form): [A1; A2 Q] u' = [B' - A1' u; A2 (F - L)], q' = W u + X\n"
+  os << "\n"
+     << c << "Equations of motion (nonminimal form): [A1; A2 Q] u' = [B' - A1' u; A2 (F - L)], q' = W u + X\n"
      << c << "  F* = -Q u' - L (generalized inertia forces); F: generalized active forces of the loads\n";
   if (s.num_constraints() > 0)
-    os << c << "  B' - A1' u = -C_D^-1 g on the constraint manifold, g = C' u + c' (the constraints differentiated once more)\n";
+    os << c
+       << "  B' - A1' u = -C_D^-1 g on the constraint manifold, g = C' u + c' (the constraints differentiated once more)\n";
   if (s.nu() > kMaxSymbolicSize) {
     os << c << "  F, L: " << s.nu() << " each, evaluated from compiled intermediates\n";
     return;
   }
   // The compiled equations' forces when there are some; otherwise derived here, for printing only.
-  kane::Derivation der = compiled.symbolic().dynamics ? compiled.symbolic().dynamics->derivation : compiled.symbolic().derivation;
+  kane::Derivation der =
+      compiled.symbolic().dynamics ? compiled.symbolic().dynamics->derivation : compiled.symbolic().derivation;
   const dynamics::GeneralizedForces f =
       compiled.symbolic().dynamics ? compiled.symbolic().dynamics->forces : dynamics::derive_generalized_forces(d, der);
   auto show = [&](const ex& e) { return render(der.graph.inline_all(e).expand().normal(), style); };
@@ -178,11 +194,12 @@ static void print_dynamics(std::ostream& os, const CompiledModel& compiled, Equa
   const std::string end = tex ? " \\\\\n" : "\n";
   for (const auto* part : {&f.F, &f.L}) {
     const bool is_F = part == &f.F;
-    os << "\n" << c << (is_F ? "Generalized active forces F_r" : "Inertia remainder L_r (F*_r = -(Q u')_r - L_r)") << "\n";
+    os << "\n"
+       << c << (is_F ? "Generalized active forces F_r" : "Inertia remainder L_r (F*_r = -(Q u')_r - L_r)") << "\n";
     if (tex) os << "\\begin{align*}\n";
     for (std::size_t r = 0; r < s.nu(); ++r)
-      os << "  " << (is_F ? "F" : "L") << (tex ? "_{" + std::to_string(r + 1) + "}" : "[" + d.speed_names[r] + "]") << eq
-         << show((*part)[r]) << end;
+      os << "  " << (is_F ? "F" : "L") << (tex ? "_{" + std::to_string(r + 1) + "}" : "[" + d.speed_names[r] + "]")
+         << eq << show((*part)[r]) << end;
     if (tex) os << "\\end{align*}\n";
   }
   if (!f.V.is_zero()) os << "\n" << c << "Potential energy (gravity, springs): V = " << show(f.V) << "\n";

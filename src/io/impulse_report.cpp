@@ -68,25 +68,29 @@ void print_impulse_table(std::ostream& os, const kane::System& s, const kane::St
   os << std::fixed << std::setprecision(7);
   os << "configuration (t = " << st.t << ")\n";
   for (std::size_t i = 0; i < s.nq(); ++i)
-    os << "  " << std::left << std::setw(12) << d.coordinate_names[i] << std::right << std::setw(14) << st.q[static_cast<Index>(i)] << "\n";
-  os << "\n  " << std::left << std::setw(12) << "speed" << std::right << std::setw(14) << "before" << std::setw(14) << "after"
+    os << "  " << std::left << std::setw(12) << d.coordinate_names[i] << std::right << std::setw(14)
+       << st.q[static_cast<Index>(i)] << "\n";
+  os << "\n  " << std::left << std::setw(12) << "speed" << std::right << std::setw(14) << "before" << std::setw(14)
+     << "after"
      << "   \n";
   for (std::size_t i = 0; i < s.nu(); ++i) {
     const bool dep = std::find(p.after().dependent.begin(), p.after().dependent.end(), i) != p.after().dependent.end();
-    os << "  " << std::left << std::setw(12) << d.speed_names[i] << std::right << std::setw(14) << r.u_before[static_cast<Index>(i)]
-       << std::setw(14) << r.u_after[static_cast<Index>(i)] << (dep ? "   dependent" : "") << "\n";
+    os << "  " << std::left << std::setw(12) << d.speed_names[i] << std::right << std::setw(14)
+       << r.u_before[static_cast<Index>(i)] << std::setw(14) << r.u_after[static_cast<Index>(i)]
+       << (dep ? "   dependent" : "") << "\n";
   }
   if (!p.impacts().empty()) {
     os << "\n  impact impulses (compressive >= 0)\n";
     for (std::size_t c = 0; c < p.impacts().size(); ++c)
-      os << "  " << std::left << std::setw(12) << p.impacts()[c].name << std::right << std::setw(14) << r.impulses[static_cast<Index>(c)]
-         << "   e = " << std::setprecision(3) << p.impacts()[c].restitution << std::setprecision(7) << "\n";
+      os << "  " << std::left << std::setw(12) << p.impacts()[c].name << std::right << std::setw(14)
+         << r.impulses[static_cast<Index>(c)] << "   e = " << std::setprecision(3) << p.impacts()[c].restitution
+         << std::setprecision(7) << "\n";
   }
   if (p.num_activated() > 0) {
     os << "\n  constraint impulses (activated)\n";
     for (std::size_t c = 0; c < p.num_activated(); ++c)
-      os << "  " << std::left << std::setw(12) << p.after().row_names[s.num_constraints() + c] << std::right << std::setw(14)
-         << r.constraint_impulses[static_cast<Index>(c)] << "\n";
+      os << "  " << std::left << std::setw(12) << p.after().row_names[s.num_constraints() + c] << std::right
+         << std::setw(14) << r.constraint_impulses[static_cast<Index>(c)] << "\n";
   }
   os << "\n  kinetic energy  before " << r.kinetic_energy_before << "   after " << r.kinetic_energy_after << "   lost "
      << r.kinetic_energy_before - r.kinetic_energy_after << "\n";
@@ -94,7 +98,8 @@ void print_impulse_table(std::ostream& os, const kane::System& s, const kane::St
   os << "  constraint residual after " << r.constraint_residual << "   cond(" << (minimal ? "Q~" : "T") << ") "
      << condition_number(r.T) << "\n\n";
   os << std::fixed << std::setprecision(7);
-  os << (minimal ? "Q~ (rows/columns: independent speeds)" : "T (columns: speeds in order; rows: constraints, then independent speeds)")
+  os << (minimal ? "Q~ (rows/columns: independent speeds)"
+                 : "T (columns: speeds in order; rows: constraints, then independent speeds)")
      << " and " << (minimal ? "its right-hand side" : "E") << "\n";
   for (Index i = 0; i < r.T.rows(); ++i) {
     os << "  [";

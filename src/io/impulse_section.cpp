@@ -18,7 +18,8 @@ void ModelReader::impulse(const YAML::Node& node) {
     else throw Error(at(m), "impulse method '" + method + "': expected 'nonminimal' or 'minimal'");
   }
   if (const YAML::Node list = node["impacts"]) {
-    if (!list.IsSequence()) throw Error(at(list), "impacts must be a list of {name, points: [A, B], normal, restitution}");
+    if (!list.IsSequence())
+      throw Error(at(list), "impacts must be a list of {name, points: [A, B], normal, restitution}");
     for (std::size_t i = 0; i < list.size(); ++i) {
       const YAML::Node v = list[i];
       model::ImpactSpec im;
@@ -29,7 +30,9 @@ void ModelReader::impulse(const YAML::Node& node) {
       if (v["name"]) im.name = v["name"].as<std::string>();
       const std::string what = "impact '" + im.name + "'";
       const YAML::Node pts = v["points"];
-      if (!pts || !pts.IsSequence() || pts.size() != 2) throw Error(pts ? at(pts) : at(v), what + ": 'points:' must be [A, B], two points; the normal points from B towards A");
+      if (!pts || !pts.IsSequence() || pts.size() != 2)
+        throw Error(pts ? at(pts) : at(v),
+                    what + ": 'points:' must be [A, B], two points; the normal points from B towards A");
       im.point_a = point_name(pts[0], what);
       im.point_b = point_name(pts[1], what);
       if (im.point_a == im.point_b) throw Error(at(pts), what + ": a point cannot strike itself");
@@ -43,11 +46,13 @@ void ModelReader::impulse(const YAML::Node& node) {
     }
   }
   if (const YAML::Node list = node["applied"]) {
-    if (!list.IsSequence()) throw Error(at(list), "applied must be a list of {point, impulse} or {body, angular_impulse}");
+    if (!list.IsSequence())
+      throw Error(at(list), "applied must be a list of {point, impulse} or {body, angular_impulse}");
     for (const auto& v : list) {
       model::AppliedImpulse a;
       a.where = at(v);
-      if (!v.IsMap()) throw Error(at(v), "applied impulse must be {point: P, impulse: [..]} or {body: B, angular_impulse: [..]}");
+      if (!v.IsMap())
+        throw Error(at(v), "applied impulse must be {point: P, impulse: [..]} or {body: B, angular_impulse: [..]}");
       check_keys(v, {"point", "impulse", "body", "angular_impulse", "frame"}, "applied impulse", file_);
       if (v["point"] && v["impulse"]) {
         a.point = point_name(v["point"], "applied impulse");

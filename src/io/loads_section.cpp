@@ -46,12 +46,14 @@ void ModelReader::loads(const YAML::Node& node) {
     check_keys(v, {"between", "stiffness", "length", "damping"}, "spring", file_);
     required(v, "between", "spring", spring_form);
     const YAML::Node& between = v["between"];
-    if (!between.IsSequence() || between.size() != 2) throw Error(at(between), "spring 'between:' must be [P, Q], two points");
+    if (!between.IsSequence() || between.size() != 2)
+      throw Error(at(between), "spring 'between:' must be [P, Q], two points");
     model::Spring sp;
     sp.where = at(v);
     sp.point_a = point_name(between[0], "spring");
     sp.point_b = point_name(between[1], "spring");
-    if (sp.point_a == sp.point_b) throw Error(at(between), "spring: the two points must differ, got '" + sp.point_a + "' twice");
+    if (sp.point_a == sp.point_b)
+      throw Error(at(between), "spring: the two points must differ, got '" + sp.point_a + "' twice");
     const std::string what = "spring between '" + sp.point_a + "' and '" + sp.point_b + "'";
     auto coefficient = [&](const char* key, const std::string& label) {
       if (!v[key]) return Expr{0, "0", sp.where};

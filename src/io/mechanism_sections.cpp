@@ -28,7 +28,8 @@ void ModelReader::parameters(const YAML::Node& node) {
 
 void ModelReader::coordinates(const YAML::Node& node) {
   if (!node || !node.IsSequence() || node.size() == 0)
-    throw Error(node ? at(node) : Location{file_, 1, 1}, "coordinates must be a non-empty list of names, e.g. [q1, q2]");
+    throw Error(node ? at(node) : Location{file_, 1, 1},
+                "coordinates must be a non-empty list of names, e.g. [q1, q2]");
   for (const auto& c : node) {
     const std::string name = c.as<std::string>();
     GiNaC::symbol q(name), qd(name + "'", "\\dot{" + name + "}");
@@ -55,7 +56,8 @@ void ModelReader::speed_names(const YAML::Node& root) {
     for (const auto& s : speeds) add_speed(s, s.as<std::string>());
   } else if (speeds) {
     if (!speeds.IsMap())
-      throw Error(at(speeds), "speeds must map each speed name to its definition (or, with 'kinematics:', be a list of names)");
+      throw Error(at(speeds),
+                  "speeds must map each speed name to its definition (or, with 'kinematics:', be a list of names)");
     for (const auto& kv : speeds) add_speed(kv.first, kv.first.as<std::string>());
   } else {
     for (std::size_t i = 0; i < d_.coordinates.size(); ++i) add_speed(YAML::Node(), "u" + std::to_string(i + 1));
@@ -74,7 +76,10 @@ void ModelReader::definitions(const YAML::Node& node) {
 
 model::Rotation ModelReader::rotation(const YAML::Node& node, const std::string& what) {
   if (!node || !node.IsMap())
-    throw Error(at(node), what + " must be {axis: [x, y, z], angle: expr}, {sequence: body-123, angles: [a, b, c]} or {quaternion: [e0, e1, e2, e3]}");
+    throw Error(
+        at(node),
+        what +
+            " must be {axis: [x, y, z], angle: expr}, {sequence: body-123, angles: [a, b, c]} or {quaternion: [e0, e1, e2, e3]}");
   model::Rotation r;
   r.where = at(node);
   if (node["axis"] || node["angle"]) {
@@ -93,21 +98,25 @@ model::Rotation ModelReader::rotation(const YAML::Node& node, const std::string&
     for (char c : digits) ok = ok && c >= '1' && c <= '3';
     ok = ok && digits[0] != digits[1] && digits[1] != digits[2];
     if (!ok)
-      throw Error(at(node["sequence"]), what + ": unknown rotation sequence '" + seq +
-                                            "'; expected body-ijk or space-ijk with i, j, k in 1..3 and no axis repeated twice in a row (e.g. body-123, space-313)");
+      throw Error(
+          at(node["sequence"]),
+          what + ": unknown rotation sequence '" + seq +
+              "'; expected body-ijk or space-ijk with i, j, k in 1..3 and no axis repeated twice in a row (e.g. body-123, space-313)");
     r.space_fixed = space;
     for (int i = 0; i < 3; ++i) r.axes[i] = digits[i] - '1';
     const YAML::Node angles = node["angles"];
     if (!angles || !angles.IsSequence() || angles.size() != 3)
       throw Error(at(node), what + ": 'angles:' must be a list of 3 expressions");
-    for (std::size_t i = 0; i < 3; ++i) r.angles[i] = expression(angles[i], kGeometry, what + " angle " + std::to_string(i + 1));
+    for (std::size_t i = 0; i < 3; ++i)
+      r.angles[i] = expression(angles[i], kGeometry, what + " angle " + std::to_string(i + 1));
   } else if (node["quaternion"]) {
     check_keys(node, {"quaternion"}, what, file_);
     r.type = model::Rotation::Type::quaternion;
     const YAML::Node qn = node["quaternion"];
     if (!qn.IsSequence() || qn.size() != 4)
       throw Error(at(qn), what + ": 'quaternion:' must be a list of 4 expressions [e0, e1, e2, e3] (scalar first)");
-    for (std::size_t i = 0; i < 4; ++i) r.quaternion[i] = expression(qn[i], kGeometry, what + " quaternion component e" + std::to_string(i));
+    for (std::size_t i = 0; i < 4; ++i)
+      r.quaternion[i] = expression(qn[i], kGeometry, what + " quaternion component e" + std::to_string(i));
   } else {
     throw Error(at(node), what + " must have 'axis'/'angle', 'sequence'/'angles' or 'quaternion'");
   }
@@ -146,7 +155,9 @@ std::vector<std::size_t> ModelReader::topological(const std::vector<std::string>
 }
 
 void ModelReader::frames(const YAML::Node& node) {
-  if (!node || !node.IsMap()) throw Error(node ? at(node) : Location{file_, 1, 1}, "frames must be a mapping with exactly one inertial frame, e.g. {N: inertial}");
+  if (!node || !node.IsMap())
+    throw Error(node ? at(node) : Location{file_, 1, 1},
+                "frames must be a mapping with exactly one inertial frame, e.g. {N: inertial}");
   std::vector<model::Frame> others;
   std::vector<YAML::Node> nodes;
   for (const auto& kv : node) {
@@ -156,11 +167,14 @@ void ModelReader::frames(const YAML::Node& node) {
     if (kv.second.IsScalar()) {
       if (kv.second.Scalar() != "inertial")
         throw Error(at(kv.second), "frame '" + f.name + "': expected 'inertial' or {parent: F, rotation: ...}");
-      if (!d_.frames.empty()) throw Error(at(kv.first), "frame '" + f.name + "': only one frame may be inertial ('" + d_.frames[0].name + "' already is)");
+      if (!d_.frames.empty())
+        throw Error(at(kv.first),
+                    "frame '" + f.name + "': only one frame may be inertial ('" + d_.frames[0].name + "' already is)");
       d_.frames.push_back(f);
       continue;
     }
-    if (!kv.second.IsMap()) throw Error(at(kv.second), "frame '" + f.name + "': expected 'inertial' or {parent: F, rotation: ...}");
+    if (!kv.second.IsMap())
+      throw Error(at(kv.second), "frame '" + f.name + "': expected 'inertial' or {parent: F, rotation: ...}");
     check_keys(kv.second, {"parent", "rotation"}, "frame '" + f.name + "'", file_);
     if (!kv.second["parent"]) throw Error(at(kv.second), "frame '" + f.name + "' needs 'parent:'");
     f.parent = kv.second["parent"].as<std::string>();
@@ -182,7 +196,8 @@ void ModelReader::frames(const YAML::Node& node) {
 
 void ModelReader::points(const YAML::Node& node) {
   if (!node) return;
-  if (!node.IsMap()) throw Error(at(node), "points must be a mapping name: {fixed_in: N} or {from: P, position: [x, y, z], frame: F}");
+  if (!node.IsMap())
+    throw Error(at(node), "points must be a mapping name: {fixed_in: N} or {from: P, position: [x, y, z], frame: F}");
   std::vector<model::Point> pending;
   std::vector<YAML::Node> nodes;
   for (const auto& kv : node) {
@@ -190,16 +205,20 @@ void ModelReader::points(const YAML::Node& node) {
     p.name = kv.first.as<std::string>();
     p.where = at(kv.first);
     const YAML::Node& v = kv.second;
-    if (!v.IsMap()) throw Error(at(v), "point '" + p.name + "': expected {fixed_in: N} or {from: P, position: [x, y, z], frame: F}");
+    if (!v.IsMap())
+      throw Error(at(v), "point '" + p.name + "': expected {fixed_in: N} or {from: P, position: [x, y, z], frame: F}");
     check_keys(v, {"fixed_in", "from", "position", "frame"}, "point '" + p.name + "'", file_);
     if (v["fixed_in"]) {
-      if (v["from"] || v["position"]) throw Error(at(v), "point '" + p.name + "': use either 'fixed_in:' or 'from:'/'position:'");
+      if (v["from"] || v["position"])
+        throw Error(at(v), "point '" + p.name + "': use either 'fixed_in:' or 'from:'/'position:'");
       const std::string f = v["fixed_in"].as<std::string>();
       if (f != d_.frames[0].name)
-        throw Error(at(v["fixed_in"]), "point '" + p.name + "': 'fixed_in:' places a point at the origin of the inertial frame '" +
-                                            d_.frames[0].name + "'; for a point fixed in '" + f + "' use from/position/frame");
+        throw Error(at(v["fixed_in"]),
+                    "point '" + p.name + "': 'fixed_in:' places a point at the origin of the inertial frame '" +
+                        d_.frames[0].name + "'; for a point fixed in '" + f + "' use from/position/frame");
     } else {
-      if (!v["from"] || !v["position"]) throw Error(at(v), "point '" + p.name + "' needs 'from:' and 'position:' (or 'fixed_in:')");
+      if (!v["from"] || !v["position"])
+        throw Error(at(v), "point '" + p.name + "' needs 'from:' and 'position:' (or 'fixed_in:')");
       p.from = v["from"].as<std::string>();
     }
     pending.push_back(std::move(p));
@@ -240,8 +259,13 @@ void ModelReader::speed_definitions(const YAML::Node& root) {
   }
   if (!speeds) {
     for (std::size_t i = 0; i < d_.speeds.size(); ++i)
-      d_.speed_definitions.push_back({d_.speed_names[i], model::SpeedDefinition::Type::expression,
-                                      Expr{d_.rates[i], d_.coordinate_names[i] + "'", Location{file_, 0, 0}}, "", "", {}, Location{file_, 0, 0}});
+      d_.speed_definitions.push_back({d_.speed_names[i],
+                                      model::SpeedDefinition::Type::expression,
+                                      Expr{d_.rates[i], d_.coordinate_names[i] + "'", Location{file_, 0, 0}},
+                                      "",
+                                      "",
+                                      {},
+                                      Location{file_, 0, 0}});
     return;
   }
   for (const auto& kv : speeds) {
@@ -294,7 +318,8 @@ void ModelReader::particles(const YAML::Node& node) {
     model::Particle p;
     p.point = point_name(kv.first, "particle");
     p.where = at(kv.first);
-    if (!kv.second.IsMap() || !kv.second["mass"]) throw Error(at(kv.second), "particle '" + p.point + "' needs {mass: m}");
+    if (!kv.second.IsMap() || !kv.second["mass"])
+      throw Error(at(kv.second), "particle '" + p.point + "' needs {mass: m}");
     check_keys(kv.second, {"mass"}, "particle '" + p.point + "'", file_);
     p.mass = mass(kv.second["mass"], "mass of particle '" + p.point + "'");
     d_.particles.push_back(std::move(p));
@@ -310,7 +335,9 @@ void ModelReader::bodies(const YAML::Node& node) {
     b.where = at(kv.first);
     const std::string what = "body '" + b.name + "'";
     const YAML::Node v = kv.second;
-    if (!v.IsMap()) throw Error(at(v), what + ": expected {frame: F, mass_center: P, mass: m, inertia: [Ixx, Iyy, Izz, Ixy, Iyz, Izx]}");
+    if (!v.IsMap())
+      throw Error(at(v),
+                  what + ": expected {frame: F, mass_center: P, mass: m, inertia: [Ixx, Iyy, Izz, Ixy, Iyz, Izx]}");
     check_keys(v, {"frame", "mass_center", "mass", "inertia"}, what, file_);
     for (const char* key : {"frame", "mass_center", "mass", "inertia"})
       if (!v[key]) throw Error(at(v), what + " needs '" + key + ":'");
@@ -334,7 +361,8 @@ void ModelReader::inertia(const YAML::Node& node, model::Body& b, const std::str
   } else if (node.IsSequence() && node.size() == 3 && node[0].IsSequence()) {
     std::array<std::array<Expr, 3>, 3> m;
     for (std::size_t i = 0; i < 3; ++i) {
-      if (!node[i].IsSequence() || node[i].size() != 3) throw Error(at(node[i]), w + ": each row of the matrix must have 3 entries");
+      if (!node[i].IsSequence() || node[i].size() != 3)
+        throw Error(at(node[i]), w + ": each row of the matrix must have 3 entries");
       for (std::size_t j = 0; j < 3; ++j) m[i][j] = expression(node[i][j], kConstant, w);
     }
     for (int i = 0; i < 3; ++i)
@@ -378,20 +406,24 @@ model::ConstraintSet ModelReader::constraint_set(const YAML::Node& node, const s
   const std::size_t count = set.holonomic.size() + set.nonholonomic.size();
   const YAML::Node dep = node["dependent"];
   if (count > 0 && (!dep || !dep.IsSequence()))
-    throw Error(at(node), what + ": list the " + std::to_string(count) + " dependent speed(s) the constraints eliminate under 'dependent:'");
+    throw Error(at(node), what + ": list the " + std::to_string(count) +
+                              " dependent speed(s) the constraints eliminate under 'dependent:'");
   if (dep) {
     if (!dep.IsSequence()) throw Error(at(dep), what + ": 'dependent:' must be a list of speed names");
     for (const auto& s : dep) {
       std::string name = speed_name(s, what + " dependent");
       if (std::find(set.dependent.begin(), set.dependent.end(), name) != set.dependent.end())
         throw Error(at(s), what + ": speed '" + name + "' is listed twice under 'dependent:'");
-      if (!is_base && std::find(d_.constraints.dependent.begin(), d_.constraints.dependent.end(), name) != d_.constraints.dependent.end())
-        throw Error(at(s), what + ": speed '" + name + "' is already dependent before the activation; choose an independent speed");
+      if (!is_base && std::find(d_.constraints.dependent.begin(), d_.constraints.dependent.end(), name) !=
+                          d_.constraints.dependent.end())
+        throw Error(at(s), what + ": speed '" + name +
+                               "' is already dependent before the activation; choose an independent speed");
       set.dependent.push_back(name);
     }
     if (set.dependent.size() != count)
-      throw Error(at(dep), what + ": " + std::to_string(count) + " constraint(s) need exactly " + std::to_string(count) +
-                               " dependent speed(s), got " + std::to_string(set.dependent.size()));
+      throw Error(at(dep), what + ": " + std::to_string(count) + " constraint(s) need exactly " +
+                               std::to_string(count) + " dependent speed(s), got " +
+                               std::to_string(set.dependent.size()));
   }
   return set;
 }
@@ -419,14 +451,18 @@ void ModelReader::state(const YAML::Node& node) {
     }
     if (s.solve.size() != d_.constraints.holonomic.size())
       throw Error(at(v), "state solve lists " + std::to_string(s.solve.size()) + " coordinate(s) but there are " +
-                             std::to_string(d_.constraints.holonomic.size()) + " holonomic constraint(s); list one coordinate per constraint");
+                             std::to_string(d_.constraints.holonomic.size()) +
+                             " holonomic constraint(s); list one coordinate per constraint");
   }
   if (const YAML::Node v = node["speeds"]) {
     if (!v.IsMap()) throw Error(at(v), "state speeds must be a mapping name: value");
     for (const auto& kv : v) {
       std::string name = speed_name(kv.first, "state speeds");
-      if (std::find(d_.constraints.dependent.begin(), d_.constraints.dependent.end(), name) != d_.constraints.dependent.end())
-        throw Error(at(kv.first), "state speeds: '" + name + "' is a dependent speed; it follows from the constraints, give only independent speeds");
+      if (std::find(d_.constraints.dependent.begin(), d_.constraints.dependent.end(), name) !=
+          d_.constraints.dependent.end())
+        throw Error(at(kv.first),
+                    "state speeds: '" + name +
+                        "' is a dependent speed; it follows from the constraints, give only independent speeds");
       s.speeds[name] = read_number(kv.second, "state speed '" + name + "'", file_);
     }
   }

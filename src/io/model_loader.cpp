@@ -16,8 +16,7 @@ Overrides parse_overrides(const std::vector<std::string>& assignments) {
   Overrides out;
   for (const auto& a : assignments) {
     auto eq = a.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw Error("--set expects NAME=VALUE, got '" + a + "'");
+    if (eq == std::string::npos || eq == 0) throw Error("--set expects NAME=VALUE, got '" + a + "'");
     std::string value = a.substr(eq + 1);
     char* end = nullptr;
     double v = std::strtod(value.c_str(), &end);
@@ -36,14 +35,18 @@ ModelReader::ModelReader(std::string file, const Overrides& overrides) : file_(s
 
 Description ModelReader::load(const YAML::Node& root) {
   d_.file = file_;
-  if (!root.IsMap()) throw Error(Location{file_, 1, 1}, "a model file must be a YAML mapping of sections (kanedyn: 1, coordinates: ..., ...)");
-  check_keys(root, {"kanedyn", "name", "description", "parameters", "definitions", "coordinates", "speeds",
-                    "kinematics", "frames", "points", "particles", "bodies", "constraints", "state", "impulse",
-                    "loads", "simulate"},
+  if (!root.IsMap())
+    throw Error(Location{file_, 1, 1},
+                "a model file must be a YAML mapping of sections (kanedyn: 1, coordinates: ..., ...)");
+  check_keys(root,
+             {"kanedyn", "name", "description", "parameters", "definitions", "coordinates", "speeds", "kinematics",
+              "frames", "points", "particles", "bodies", "constraints", "state", "impulse", "loads", "simulate"},
              "the model", file_);
-  if (!root["kanedyn"]) throw Error(Location{file_, 1, 1}, "missing 'kanedyn: 1' (the format version) at the top of the model");
+  if (!root["kanedyn"])
+    throw Error(Location{file_, 1, 1}, "missing 'kanedyn: 1' (the format version) at the top of the model");
   if (read_number(root["kanedyn"], "kanedyn (format version)", file_) != 1)
-    throw Error(at(root["kanedyn"]), "unsupported format version " + root["kanedyn"].Scalar() + "; this kanedyn reads version 1");
+    throw Error(at(root["kanedyn"]),
+                "unsupported format version " + root["kanedyn"].Scalar() + "; this kanedyn reads version 1");
   if (root["name"]) d_.name = root["name"].as<std::string>();
   if (root["description"]) d_.description = root["description"].as<std::string>();
 

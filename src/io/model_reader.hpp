@@ -23,8 +23,8 @@ using symbolic::Kind;
 using symbolic::mask;
 
 // What an expression of each role may depend on.
-constexpr symbolic::KindMask kGeometry = mask(Kind::coordinate) | mask(Kind::time) | mask(Kind::parameter) |
-                                         mask(Kind::definition) | mask(Kind::constant);
+constexpr symbolic::KindMask kGeometry =
+    mask(Kind::coordinate) | mask(Kind::time) | mask(Kind::parameter) | mask(Kind::definition) | mask(Kind::constant);
 constexpr symbolic::KindMask kConstant = mask(Kind::parameter) | mask(Kind::definition) | mask(Kind::constant);
 
 class ModelReader {
@@ -34,7 +34,7 @@ class ModelReader {
 
  private:
   std::string file_;
-  Description d_;                                                  // filled section by section
+  Description d_;                                                 // filled section by section
   std::vector<std::tuple<std::string, double, bool>> overrides_;  // name, value, used
 
   // ---- primitives (yaml_primitives.cpp) ----
@@ -42,7 +42,8 @@ class ModelReader {
   // The --set value for `name` (marking it used), or nullptr.
   const double* override_for(const std::string& name);
   Expr expression(const YAML::Node& node, symbolic::KindMask allowed, const std::string& what);
-  model::Vector vector(const YAML::Node& node, const YAML::Node& frame, symbolic::KindMask allowed, const std::string& what);
+  model::Vector vector(const YAML::Node& node, const YAML::Node& frame, symbolic::KindMask allowed,
+                       const std::string& what);
   std::array<double, 3> unit_axis(const YAML::Node& node, const std::string& what);
   // The name in `node`, which must be one of `names`; otherwise an error with the nearest one.
   std::string known_name(const YAML::Node& node, const std::vector<std::string>& names, const std::string& kind,
@@ -53,10 +54,18 @@ class ModelReader {
     for (const auto& item : items) names.push_back(item.name);
     return names;
   }
-  std::string frame_name(const YAML::Node& node, const std::string& what) { return known_name(node, names_of(d_.frames), "frame", what); }
-  std::string point_name(const YAML::Node& node, const std::string& what) { return known_name(node, names_of(d_.points), "point", what); }
-  std::string speed_name(const YAML::Node& node, const std::string& what) { return known_name(node, d_.speed_names, "speed", what); }
-  std::string body_name(const YAML::Node& node, const std::string& what) { return known_name(node, names_of(d_.bodies), "body", what); }
+  std::string frame_name(const YAML::Node& node, const std::string& what) {
+    return known_name(node, names_of(d_.frames), "frame", what);
+  }
+  std::string point_name(const YAML::Node& node, const std::string& what) {
+    return known_name(node, names_of(d_.points), "point", what);
+  }
+  std::string speed_name(const YAML::Node& node, const std::string& what) {
+    return known_name(node, d_.speed_names, "speed", what);
+  }
+  std::string body_name(const YAML::Node& node, const std::string& what) {
+    return known_name(node, names_of(d_.bodies), "body", what);
+  }
   void add_symbol(const YAML::Node& where, const std::string& name, const GiNaC::ex& value, Kind kind, int index = -1);
   // The value of a constant expression at the parameter values.
   double value_of(const Expr& e);
@@ -80,8 +89,8 @@ class ModelReader {
   void particles(const YAML::Node& node);
   void bodies(const YAML::Node& node);
   void inertia(const YAML::Node& node, model::Body& b, const std::string& what);
-  std::vector<model::Constraint> constraint_list(const YAML::Node& node, const std::string& kind, symbolic::KindMask allowed,
-                                                 std::size_t first_number);
+  std::vector<model::Constraint> constraint_list(const YAML::Node& node, const std::string& kind,
+                                                 symbolic::KindMask allowed, std::size_t first_number);
   model::ConstraintSet constraint_set(const YAML::Node& node, const std::string& what, bool is_base);
   void state(const YAML::Node& node);
 

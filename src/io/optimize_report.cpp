@@ -13,7 +13,8 @@ namespace kanedyn::io {
 nlohmann::json optimize_json(const sensitivity::Objective& objective, const std::vector<sensitivity::Bound>& bounds,
                              const sensitivity::OptimizeOptions& opt, const sensitivity::OptimizeResult& r) {
   nlohmann::json out;
-  out["objective"] = {{"expression", objective.text()}, {"sense", opt.maximize ? "maximize" : "minimize"}, {"value", r.objective}};
+  out["objective"] = {
+      {"expression", objective.text()}, {"sense", opt.maximize ? "maximize" : "minimize"}, {"value", r.objective}};
   for (std::size_t i = 0; i < bounds.size(); ++i) {
     out["optimum"][bounds[i].variable.name] = r.x[i];
     out["gradient"][bounds[i].variable.name] = r.gradient[static_cast<Eigen::Index>(i)];
@@ -25,8 +26,9 @@ nlohmann::json optimize_json(const sensitivity::Objective& objective, const std:
   return out;
 }
 
-void print_optimize(std::ostream& os, const sensitivity::Objective& objective, const std::vector<sensitivity::Bound>& bounds,
-                    const sensitivity::OptimizeOptions& opt, const sensitivity::OptimizeResult& r) {
+void print_optimize(std::ostream& os, const sensitivity::Objective& objective,
+                    const std::vector<sensitivity::Bound>& bounds, const sensitivity::OptimizeOptions& opt,
+                    const sensitivity::OptimizeResult& r) {
   os << std::setprecision(10) << (opt.maximize ? "maximize " : "minimize ") << objective.text() << " (" << opt.algorithm
      << ", analytic gradient)\n";
   for (std::size_t i = 0; i < bounds.size(); ++i)
@@ -56,7 +58,8 @@ void plot_optimize(const std::string& output, const kane::System& system, const 
     // The optimum as a vertical line across the curve's range.
     const auto [lo, hi] = std::minmax_element(curve.y.begin(), curve.y.end());
     Series optimum{"optimum", {r.x[i], r.x[i]}, {*lo, *hi}};
-    fig.panels.push_back({"along " + bounds[i].variable.name, bounds[i].variable.name, objective.text(), {curve, optimum}});
+    fig.panels.push_back(
+        {"along " + bounds[i].variable.name, bounds[i].variable.name, objective.text(), {curve, optimum}});
   }
   fig.columns = static_cast<int>(std::min<std::size_t>(bounds.size(), 3));
   write_plot(fig, output);

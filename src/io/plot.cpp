@@ -32,10 +32,14 @@ std::string shell_quoted(const std::string& s) {
 }
 const char* style_name(PlotStyle s) {
   switch (s) {
-    case PlotStyle::points: return "points pt 7 ps 0.4";
-    case PlotStyle::steps: return "steps";
-    case PlotStyle::boxes: return "boxes";
-    case PlotStyle::lines: break;
+    case PlotStyle::points:
+      return "points pt 7 ps 0.4";
+    case PlotStyle::steps:
+      return "steps";
+    case PlotStyle::boxes:
+      return "boxes";
+    case PlotStyle::lines:
+      break;
   }
   return "lines lw 1.5";
 }
@@ -117,8 +121,8 @@ void write_plot(const Figure& fig, const std::string& output, const PlotOptions&
   if (!options.keep_script.empty()) std::ofstream(options.keep_script) << gp.str();
 
   const fs::path err = dir.path / "stderr.txt";
-  const std::string cmd = shell_quoted(options.gnuplot) + " " + shell_quoted(script.string()) + " 2> " +
-                          shell_quoted(err.string());
+  const std::string cmd =
+      shell_quoted(options.gnuplot) + " " + shell_quoted(script.string()) + " 2> " + shell_quoted(err.string());
   const int status = std::system(cmd.c_str());
   const int code = status == -1 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   if (code == 127)

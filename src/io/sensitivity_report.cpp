@@ -43,7 +43,8 @@ void print_jacobians(std::ostream& os, const kane::System& system, const impulse
   auto print = [&](const std::string& label, auto value) {
     os << std::setw(14) << label;
     for (std::size_t j = 0; j < vars.size(); ++j)
-      os << std::setw(std::max<int>(14, static_cast<int>(vars[j].name.size()) + 2)) << value(static_cast<Index>(j)) + 0.0;
+      os << std::setw(std::max<int>(14, static_cast<int>(vars[j].name.size()) + 2))
+         << value(static_cast<Index>(j)) + 0.0;
     os << "\n";
   };
   for (std::size_t r = 0; r < speeds.size(); ++r)

@@ -40,9 +40,13 @@ nlohmann::json simulate_json(const dynamics::Equations& eq, const dynamics::Resu
   nlohmann::json j;
   j["model"] = d.name;
   static const char* methods[] = {"bdf", "adams", "rk4"};
-  j["integrator"] = {{"method", methods[static_cast<int>(eq.spec().method)]}, {"rtol", eq.spec().rtol},
-                     {"atol", eq.spec().atol}, {"steps", r.steps}, {"projections", r.projections}};
-  j["final"] = {{"time", r.final.t}, {"coordinates", named(d.coordinate_names, r.final.q)},
+  j["integrator"] = {{"method", methods[static_cast<int>(eq.spec().method)]},
+                     {"rtol", eq.spec().rtol},
+                     {"atol", eq.spec().atol},
+                     {"steps", r.steps},
+                     {"projections", r.projections}};
+  j["final"] = {{"time", r.final.t},
+                {"coordinates", named(d.coordinate_names, r.final.q)},
                 {"speeds", named(d.speed_names, r.final.u)}};
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : r.events) {
@@ -103,7 +107,8 @@ void plot_signals(const dynamics::Equations& eq, const dynamics::Result& r, cons
   for (const auto& name : chosen) {
     auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end() || it == names.begin())
-      throw Error("--signals: no signal '" + name + "' (expected a coordinate, a speed, energy, residual_position or residual_velocity)" +
+      throw Error("--signals: no signal '" + name +
+                  "' (expected a coordinate, a speed, energy, residual_position or residual_velocity)" +
                   did_you_mean(name, names));
     const std::size_t col = static_cast<std::size_t>(it - names.begin());
     Series s;

@@ -7,17 +7,20 @@
 namespace kanedyn::io::detail {
 
 void ModelReader::simulate(const YAML::Node& node) {
-  if (!node.IsMap()) throw Error(at(node), "simulate must be a mapping with duration:, output:, integrator:, contacts:, events:");
+  if (!node.IsMap())
+    throw Error(at(node), "simulate must be a mapping with duration:, output:, integrator:, contacts:, events:");
   check_keys(node, {"duration", "output", "integrator", "active", "contacts", "events"}, "simulate", file_);
   model::SimulateSpec s;
   s.where = at(node);
   if (!node["duration"]) throw Error(at(node), "simulate needs 'duration:' (the simulated time, s)");
   s.duration = read_number(node["duration"], "simulate duration", file_);
-  if (!(s.duration > 0)) throw Error(at(node["duration"]), "simulate duration must be positive, got " + node["duration"].Scalar());
+  if (!(s.duration > 0))
+    throw Error(at(node["duration"]), "simulate duration must be positive, got " + node["duration"].Scalar());
   s.output = s.duration / 1000;
   if (node["output"]) {
     s.output = read_number(node["output"], "simulate output interval", file_);
-    if (!(s.output > 0)) throw Error(at(node["output"]), "simulate output interval must be positive, got " + node["output"].Scalar());
+    if (!(s.output > 0))
+      throw Error(at(node["output"]), "simulate output interval must be positive, got " + node["output"].Scalar());
   }
   if (const YAML::Node& in = node["integrator"]) integrator(in, s);
   if (const YAML::Node& list = node["contacts"]) {
@@ -25,11 +28,13 @@ void ModelReader::simulate(const YAML::Node& node) {
     for (std::size_t i = 0; i < list.size(); ++i) s.contacts.push_back(contact(list[i], i));
   }
   if (const YAML::Node& list = node["events"]) {
-    if (!list.IsSequence()) throw Error(at(list), "events must be a list of {name, when, direction, activate, deactivate}");
+    if (!list.IsSequence())
+      throw Error(at(list), "events must be a list of {name, when, direction, activate, deactivate}");
     for (std::size_t i = 0; i < list.size(); ++i) s.events.push_back(event(list[i], i, list));
   }
   if (const YAML::Node& a = node["active"]) {
-    if (!a.IsSequence()) throw Error(at(a), "simulate active must be a list of names of constraints that events activate");
+    if (!a.IsSequence())
+      throw Error(at(a), "simulate active must be a list of names of constraints that events activate");
     std::vector<std::string> known;
     for (const auto& e : s.events)
       for (const auto* set : {&e.activate.holonomic, &e.activate.nonholonomic})
@@ -37,8 +42,8 @@ void ModelReader::simulate(const YAML::Node& node) {
     for (const auto& n : a) {
       const std::string name = n.as<std::string>();
       if (std::find(known.begin(), known.end(), name) == known.end())
-        throw Error(at(n), "simulate active: '" + name + "' is not a named constraint of any event's activate:" +
-                               did_you_mean(name, known));
+        throw Error(at(n), "simulate active: '" + name +
+                               "' is not a named constraint of any event's activate:" + did_you_mean(name, known));
       s.active.push_back(name);
     }
   }
@@ -58,13 +63,16 @@ void ModelReader::integrator(const YAML::Node& in, model::SimulateSpec& s) {
   auto positive = [&](const char* key, double& out) {
     if (!in[key]) return;
     out = read_number(in[key], std::string("integrator ") + key, file_);
-    if (!(out > 0)) throw Error(at(in[key]), std::string("integrator ") + key + " must be positive, got " + in[key].Scalar());
+    if (!(out > 0))
+      throw Error(at(in[key]), std::string("integrator ") + key + " must be positive, got " + in[key].Scalar());
   };
   positive("rtol", s.rtol);
   positive("atol", s.atol);
   positive("step", s.step);
   if (s.method != integrate::Method::rk4 && in["step"])
-    throw Error(at(in["step"]), "integrator step: only the fixed-step method rk4 takes 'step:' (bdf and adams choose their own steps from rtol, atol)");
+    throw Error(
+        at(in["step"]),
+        "integrator step: only the fixed-step method rk4 takes 'step:' (bdf and adams choose their own steps from rtol, atol)");
 }
 
 // The inertial origin (a `fixed_in:` point), struck by one-point contacts. Every chain of
@@ -76,7 +84,8 @@ std::string ModelReader::fixed_point() {
 }
 
 model::Contact ModelReader::contact(const YAML::Node& v, std::size_t i) {
-  const std::string form = "{name, point: P (or points: [A, B]), gap: expr, normal: [x, y, z], restitution: e, rest_speed: v}";
+  const std::string form =
+      "{name, point: P (or points: [A, B]), gap: expr, normal: [x, y, z], restitution: e, rest_speed: v}";
   if (!v.IsMap()) throw Error(at(v), "a contact must be " + form);
   check_keys(v, {"name", "point", "points", "gap", "normal", "frame", "restitution", "rest_speed"}, "contact", file_);
   model::Contact c;
@@ -85,7 +94,8 @@ model::Contact ModelReader::contact(const YAML::Node& v, std::size_t i) {
   const std::string what = "contact '" + c.name + "'";
   if (v["points"]) {
     const YAML::Node& pts = v["points"];
-    if (!pts.IsSequence() || pts.size() != 2) throw Error(at(pts), what + ": 'points:' must be [A, B], two points; the normal points from B towards A");
+    if (!pts.IsSequence() || pts.size() != 2)
+      throw Error(at(pts), what + ": 'points:' must be [A, B], two points; the normal points from B towards A");
     c.point_a = point_name(pts[0], what);
     c.point_b = point_name(pts[1], what);
     if (c.point_a == c.point_b) throw Error(at(pts), what + ": a point cannot strike itself");
@@ -103,13 +113,15 @@ model::Contact ModelReader::contact(const YAML::Node& v, std::size_t i) {
     throw Error(at(v["restitution"]), what + problem + ", got " + v["restitution"].Scalar());
   if (v["rest_speed"]) {
     c.rest_speed = read_number(v["rest_speed"], what + " rest_speed", file_);
-    if (c.rest_speed < 0) throw Error(at(v["rest_speed"]), what + ": rest_speed must not be negative, got " + v["rest_speed"].Scalar());
+    if (c.rest_speed < 0)
+      throw Error(at(v["rest_speed"]), what + ": rest_speed must not be negative, got " + v["rest_speed"].Scalar());
   }
   return c;
 }
 
 model::Event ModelReader::event(const YAML::Node& v, std::size_t i, const YAML::Node& all) {
-  const std::string form = "{name, when: expr, direction: rising | falling | any, activate: {...}, deactivate: [names], terminal: true}";
+  const std::string form =
+      "{name, when: expr, direction: rising | falling | any, activate: {...}, deactivate: [names], terminal: true}";
   if (!v.IsMap()) throw Error(at(v), "an event must be " + form);
   check_keys(v, {"name", "when", "direction", "activate", "deactivate", "terminal"}, "event", file_);
   model::Event e;
@@ -144,9 +156,11 @@ model::Event ModelReader::event(const YAML::Node& v, std::size_t i, const YAML::
               for (const auto& item : ev["activate"][kind])
                 if (item.IsMap() && item["name"]) known.push_back(item["name"].as<std::string>());
       if (std::find(known.begin(), known.end(), name) == known.end())
-        throw Error(at(n), what + ": cannot deactivate '" + name +
-                               "': it is not a named constraint of an event's activate: (the model's own constraints always hold)" +
-                               did_you_mean(name, known));
+        throw Error(
+            at(n),
+            what + ": cannot deactivate '" + name +
+                "': it is not a named constraint of an event's activate: (the model's own constraints always hold)" +
+                did_you_mean(name, known));
       e.deactivate.push_back(name);
     }
   }

@@ -7,7 +7,8 @@
 
 namespace kanedyn::io {
 
-std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates, const std::string& suffix) {
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates,
+                         const std::string& suffix) {
   const std::string near = symbolic::nearest_of(name, candidates);
   return near.empty() ? "" : "; did you mean '" + near + suffix + "'?";
 }

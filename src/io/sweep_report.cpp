@@ -60,7 +60,9 @@ void plot_sweep(const std::string& output, const kane::System& system, const imp
     fig.panels.push_back(impulses);
   }
   const Eigen::VectorXd lost = r.energy.col(0) - r.energy.col(1);
-  fig.panels.push_back({"kinetic energy", var, "energy",
+  fig.panels.push_back({"kinetic energy",
+                        var,
+                        "energy",
                         {{"before", x, column(r.energy, 0)},
                          {"after", x, column(r.energy, 1)},
                          {"lost", x, std::vector<double>(lost.data(), lost.data() + lost.size())}}});

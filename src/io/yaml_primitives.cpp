@@ -65,12 +65,13 @@ std::array<double, 3> ModelReader::unit_axis(const YAML::Node& node, const std::
   return a;
 }
 
-std::string ModelReader::known_name(const YAML::Node& node, const std::vector<std::string>& names, const std::string& kind,
-                                    const std::string& what) {
+std::string ModelReader::known_name(const YAML::Node& node, const std::vector<std::string>& names,
+                                    const std::string& kind, const std::string& what) {
   return io::known_name(node.as<std::string>(), names, kind, what, at(node));
 }
 
-void ModelReader::add_symbol(const YAML::Node& where, const std::string& name, const GiNaC::ex& value, Kind kind, int index) {
+void ModelReader::add_symbol(const YAML::Node& where, const std::string& name, const GiNaC::ex& value, Kind kind,
+                             int index) {
   try {
     d_.symbols.add(name, value, kind, index);
   } catch (const Error& e) {

@@ -47,7 +47,8 @@ CompiledSystem SystemCompiler::run(std::shared_ptr<const model::Description> des
   for (const auto& name : d.constraints.dependent)
     sys.partition_.dependent.push_back(static_cast<std::size_t>(d.speed_index(name)));
   for (std::size_t r = 0; r < sys.nu_; ++r)
-    if (std::find(sys.partition_.dependent.begin(), sys.partition_.dependent.end(), r) == sys.partition_.dependent.end())
+    if (std::find(sys.partition_.dependent.begin(), sys.partition_.dependent.end(), r) ==
+        sys.partition_.dependent.end())
       sys.partition_.independent.push_back(r);
   sys.partition_.row_names = der.constraint_names;
 

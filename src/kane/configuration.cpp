@@ -59,7 +59,8 @@ std::string singular_jacobian(const System& s, const KinematicsWorkspace& ws, co
   if (qr.rank() < m) {
     os << "the holonomic constraints are redundant at this configuration: ";
     for (Index k = qr.rank(); k < m; ++k)
-      os << (k > qr.rank() ? ", " : "") << d.constraints.holonomic[static_cast<std::size_t>(qr.colsPermutation().indices()[k])].name;
+      os << (k > qr.rank() ? ", " : "")
+         << d.constraints.holonomic[static_cast<std::size_t>(qr.colsPermutation().indices()[k])].name;
     os << " depend(s) on the others; remove the duplicate";
   } else {
     os << "the holonomic constraints do not determine the coordinates [";
@@ -81,8 +82,8 @@ std::pair<double, std::size_t> holonomic_residual(const System& s, KinematicsWor
   return {worst, at};
 }
 
-NewtonReport solve_configuration(const System& s, KinematicsWorkspace& ws, State& st, const std::vector<std::size_t>& solve,
-                                 const NewtonOptions& opt) {
+NewtonReport solve_configuration(const System& s, KinematicsWorkspace& ws, State& st,
+                                 const std::vector<std::size_t>& solve, const NewtonOptions& opt) {
   const Index m = static_cast<Index>(s.num_holonomic());
   KANEDYN_THROW_UNLESS(static_cast<Index>(solve.size()) == m, "solve ", solve.size(), " coordinates for ", m,
                        " holonomic constraints");
@@ -100,7 +101,7 @@ NewtonReport solve_configuration(const System& s, KinematicsWorkspace& ws, State
     }
     if (!ws.F_s.allFinite()) break;  // a constraint is undefined here (e.g. sqrt of a negative)
     ws.F_s_lu.compute(ws.F_s);
-    if (!(pivot_ratio(ws.F_s_lu) > kSingularPivotRatio)) 
+    if (!(pivot_ratio(ws.F_s_lu) > kSingularPivotRatio))
       throw Error(s.description().state ? s.description().state->where : Location{}, singular_jacobian(s, ws, solve));
     ws.dq.noalias() = ws.F_s_lu.solve(ws.f);
     // A Newton step at the round-off level of q: the residual cannot fall further (large
@@ -150,7 +151,8 @@ State prepare_state(const System& s, KinematicsWorkspace& ws) {
     auto it = spec.coordinates.find(d.coordinate_names[i]);
     const bool solved = std::find(solve.begin(), solve.end(), i) != solve.end();
     if (it == spec.coordinates.end() && !solved)
-      throw Error(spec.where, "state: coordinate '" + d.coordinate_names[i] + "' has no value (give one, or list it under solve:)");
+      throw Error(spec.where,
+                  "state: coordinate '" + d.coordinate_names[i] + "' has no value (give one, or list it under solve:)");
     st.q[static_cast<Index>(i)] = it == spec.coordinates.end() ? 0.0 : it->second;
   }
   if (!solve.empty()) solve_configuration(s, ws, st, solve);

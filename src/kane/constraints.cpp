@@ -70,7 +70,8 @@ void complete_dependent_speeds(const System& system, const KinematicsWorkspace& 
   for (std::size_t i = 0; i < dep.size(); ++i) {
     double v = ws.constraints.B[static_cast<Eigen::Index>(i)];
     for (std::size_t k = 0; k < ind.size(); ++k)
-      v += ws.constraints.A(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) * u[static_cast<Eigen::Index>(ind[k])];
+      v += ws.constraints.A(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) *
+           u[static_cast<Eigen::Index>(ind[k])];
     u[static_cast<Eigen::Index>(dep[i])] = v;
   }
 }

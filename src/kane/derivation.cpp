@@ -46,9 +46,12 @@ Vec3 unit(int axis) {
 Mat3 axis_rotation(int k, const ex& a) {
   const ex c = GiNaC::cos(a), s = GiNaC::sin(a);
   switch (k) {
-    case 0: return {1, 0, 0, 0, c, -s, 0, s, c};
-    case 1: return {c, 0, s, 0, 1, 0, -s, 0, c};
-    default: return {c, -s, 0, s, c, 0, 0, 0, 1};
+    case 0:
+      return {1, 0, 0, 0, c, -s, 0, s, c};
+    case 1:
+      return {c, 0, s, 0, 1, 0, -s, 0, c};
+    default:
+      return {c, -s, 0, s, c, 0, 0, 0, 1};
   }
 }
 
@@ -135,9 +138,15 @@ class Deriver {
     } else {
       const ex e0 = r.quaternion[0].value, e1 = r.quaternion[1].value, e2 = r.quaternion[2].value,
                e3 = r.quaternion[3].value;
-      R = {e0 * e0 + e1 * e1 - e2 * e2 - e3 * e3, 2 * (e1 * e2 - e0 * e3), 2 * (e1 * e3 + e0 * e2),
-           2 * (e1 * e2 + e0 * e3), e0 * e0 - e1 * e1 + e2 * e2 - e3 * e3, 2 * (e2 * e3 - e0 * e1),
-           2 * (e1 * e3 - e0 * e2), 2 * (e2 * e3 + e0 * e1), e0 * e0 - e1 * e1 - e2 * e2 + e3 * e3};
+      R = {e0 * e0 + e1 * e1 - e2 * e2 - e3 * e3,
+           2 * (e1 * e2 - e0 * e3),
+           2 * (e1 * e3 + e0 * e2),
+           2 * (e1 * e2 + e0 * e3),
+           e0 * e0 - e1 * e1 + e2 * e2 - e3 * e3,
+           2 * (e2 * e3 - e0 * e1),
+           2 * (e1 * e3 - e0 * e2),
+           2 * (e2 * e3 + e0 * e1),
+           e0 * e0 - e1 * e1 - e2 * e2 + e3 * e3};
       // q' = 1/2 w (x) q with w in parent components  =>  w = 2 (e0 eps' - e0' eps + eps x eps')
       const Vec3 eps{e1, e2, e3};
       const Vec3 deps{rate_of(e1), rate_of(e2), rate_of(e3)};
@@ -250,7 +259,8 @@ class Deriver {
           ex w = k.value.diff(d_.speeds[r]);
           for (const auto& u : d_.speeds)
             if (w.has(u))
-              throw Error(k.where, "kinematics of " + d_.coordinate_names[i] + "' must be linear in the speeds (q' = W u + X); it is not linear in '" +
+              throw Error(k.where, "kinematics of " + d_.coordinate_names[i] +
+                                       "' must be linear in the speeds (q' = W u + X); it is not linear in '" +
                                        d_.speed_names[r] + "' in \"" + k.text + "\"");
           out_.W[i][r] = name(w, "W");
         }
@@ -259,8 +269,10 @@ class Deriver {
       return;
     }
     if (d_.speeds.size() != nq)
-      throw Error(Location{d_.file, 1, 1}, "there are " + std::to_string(nu) + " speeds for " + std::to_string(nq) +
-                                               " coordinates; with 'speeds:' definitions each coordinate needs one speed (use 'kinematics:' for more coordinates than speeds)");
+      throw Error(
+          Location{d_.file, 1, 1},
+          "there are " + std::to_string(nu) + " speeds for " + std::to_string(nq) +
+              " coordinates; with 'speeds:' definitions each coordinate needs one speed (use 'kinematics:' for more coordinates than speeds)");
     // u = Y q' + Z, then q' = Y^-1 (u - Z).
     GiNaC::matrix Y(nu, nq), Z(nu, 1);
     GiNaC::exmap zero_rates;
@@ -275,8 +287,8 @@ class Deriver {
           row[j] = s.expr.value.diff(GiNaC::ex_to<GiNaC::symbol>(rates_[j]));
           for (const auto& r : rates_)
             if (row[j].has(r))
-              throw Error(s.where, "speed '" + s.name + "' must be linear in the coordinate rates (u = Y q' + Z); \"" + s.expr.text +
-                                       "\" is not linear in " + d_.coordinate_names[j] + "'");
+              throw Error(s.where, "speed '" + s.name + "' must be linear in the coordinate rates (u = Y q' + Z); \"" +
+                                       s.expr.text + "\" is not linear in " + d_.coordinate_names[j] + "'");
         }
         z = s.expr.value.subs(zero_rates);
       } else {
@@ -293,7 +305,9 @@ class Deriver {
     if (diagonal) {
       for (std::size_t i = 0; i < nq; ++i) {
         if (Y(i, i).is_zero())
-          throw Error(d_.speed_definitions[i].where, "speed '" + d_.speed_names[i] + "' does not involve any coordinate rate; the speeds do not determine q'");
+          throw Error(
+              d_.speed_definitions[i].where,
+              "speed '" + d_.speed_names[i] + "' does not involve any coordinate rate; the speeds do not determine q'");
         Yinv(i, i) = 1 / Y(i, i);
       }
     } else {
@@ -302,8 +316,9 @@ class Deriver {
       for (std::size_t i = 0; i < nu; ++i)
         for (std::size_t j = 0; j < nq; ++j) Yi(i, j) = g_.inline_all(Y(i, j));
       if (Yi.determinant().normal().is_zero())
-        throw Error(Location{d_.file, d_.speed_definitions[0].where.line, 0},
-                    "the speed definitions do not determine the coordinate rates (the matrix Y in u = Y q' + Z is singular)");
+        throw Error(
+            Location{d_.file, d_.speed_definitions[0].where.line, 0},
+            "the speed definitions do not determine the coordinate rates (the matrix Y in u = Y q' + Z is singular)");
       Yinv = Yi.inverse();
     }
     for (std::size_t i = 0; i < nq; ++i) {
@@ -334,8 +349,10 @@ class Deriver {
   }
 
   void to_speeds() {
-    for (std::size_t f = 0; f < d_.frames.size(); ++f) out_.frames[f].w_NF_N = to_speeds(w_rate_[f], "w" + d_.frames[f].name);
-    for (std::size_t k = 0; k < d_.points.size(); ++k) out_.points[k].v_NP_N = to_speeds(v_rate_[k], "v" + d_.points[k].name);
+    for (std::size_t f = 0; f < d_.frames.size(); ++f)
+      out_.frames[f].w_NF_N = to_speeds(w_rate_[f], "w" + d_.frames[f].name);
+    for (std::size_t k = 0; k < d_.points.size(); ++k)
+      out_.points[k].v_NP_N = to_speeds(v_rate_[k], "v" + d_.points[k].name);
     out_.bodies.resize(d_.bodies.size());
     for (std::size_t b = 0; b < d_.bodies.size(); ++b) {
       const int f = d_.frame_index(d_.bodies[b].frame);
@@ -396,8 +413,8 @@ ConstraintRows constraint_rows(const model::Description& d, Derivation& der, con
       row[r] = n.expr.value.diff(d.speeds[r]);
       for (const auto& u : d.speeds)
         if (row[r].has(u))
-          throw Error(n.expr.where, "nonholonomic constraint '" + n.name + "' must be linear in the speeds; \"" + n.expr.text +
-                                        "\" is not linear in '" + d.speed_names[r] + "'");
+          throw Error(n.expr.where, "nonholonomic constraint '" + n.name + "' must be linear in the speeds; \"" +
+                                        n.expr.text + "\" is not linear in '" + d.speed_names[r] + "'");
       row[r] = g.name(row[r], "C");
     }
     rows.C.push_back(row);

@@ -53,7 +53,8 @@ Eigen::Map<const Eigen::MatrixXd> C(const System& s, const KinematicsWorkspace& 
 Eigen::Map<const Eigen::VectorXd> c(const System& s, const KinematicsWorkspace& ws) {
   return {ws.kin.data() + s.c_offset(), static_cast<Index>(s.num_constraints())};
 }
-Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> J(const System& s, const KinematicsWorkspace& ws, std::size_t point) {
+Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> J(const System& s, const KinematicsWorkspace& ws,
+                                                             std::size_t point) {
   return {ws.kin.data() + s.points()[point].J, 3, static_cast<Index>(s.nu())};
 }
 Eigen::Map<const Eigen::Vector3d> v_t(const System& s, const KinematicsWorkspace& ws, std::size_t point) {

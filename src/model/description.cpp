@@ -9,10 +9,18 @@ static int index_of(const Range& items, const std::string& name, Name get) {
   return -1;
 }
 
-int Description::frame_index(const std::string& n) const { return index_of(frames, n, [](const Frame& f) { return f.name; }); }
-int Description::point_index(const std::string& n) const { return index_of(points, n, [](const Point& p) { return p.name; }); }
-int Description::body_index(const std::string& n) const { return index_of(bodies, n, [](const Body& b) { return b.name; }); }
-int Description::speed_index(const std::string& n) const { return index_of(speed_names, n, [](const std::string& s) { return s; }); }
+int Description::frame_index(const std::string& n) const {
+  return index_of(frames, n, [](const Frame& f) { return f.name; });
+}
+int Description::point_index(const std::string& n) const {
+  return index_of(points, n, [](const Point& p) { return p.name; });
+}
+int Description::body_index(const std::string& n) const {
+  return index_of(bodies, n, [](const Body& b) { return b.name; });
+}
+int Description::speed_index(const std::string& n) const {
+  return index_of(speed_names, n, [](const std::string& s) { return s; });
+}
 int Description::coordinate_index(const std::string& n) const {
   return index_of(coordinate_names, n, [](const std::string& s) { return s; });
 }

@@ -3,7 +3,8 @@
 namespace kanedyn::sensitivity {
 
 struct TangentsCompiler {
-  static Tangents run(const kane::CompiledSystem& cs, const impulse::CompiledProblem& cp, std::vector<std::size_t> solved);
+  static Tangents run(const kane::CompiledSystem& cs, const impulse::CompiledProblem& cp,
+                      std::vector<std::size_t> solved);
 };
 
 Tangents compile_tangents(const kane::CompiledSystem& system, const impulse::CompiledProblem& problem,

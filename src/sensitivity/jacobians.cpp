@@ -81,13 +81,15 @@ std::vector<Variable> all_variables(const kane::System& s, const impulse::Proble
     out.push_back({VariableKind::restitution, c, 0, "restitution:" + p.impacts()[c].name});
   for (std::size_t a = 0; a < p.applied().size(); ++a) {
     const impulse::Applied& ap = p.applied()[a];
-    const std::string target = ap.angular ? "angular_impulse:" + d.bodies[ap.index].name : "impulse:" + d.points[ap.index].name;
+    const std::string target =
+        ap.angular ? "angular_impulse:" + d.bodies[ap.index].name : "impulse:" + d.points[ap.index].name;
     for (std::size_t i = 0; i < 3; ++i) out.push_back({VariableKind::applied, a, i, target + ":" + kAxes[i]});
   }
   return out;
 }
 
-const Variable& find_variable(const std::vector<Variable>& variables, const std::string& name, const std::string& context) {
+const Variable& find_variable(const std::vector<Variable>& variables, const std::string& name,
+                              const std::string& context) {
   std::vector<std::string> names;
   for (const auto& v : variables) {
     if (v.name == name) return v;
@@ -95,10 +97,12 @@ const Variable& find_variable(const std::vector<Variable>& variables, const std:
   }
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  throw Error(context + ": unknown variable '" + name + "'" + io::did_you_mean(name, names) + " (expected one of: " + list + ")");
+  throw Error(context + ": unknown variable '" + name + "'" + io::did_you_mean(name, names) +
+              " (expected one of: " + list + ")");
 }
 
-SensitivityWorkspace::SensitivityWorkspace(const kane::System& s, const impulse::Problem& p, const Tangents& t, std::size_t max_variables)
+SensitivityWorkspace::SensitivityWorkspace(const kane::System& s, const impulse::Problem& p, const Tangents& t,
+                                           std::size_t max_variables)
     : impulse(s, p), slots(t.tape().make_slots()) {
   std::size_t activated_holonomic = 0;
   for (const auto& row : p.activated()) {
@@ -171,7 +175,8 @@ void jacobians(const kane::System& s, SensitivityWorkspace& ws, const kane::Stat
   if (mh > 0) {
     for (Index i = 0; i < mh; ++i)
       for (Index l = 0; l < mh; ++l)
-        ws.F_s(i, l) = ws.D(idx(t.holonomic(static_cast<std::size_t>(i))), idx(t.solved()[static_cast<std::size_t>(l)]));
+        ws.F_s(i, l) =
+            ws.D(idx(t.holonomic(static_cast<std::size_t>(i))), idx(t.solved()[static_cast<std::size_t>(l)]));
     ws.F_lu.compute(ws.F_s);
     // dq_s/dtheta = -F_s^-1 df/dtheta (solves go into separate buffers: Eigen's in-place
     // permutation allocates)
@@ -363,7 +368,8 @@ void jacobians(const kane::System& s, SensitivityWorkspace& ws, const kane::Stat
   out.d_kinetic_energy_before.resize(nv);
   out.d_kinetic_energy_after.resize(nv);
   for (Index j = 0; j < nv; ++j) {
-    const Quantities q{kw.kin.data(), is_configuration(vars[static_cast<std::size_t>(j)]) ? ws.dK.col(j).data() : nullptr, t, nu};
+    const Quantities q{kw.kin.data(),
+                       is_configuration(vars[static_cast<std::size_t>(j)]) ? ws.dK.col(j).data() : nullptr, t, nu};
     out.d_kinetic_energy_before[j] = kinetic_energy_tangent(s, q, u1, ws.du1.col(j));
     out.d_kinetic_energy_after[j] = kinetic_energy_tangent(s, q, u2, ws.w.col(j));
   }

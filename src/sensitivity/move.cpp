@@ -16,10 +16,17 @@ void set(kane::State& st, std::span<const Variable> vars, std::span<const double
   for (std::size_t i = 0; i < vars.size(); ++i) {
     const auto at = static_cast<Eigen::Index>(vars[i].index);
     switch (vars[i].kind) {
-      case VariableKind::speed_before: st.u[at] = values[i]; break;
-      case VariableKind::coordinate: st.q[at] = values[i]; break;
-      case VariableKind::parameter: st.parameters[at] = values[i]; break;
-      default: throw Error("'" + vars[i].name + "' belongs to the impulse problem, not to the state; it cannot be moved here");
+      case VariableKind::speed_before:
+        st.u[at] = values[i];
+        break;
+      case VariableKind::coordinate:
+        st.q[at] = values[i];
+        break;
+      case VariableKind::parameter:
+        st.parameters[at] = values[i];
+        break;
+      default:
+        throw Error("'" + vars[i].name + "' belongs to the impulse problem, not to the state; it cannot be moved here");
     }
   }
 }

@@ -1,6 +1,6 @@
 #include "kanedyn/sensitivity/objective.hpp"
-#include "kanedyn/model/description.hpp"
 #include "kanedyn/compile/tape_builder.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include "kanedyn/symbolic/parse.hpp"
 
@@ -10,7 +10,8 @@ namespace {
 constexpr const char* kEnergies[3] = {"KE_before", "KE_after", "energy_lost"};
 }
 
-Objective::Objective(const kane::System& s, const impulse::Problem& p, const std::string& text, const std::string& where)
+Objective::Objective(const kane::System& s, const impulse::Problem& p, const std::string& text,
+                     const std::string& where)
     : text_(text) {
   const model::Description& d = s.description();
   symbolic::SymbolTable table;
@@ -38,7 +39,8 @@ Objective::Objective(const kane::System& s, const impulse::Problem& p, const std
   try {
     e = symbolic::parse(text, ctx);
   } catch (const Error& err) {
-    throw Error(err.where(), err.message() + " (an objective may use the exit speeds, impulses and energies: " + allowed + ")");
+    throw Error(err.where(),
+                err.message() + " (an objective may use the exit speeds, impulses and energies: " + allowed + ")");
   }
   compile::TapeBuilder b(inputs, nullptr);
   b.add_output(e);

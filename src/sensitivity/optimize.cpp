@@ -19,13 +19,20 @@ double value_of(const kane::State& st, const Variable& v) {
 
 const char* result_name(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "stop value reached";
-    case nlopt::FTOL_REACHED: return "objective tolerance reached";
-    case nlopt::XTOL_REACHED: return "variable tolerance reached";
-    case nlopt::MAXEVAL_REACHED: return "evaluation limit reached";
-    case nlopt::MAXTIME_REACHED: return "time limit reached";
-    default: return "stopped";
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stop value reached";
+    case nlopt::FTOL_REACHED:
+      return "objective tolerance reached";
+    case nlopt::XTOL_REACHED:
+      return "variable tolerance reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "evaluation limit reached";
+    case nlopt::MAXTIME_REACHED:
+      return "time limit reached";
+    default:
+      return "stopped";
   }
 }
 }  // namespace
@@ -61,7 +68,18 @@ OptimizeResult optimize(const kane::System& s, const impulse::Problem& p, const 
     Eigen::VectorXd g;
     int evaluations = 0;
     std::exception_ptr error;
-  } ctx{s, p, t, objective, vars, state, SensitivityWorkspace(s, p, t, n), {}, ObjectiveScratch(objective), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n)), 0, nullptr};
+  } ctx{s,
+        p,
+        t,
+        objective,
+        vars,
+        state,
+        SensitivityWorkspace(s, p, t, n),
+        {},
+        ObjectiveScratch(objective),
+        Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n)),
+        0,
+        nullptr};
 
   nlopt::opt opt(algorithm, static_cast<unsigned>(n));
   opt.set_lower_bounds(lower);
@@ -85,10 +103,8 @@ OptimizeResult optimize(const kane::System& s, const impulse::Problem& p, const 
       throw nlopt::forced_stop();
     }
   };
-  if (o.maximize)
-    opt.set_max_objective(f, &ctx);
-  else
-    opt.set_min_objective(f, &ctx);
+  if (o.maximize) opt.set_max_objective(f, &ctx);
+  else opt.set_min_objective(f, &ctx);
 
   OptimizeResult r;
   double best = 0;

@@ -48,10 +48,13 @@ const Variable& state_variable(const kane::System& s, const Tangents& t, const s
   const model::Description& d = s.description();
   const int q = d.coordinate_index(name);
   if (q >= 0 && std::find(t.solved().begin(), t.solved().end(), static_cast<std::size_t>(q)) != t.solved().end())
-    throw Error(option + ": '" + name + "' is solved from the holonomic constraints (state: solve:); vary an independent coordinate instead");
+    throw Error(option + ": '" + name +
+                "' is solved from the holonomic constraints (state: solve:); vary an independent coordinate instead");
   const int u = d.speed_index(name);
-  if (u >= 0 && std::find(s.independent().begin(), s.independent().end(), static_cast<std::size_t>(u)) == s.independent().end())
-    throw Error(option + ": speed '" + name + "' is dependent (it follows from the constraints); vary an independent speed instead");
+  if (u >= 0 &&
+      std::find(s.independent().begin(), s.independent().end(), static_cast<std::size_t>(u)) == s.independent().end())
+    throw Error(option + ": speed '" + name +
+                "' is dependent (it follows from the constraints); vary an independent speed instead");
   std::vector<Variable> movable;
   for (const auto& v : vars)
     if (v.kind == VariableKind::coordinate || v.kind == VariableKind::parameter || v.kind == VariableKind::speed_before)

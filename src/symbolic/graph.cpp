@@ -25,10 +25,8 @@ GiNaC::exset Graph::base_symbols(const GiNaC::ex& e) const {
   GiNaC::exset direct, base;
   collect_symbols(e, direct);
   for (const auto& s : direct) {
-    if (const Definition* d = find(s))
-      base.insert(d->depends.begin(), d->depends.end());
-    else
-      base.insert(s);
+    if (const Definition* d = find(s)) base.insert(d->depends.begin(), d->depends.end());
+    else base.insert(s);
   }
   return base;
 }
@@ -42,9 +40,7 @@ GiNaC::ex Graph::name(const GiNaC::ex& e, const std::string& hint) {
   return s;
 }
 
-bool Graph::depends_on(const GiNaC::ex& e, const GiNaC::symbol& x) const {
-  return base_symbols(e).count(x) > 0;
-}
+bool Graph::depends_on(const GiNaC::ex& e, const GiNaC::symbol& x) const { return base_symbols(e).count(x) > 0; }
 
 GiNaC::ex Graph::diff(const GiNaC::ex& e, const GiNaC::symbol& x) {
   GiNaC::ex result = e.diff(x);  // intermediates held fixed

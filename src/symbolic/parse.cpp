@@ -39,10 +39,16 @@ class Parser {
 
   static int precedence(char op) {
     switch (op) {
-      case '+': case '-': return 1;
-      case '*': case '/': return 2;
-      case '^': return 4;
-      default: return -1;
+      case '+':
+      case '-':
+        return 1;
+      case '*':
+      case '/':
+        return 2;
+      case '^':
+        return 4;
+      default:
+        return -1;
     }
   }
 
@@ -58,11 +64,21 @@ class Parser {
       // '^' is right-associative; the others left-associative.
       GiNaC::ex rhs = expression(op == '^' ? prec : prec + 1);
       switch (op) {
-        case '+': lhs = lhs + rhs; break;
-        case '-': lhs = lhs - rhs; break;
-        case '*': lhs = lhs * rhs; break;
-        case '/': lhs = lhs / rhs; break;
-        case '^': lhs = GiNaC::pow(lhs, rhs); break;
+        case '+':
+          lhs = lhs + rhs;
+          break;
+        case '-':
+          lhs = lhs - rhs;
+          break;
+        case '*':
+          lhs = lhs * rhs;
+          break;
+        case '/':
+          lhs = lhs / rhs;
+          break;
+        case '^':
+          lhs = GiNaC::pow(lhs, rhs);
+          break;
       }
     }
   }
@@ -134,8 +150,8 @@ class Parser {
 
   GiNaC::ex call(const std::string& fn, std::size_t start) {
     if (!is_function_name(fn)) {
-      std::string near = nearest_of(fn, {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh",
-                                         "tanh", "exp", "log", "sqrt", "abs"});
+      std::string near = nearest_of(fn, {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
+                                         "exp", "log", "sqrt", "abs"});
       fail(start, "unknown function '" + fn + "'" + (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
     }
     ++pos_;  // '('
@@ -145,8 +161,14 @@ class Parser {
     for (;;) {
       args.push_back(expression(0));
       skip();
-      if (pos_ < s_.size() && s_[pos_] == ',') { ++pos_; continue; }
-      if (pos_ < s_.size() && s_[pos_] == ')') { ++pos_; break; }
+      if (pos_ < s_.size() && s_[pos_] == ',') {
+        ++pos_;
+        continue;
+      }
+      if (pos_ < s_.size() && s_[pos_] == ')') {
+        ++pos_;
+        break;
+      }
       fail(start, "unbalanced '(' in call of '" + fn + "': expected ',' or ')'");
     }
     std::size_t want = fn == "atan2" ? 2 : 1;

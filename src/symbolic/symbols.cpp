@@ -9,20 +9,26 @@ namespace kanedyn::symbolic {
 
 const char* kind_name(Kind kind) {
   switch (kind) {
-    case Kind::parameter: return "parameter";
-    case Kind::coordinate: return "coordinate";
-    case Kind::rate: return "coordinate rate";
-    case Kind::speed: return "speed";
-    case Kind::time: return "time";
-    case Kind::definition: return "definition";
-    case Kind::constant: return "constant";
+    case Kind::parameter:
+      return "parameter";
+    case Kind::coordinate:
+      return "coordinate";
+    case Kind::rate:
+      return "coordinate rate";
+    case Kind::speed:
+      return "speed";
+    case Kind::time:
+      return "time";
+    case Kind::definition:
+      return "definition";
+    case Kind::constant:
+      return "constant";
   }
   return "name";
 }
 
-static const std::array<const char*, 14> kFunctions = {"sin",   "cos",  "tan",  "asin", "acos",
-                                                       "atan",  "atan2", "sinh", "cosh", "tanh",
-                                                       "exp",   "log",  "sqrt", "abs"};
+static const std::array<const char*, 14> kFunctions = {"sin",  "cos",  "tan",  "asin", "acos", "atan", "atan2",
+                                                       "sinh", "cosh", "tanh", "exp",  "log",  "sqrt", "abs"};
 
 bool is_function_name(const std::string& name) {
   return std::find(kFunctions.begin(), kFunctions.end(), name) != kFunctions.end();

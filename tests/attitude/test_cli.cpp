@@ -3,13 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
@@ -31,7 +31,8 @@ fs::path temp_dir() {
 }
 Result run(const std::string& args) {
   const fs::path d = temp_dir();
-  const std::string cmd = std::string(KANEDYN_CLI) + " " + args + " > " + (d / "out").string() + " 2> " + (d / "err").string();
+  const std::string cmd =
+      std::string(KANEDYN_CLI) + " " + args + " > " + (d / "out").string() + " 2> " + (d / "err").string();
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(d / "out"), slurp(d / "err")};
 }
@@ -74,7 +75,8 @@ TEST(AttitudeCli, ExampleJson) {
 
 TEST(AttitudeCli, TableCsvAndPlot) {
   const fs::path d = temp_dir();
-  const Result r = run("attitude " + kExample + " --csv " + (d / "h.csv").string() + " --plot " + (d / "h.svg").string());
+  const Result r =
+      run("attitude " + kExample + " --csv " + (d / "h.csv").string() + " --plot " + (d / "h.svg").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("velocity-free-pi"), std::string::npos);
   EXPECT_NE(r.out.find("J_max = 51.975"), std::string::npos) << r.out;
@@ -85,11 +87,12 @@ TEST(AttitudeCli, TableCsvAndPlot) {
 }
 
 TEST(AttitudeCli, WarnsOutsideTheInertiaBound) {
-  const std::string f = write("heavy.yaml",
-                              "kanedyn: 1\nattitude:\n  inertia: [60, 55, 50]\n  initial: {axis: [1, 0, 0], angle: 0.1}\n"
-                              "  duration: 20\n  step: 0.05\n  controllers:\n"
-                              "    - {name: pi, type: velocity-free-pi, kp: 1, kd: 10, ki: 0.05, a: 1, b: 1}\n"
-                              "    - {name: pd, type: velocity-free-pd, kp: 1, kd: 10, a: 1, b: 1}\n");
+  const std::string f =
+      write("heavy.yaml",
+            "kanedyn: 1\nattitude:\n  inertia: [60, 55, 50]\n  initial: {axis: [1, 0, 0], angle: 0.1}\n"
+            "  duration: 20\n  step: 0.05\n  controllers:\n"
+            "    - {name: pi, type: velocity-free-pi, kp: 1, kd: 10, ki: 0.05, a: 1, b: 1}\n"
+            "    - {name: pd, type: velocity-free-pd, kp: 1, kd: 10, a: 1, b: 1}\n");
   const Result r = run("attitude " + f + " --json");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("warning: controller 'pi'"), std::string::npos) << r.err;
@@ -102,8 +105,9 @@ TEST(AttitudeCli, WarnsOutsideTheInertiaBound) {
 }
 
 TEST(AttitudeCli, BadInputIsAnErrorWithLocation) {
-  const std::string f = write("bad.yaml", "kanedyn: 1\nattitude:\n  inertia: [1, 2, 3]\n  duration: 10\n  controllers:\n"
-                                          "    - {name: c, type: velocity-free-pi, kp: 1, kd: 10, ki: 9, a: 1, b: 1}\n");
+  const std::string f = write("bad.yaml",
+                              "kanedyn: 1\nattitude:\n  inertia: [1, 2, 3]\n  duration: 10\n  controllers:\n"
+                              "    - {name: c, type: velocity-free-pi, kp: 1, kd: 10, ki: 9, a: 1, b: 1}\n");
   const Result r = run("attitude " + f);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("bad.yaml:6:"), std::string::npos) << r.err;

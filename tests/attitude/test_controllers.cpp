@@ -1,6 +1,6 @@
 // Equilibria under a constant disturbance, and gain validation.
-#include "kanedyn/attitude/simulate.hpp"
 #include "kanedyn/attitude/linearization.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 
 #include <gtest/gtest.h>
 
@@ -44,7 +44,8 @@ TEST(Controllers, IntegralLawsRemoveTheSteadyStateError) {
     ASSERT_LT(make_rigid_body(kJ).lambda_max, *inertia_bound_formula(law));
     const StateVector s = settle(law);
     EXPECT_LT(s.segment<3>(slot::eps).norm(), 1e-9) << type_name(law);
-    EXPECT_LT((s.segment<3>(slot::xi) - kD / 0.05).norm(), 1e-6) << type_name(law);  // ξ ~ 0.1: same 1e-8 relative margin
+    EXPECT_LT((s.segment<3>(slot::xi) - kD / 0.05).norm(), 1e-6)
+        << type_name(law);  // ξ ~ 0.1: same 1e-8 relative margin
     EXPECT_LT(s.segment<3>(slot::w).norm(), 1e-10) << type_name(law);
   }
 }

@@ -1,8 +1,8 @@
 // Linearization of the four laws, and the inertia bound J_max of the integral laws: formula,
 // eigenvalue bisection, and the behaviour of linear and nonlinear runs on either side of it.
-#include "kanedyn/attitude/simulate.hpp"
 #include "kanedyn/attitude/linearization.hpp"
 #include "kanedyn/attitude/monte_carlo.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,10 +21,14 @@ Controller random_law(int type, std::mt19937_64& rng) {
   // ki strictly inside (0, a b kd / 2) for the PI; any positive ki for the PID.
   const double ki = std::uniform_real_distribution<double>(0.05, 0.9)(rng) * a * b * kd / 2;
   switch (type) {
-    case 0: return FullStatePd{kp, kd};
-    case 1: return FullStatePid{kp, kd, 0.1 * ki};
-    case 2: return VelocityFreePd{kp, kd, a, b};
-    default: return VelocityFreePi{kp, kd, ki, a, b};
+    case 0:
+      return FullStatePd{kp, kd};
+    case 1:
+      return FullStatePid{kp, kd, 0.1 * ki};
+    case 2:
+      return VelocityFreePd{kp, kd, a, b};
+    default:
+      return VelocityFreePi{kp, kd, ki, a, b};
   }
 }
 Matrix3d random_inertia(long k, double lo, double hi) {
@@ -159,7 +163,8 @@ TEST(InertiaBound, RunsConvergeBelowAndDivergeAboveTheBound) {
       const double lg = linear_growth(lin.A, z0, T, 0.02);
       const Plant plant{body, {}, std::nullopt};
       PlantWorkspace ws(plant);
-      const Trajectory run = simulate(plant, law, initial_state(law, q0, Vector3d::Zero()), {Method::rk4, T, 0.02, 0, 0.1}, ws);
+      const Trajectory run =
+          simulate(plant, law, initial_state(law, q0, Vector3d::Zero()), {Method::rk4, T, 0.02, 0, 0.1}, ws);
       const double ng = growth(run);
       if (factor < 1) {
         EXPECT_LT(lg, 1e-2) << type_name(law) << " linear, T = " << T;

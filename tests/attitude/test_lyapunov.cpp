@@ -25,7 +25,8 @@ TEST(Lyapunov, DerivativeIdentityHoldsAtRandomStates) {
     const Plant plant{make_rigid_body(c.J_B), {}, std::nullopt};
     PlantWorkspace ws(plant);
     const VelocityFreePd law{g(rng), g(rng), g(rng), g(rng)};
-    const StateVector s = pack(c.q0_NB, Vector3d(u(rng), u(rng), u(rng)), {Vector3d(u(rng), u(rng), u(rng)), Vector3d::Zero()});
+    const StateVector s =
+        pack(c.q0_NB, Vector3d(u(rng), u(rng), u(rng)), {Vector3d(u(rng), u(rng), u(rng)), Vector3d::Zero()});
     const StateVector f = closed_loop(plant, law, 0.0, s, ws).rate;
     const Vector3d w = s.segment<3>(slot::w), y = s.segment<3>(slot::x) + law.b * s.segment<3>(slot::eps);
     const double chain = w.dot(c.J_B * f.segment<3>(slot::w)) - 2 * law.kp * f[slot::eta] +
@@ -50,7 +51,8 @@ TEST(Lyapunov, NeverIncreasesAndRunsConverge) {
     // Long enough for the slowest linear mode to decay by e^-20 from the final approach.
     const double T = std::min(3000.0, std::ceil(20 / -linearize(plant.body, law).spectral_abscissa) + 100);
     PlantWorkspace ws(plant);
-    const Trajectory run = simulate(plant, law, initial_state(law, c.q0_NB, c.w0_NB_B), {Method::rk4, T, 0.02, 0, 0.1}, ws);
+    const Trajectory run =
+        simulate(plant, law, initial_state(law, c.q0_NB, c.w0_NB_B), {Method::rk4, T, 0.02, 0, 0.1}, ws);
     const double V0 = lyapunov(plant.body, law, run.samples.front().s);
     // Tolerance: RK4's local error at h = 0.02 s on these slow dynamics is ~1e-12 V(0) per step;
     // 1e-10 V(0) per sample interval (5 steps) is a bound on integration error, far below any
@@ -72,12 +74,14 @@ TEST(Lyapunov, DecreaseMatchesTheIntegratedRate) {
   const Plant plant{make_rigid_body(c.J_B), {}, std::nullopt};
   const VelocityFreePd law{1, 10, 1, 1};
   PlantWorkspace ws(plant);
-  const Trajectory run = simulate(plant, law, initial_state(law, c.q0_NB, c.w0_NB_B), {Method::rk4, 30, 0.001, 0, 0.001}, ws);
+  const Trajectory run =
+      simulate(plant, law, initial_state(law, c.q0_NB, c.w0_NB_B), {Method::rk4, 30, 0.001, 0, 0.001}, ws);
   double integral = 0;
   for (std::size_t k = 1; k < run.samples.size(); ++k)
     integral += 0.5 * (lyapunov_rate(law, run.samples[k - 1].s) + lyapunov_rate(law, run.samples[k].s)) *
                 (run.samples[k].t - run.samples[k - 1].t);
-  const double V0 = lyapunov(plant.body, law, run.samples.front().s), VT = lyapunov(plant.body, law, run.samples.back().s);
+  const double V0 = lyapunov(plant.body, law, run.samples.front().s),
+               VT = lyapunov(plant.body, law, run.samples.back().s);
   EXPECT_LT(integral, -0.1 * V0);  // a substantial decrease, not a trivially small one
   EXPECT_NEAR(VT - V0, integral, 1e-6 * V0);
 }

@@ -11,9 +11,13 @@ using namespace kanedyn::attitude;
 
 namespace {
 template <class M>
-concept HasRate = requires(M m) { m.w_NB_B; };
+concept HasRate = requires(M m) {
+  m.w_NB_B;
+};
 template <class Law, class M>
-concept AcceptsMeasurement = requires(Law l, M m, ControllerState s) { evaluate(l, m, s); };
+concept AcceptsMeasurement = requires(Law l, M m, ControllerState s) {
+  evaluate(l, m, s);
+};
 }  // namespace
 
 static_assert(!HasRate<AttitudeMeasurement>, "a velocity-free measurement must not carry ω");
@@ -32,7 +36,8 @@ static_assert(!AcceptsMeasurement<VelocityFreePi, FullStateMeasurement>);
 static_assert(AcceptsMeasurement<VelocityFreePi, AttitudeMeasurement>);
 static_assert(!AcceptsMeasurement<FullStatePd, AttitudeMeasurement>);  // and a PD cannot run without ω
 // measure<Law> builds exactly the law's measurement from the true state.
-static_assert(std::is_same_v<decltype(measure<VelocityFreePi>(0.0, Quaternion{}, Eigen::Vector3d{})), AttitudeMeasurement>);
+static_assert(
+    std::is_same_v<decltype(measure<VelocityFreePi>(0.0, Quaternion{}, Eigen::Vector3d{})), AttitudeMeasurement>);
 
 TEST(MeasurementTypes, VelocityFreeTorqueDoesNotDependOnRate) {
   // The runtime consequence: two closed-loop states that differ only in ω give the same torque and

@@ -13,7 +13,8 @@ TEST(Metrics, SettlingTimeOnAKnownHistory) {
   Trajectory r;
   for (int k = 0; k <= 20; ++k) {
     const double deg = std::max(0.0, 10.0 * (1 - k / 5.0));
-    r.samples.push_back({double(k), pack(from_axis_angle(Vector3d::UnitZ(), deg * std::numbers::pi / 180), Vector3d::Zero(), {}),
+    r.samples.push_back({double(k),
+                         pack(from_axis_angle(Vector3d::UnitZ(), deg * std::numbers::pi / 180), Vector3d::Zero(), {}),
                          Vector3d::Zero()});
   }
   Metrics m = compute_metrics(r, {0.5, 1e-4});
@@ -32,7 +33,8 @@ TEST(Metrics, SettlingTimeOnAKnownHistory) {
 TEST(Metrics, PeakTorqueAndEffortAgreeBetweenIntegrators) {
   // ∫|u| dt by RK4's trapezoid over fixed steps and by CVODE's over its own adaptive steps: both
   // are second-order quadratures of the same integral (error ~ h² |u''| T / 12 ≈ 1e-6 relative).
-  const Plant p{make_rigid_body((Eigen::Matrix3d() << 20, 1.2, 0.9, 1.2, 17, 1.4, 0.9, 1.4, 15).finished()), {}, std::nullopt};
+  const Plant p{
+      make_rigid_body((Eigen::Matrix3d() << 20, 1.2, 0.9, 1.2, 17, 1.4, 0.9, 1.4, 15).finished()), {}, std::nullopt};
   const VelocityFreePi law{1, 10, 0.05, 1, 1};
   const StateVector s0 = initial_state(law, from_axis_angle(Vector3d(1, 1, 1), 2.0), Vector3d(0.05, -0.05, 0.02));
   PlantWorkspace ws(p);

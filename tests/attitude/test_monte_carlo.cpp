@@ -66,7 +66,7 @@ TEST(MonteCarlo, ReproducibleWhateverTheThreadCount) {
   const MonteCarloStats s = statistics(two);
   EXPECT_EQ(s.runs, 24);
   EXPECT_EQ(s.violations, violations);
-  EXPECT_GT(s.violations, 0);             // the range was chosen to cross the bound
+  EXPECT_GT(s.violations, 0);  // the range was chosen to cross the bound
   EXPECT_LT(s.violations, 24);
   // Beyond the bound the equilibrium is unstable (linearization with a right-half-plane pole), so
   // no case with λ_max ≥ J_max may settle. (Below it convergence is only local: large initial

@@ -105,7 +105,7 @@ TEST(Plant, SaturationLimitsEachAxis) {
   p.torque_limit_B = Vector3d(0.01, 0.02, 0.03);
   const FullStatePd pd{5, 50};
   const Trajectory r = run(p, pd, initial_state(pd, from_axis_angle(Vector3d(1, 1, 1), 2.0), Vector3d::Zero()),
-                    {Method::rk4, 50, 0.01, 0, 0.5});
+                           {Method::rk4, 50, 0.01, 0, 0.5});
   for (const Sample& s : r.samples)
     for (int i = 0; i < 3; ++i) EXPECT_LE(std::abs(s.u_B[i]), (*p.torque_limit_B)[i]);
   // Unsaturated, u(0) = -kp ε(0) would be 5 sin(1)/√3 ≈ 2.4 N m per axis: the limit is reached.

@@ -18,7 +18,8 @@ Figure two_panels() {
   f.title = "test";
   f.columns = 2;
   Series a{"a's", {0, 1, 2}, {0, 1, 4}}, b{"b", {0, 1, 2}, {1, 1, std::nan("")}};
-  f.panels = {Panel{"squares", "x", "y", {a, b}}, Panel{"hist", "v", "n", {histogram("h", {0.1, 0.2, 0.9}, 2, 0, 1)}, PlotStyle::boxes}};
+  f.panels = {Panel{"squares", "x", "y", {a, b}},
+              Panel{"hist", "v", "n", {histogram("h", {0.1, 0.2, 0.9}, 2, 0, 1)}, PlotStyle::boxes}};
   return f;
 }
 std::string slurp(const fs::path& p) {

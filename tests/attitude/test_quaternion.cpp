@@ -23,12 +23,14 @@ Quaternion random_unit(std::mt19937_64& rng) {
 }
 // Same attitude: q = ±p.
 double attitude_distance(const Quaternion& p, const Quaternion& q) {
-  return std::min((Eigen::Vector4d(p.eta, p.eps.x(), p.eps.y(), p.eps.z()) - Eigen::Vector4d(q.eta, q.eps.x(), q.eps.y(), q.eps.z())).norm(),
-                  (Eigen::Vector4d(p.eta, p.eps.x(), p.eps.y(), p.eps.z()) + Eigen::Vector4d(q.eta, q.eps.x(), q.eps.y(), q.eps.z())).norm());
+  return std::min((Eigen::Vector4d(p.eta, p.eps.x(), p.eps.y(), p.eps.z()) -
+                   Eigen::Vector4d(q.eta, q.eps.x(), q.eps.y(), q.eps.z()))
+                      .norm(),
+                  (Eigen::Vector4d(p.eta, p.eps.x(), p.eps.y(), p.eps.z()) +
+                   Eigen::Vector4d(q.eta, q.eps.x(), q.eps.y(), q.eps.z()))
+                      .norm());
 }
-Matrix3d elementary_matrix(int axis, double a) {
-  return Eigen::AngleAxisd(a, Vector3d::Unit(axis)).toRotationMatrix();
-}
+Matrix3d elementary_matrix(int axis, double a) { return Eigen::AngleAxisd(a, Vector3d::Unit(axis)).toRotationMatrix(); }
 }  // namespace
 
 // Tolerances: every conversion is a few dozen flops on O(1) numbers, so 1e-12 leaves ~1e4 ulps.
@@ -49,7 +51,8 @@ TEST(Quaternion, AgreesWithEigenAngleAxis) {
   // Eigen (scalar-last storage, same Hamilton convention) as an independent implementation.
   const Vector3d axis = Vector3d(1, -2, 0.5).normalized();
   const double angle = 2.3;
-  EXPECT_LT((rotation_matrix(from_axis_angle(axis, angle)) - Eigen::AngleAxisd(angle, axis).toRotationMatrix()).norm(), 1e-14);
+  EXPECT_LT((rotation_matrix(from_axis_angle(axis, angle)) - Eigen::AngleAxisd(angle, axis).toRotationMatrix()).norm(),
+            1e-14);
 }
 
 TEST(Quaternion, RotationMatrixRoundTrip) {
@@ -123,8 +126,8 @@ TEST(Quaternion, AllTwelveEulerSequencesRoundTrip) {
       a[1] = s.proper() ? std::abs(a[1]) : a[1] / 2;  // inside the principal range
       const Quaternion q = from_euler(s, a);
       // Independent construction: the product of elementary rotation matrices.
-      const Matrix3d R = elementary_matrix(s.axes[0], a[0]) * elementary_matrix(s.axes[1], a[1]) *
-                         elementary_matrix(s.axes[2], a[2]);
+      const Matrix3d R =
+          elementary_matrix(s.axes[0], a[0]) * elementary_matrix(s.axes[1], a[1]) * elementary_matrix(s.axes[2], a[2]);
       EXPECT_LT((rotation_matrix(q) - R).norm(), 1e-12) << name;
       EXPECT_LT((to_euler(q, s) - a).norm(), 1e-9) << name << " " << a.transpose();
       // From an arbitrary attitude: to_euler then from_euler reproduces it.

@@ -58,11 +58,12 @@ TEST(Scenario, ExampleLoads) {
 
 TEST(Scenario, AttitudeForms) {
   // The same attitude (90° about z) four ways; scalar-last only when asked for.
-  const std::string rest = "  duration: 1\n  controllers: [{type: full-state-pd, kp: 1, kd: 1}]\n  inertia: [1, 2, 3]\n";
-  const char* forms[] = {"{axis: [0, 0, 1], angle: 1.5707963267948966}",
-                         "{quaternion: [0.7071067811865476, 0, 0, 0.7071067811865476]}",
-                         "{quaternion: [0, 0, 0.7071067811865476, 0.7071067811865476], scalar: last}",
-                         "{mrp: [0, 0, 0.41421356237309503]}", "{euler: {sequence: zyx, angles: [1.5707963267948966, 0, 0]}}"};
+  const std::string rest =
+      "  duration: 1\n  controllers: [{type: full-state-pd, kp: 1, kd: 1}]\n  inertia: [1, 2, 3]\n";
+  const char* forms[] = {
+      "{axis: [0, 0, 1], angle: 1.5707963267948966}", "{quaternion: [0.7071067811865476, 0, 0, 0.7071067811865476]}",
+      "{quaternion: [0, 0, 0.7071067811865476, 0.7071067811865476], scalar: last}",
+      "{mrp: [0, 0, 0.41421356237309503]}", "{euler: {sequence: zyx, angles: [1.5707963267948966, 0, 0]}}"};
   for (const char* f : forms) {
     const Scenario s = load_scenario_from_string(kHeader + "  initial: " + f + "\n" + rest, "forms.yaml");
     EXPECT_NEAR(s.q0_NB.eta, std::sqrt(0.5), 1e-15) << f;
@@ -73,23 +74,28 @@ TEST(Scenario, AttitudeForms) {
 }
 
 TEST(Scenario, ErrorsNameLineKeyAndExpectation) {
-  expect_error(replace(kGood, "  step: 0.01", "  stpe: 0.01"), "case.yaml:8:3", {"unknown key 'stpe'", "did you mean 'step'"});
-  expect_error(replace(kGood, "kd: 10, a: 1, b: 1}\n    - {name: vfpi", "kd: 10, a: 1}\n    - {name: vfpi"), "case.yaml:10:7",
-               {"controller 'vfpd'", "missing gain 'b'"});
+  expect_error(replace(kGood, "  step: 0.01", "  stpe: 0.01"), "case.yaml:8:3",
+               {"unknown key 'stpe'", "did you mean 'step'"});
+  expect_error(replace(kGood, "kd: 10, a: 1, b: 1}\n    - {name: vfpi", "kd: 10, a: 1}\n    - {name: vfpi"),
+               "case.yaml:10:7", {"controller 'vfpd'", "missing gain 'b'"});
   expect_error(replace(kGood, "ki: 0.05", "ki: 6"), "case.yaml:11:", {"controller 'vfpi'", "ki = 6", "a b kd / 2 = 5"});
   expect_error(replace(kGood, "kp: 1, kd: 10, a", "kp: -1, kd: 10, a"), "case.yaml:10:", {"gain kp must be positive"});
-  expect_error(replace(kGood, "type: velocity-free-pd", "type: velocity-free-p"), "case.yaml:10:", {"unknown controller type", "did you mean 'velocity-free-pd'"});
-  expect_error(replace(kGood, "kd: 10, a: 1, b: 1}", "kd: 10, ki: 1, a: 1, b: 1}"), "case.yaml:10:", {"unknown key 'ki'", "velocity-free-pd"});
+  expect_error(replace(kGood, "type: velocity-free-pd", "type: velocity-free-p"),
+               "case.yaml:10:", {"unknown controller type", "did you mean 'velocity-free-pd'"});
+  expect_error(replace(kGood, "kd: 10, a: 1, b: 1}", "kd: 10, ki: 1, a: 1, b: 1}"),
+               "case.yaml:10:", {"unknown key 'ki'", "velocity-free-pd"});
   expect_error(replace(kGood, "name: vfpi", "name: vfpd"), "case.yaml:11:", {"'vfpd' is used twice"});
   expect_error(replace(kGood, "[0.9, 1.4, 15]]", "[0.9, 1.4, -15]]"), "case.yaml:4:", {"positive definite"});
   expect_error(replace(kGood, "[1.2, 17, 1.4]", "[1.3, 17, 1.4]"), "case.yaml:4:", {"symmetric"});
   expect_error(replace(kGood, "angle: 2.0", "angle: two"), "case.yaml:5:", {"initial.angle", "'two'"});
-  expect_error(replace(kGood, "{axis: [1, 1, 1], angle: 2.0,", "{quaternion: [1, 0.1, 0, 0],"), "case.yaml:5:", {"unit norm"});
-  expect_error(replace(kGood, "{axis: [1, 1, 1], angle: 2.0,", "{quaternion: [1, 0, 0, 0], scalar: end,"), "case.yaml:5:",
-               {"initial.scalar", "'first'", "'last'"});
+  expect_error(replace(kGood, "{axis: [1, 1, 1], angle: 2.0,", "{quaternion: [1, 0.1, 0, 0],"),
+               "case.yaml:5:", {"unit norm"});
+  expect_error(replace(kGood, "{axis: [1, 1, 1], angle: 2.0,", "{quaternion: [1, 0, 0, 0], scalar: end,"),
+               "case.yaml:5:", {"initial.scalar", "'first'", "'last'"});
   expect_error(replace(kGood, "{constant: [0.005, -0.003, 0.004]}", "{expression: [\"0.01*sin(w*t)\", 0, 0]}"),
                "case.yaml:6:", {"'w'"});
-  expect_error(replace(kGood, "  step: 0.01", "  step: 0.01\n  tolerance: 1e-9"), "case.yaml:9:", {"either 'step'", "not both"});
+  expect_error(replace(kGood, "  step: 0.01", "  step: 0.01\n  tolerance: 1e-9"),
+               "case.yaml:9:", {"either 'step'", "not both"});
   expect_error(replace(kGood, "  duration: 300\n", ""), "case.yaml:4:", {"missing 'duration'"});
   expect_error(replace(kGood, "[1.2, 17, 1.4]", "[1.2, 17]"), "case.yaml:4:", {"inertia row 2", "3 numbers"});
   const std::string e = error_of("  inertia: [1, 2\n");

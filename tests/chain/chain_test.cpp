@@ -1,8 +1,8 @@
 // The N-link chain of the benchmarks: its impulse in relative and in absolute joint angles (two
 // coordinate choices, different partial velocities and Q) gives the same physical motion.
-#include "kanedyn/kanedyn.hpp"
 #include "../support/chain_model.hpp"
 #include "../support/mechanics.hpp"
+#include "kanedyn/kanedyn.hpp"
 
 #include "kanedyn/impulse/solve.hpp"
 #include "kanedyn/io/model_loader.hpp"

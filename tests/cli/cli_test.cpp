@@ -19,8 +19,8 @@ TEST(Cli, ImpulseJsonHasTheStableKeys) {
   CliRun r = run("impulse " + kFourbar + " --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"model", "method", "coordinates", "speeds_before", "speeds_after", "impulses", "kinetic_energy",
-                          "T", "E", "constraint_residual"})
+  for (const char* key : {"model", "method", "coordinates", "speeds_before", "speeds_after", "impulses",
+                          "kinetic_energy", "T", "E", "constraint_residual"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_NEAR(j["speeds_after"]["u1"].get<double>(), 3.92894, 1e-5);  // Note, Eq. (63)
   EXPECT_NEAR(j["impulses"]["R"].get<double>(), 5.14938, 1e-5);
@@ -52,7 +52,8 @@ TEST(Cli, EquationsPrintTheConstraintMatrices) {
   EXPECT_NE(r.out.find("Q[u2,u2] = m2"), std::string::npos) << r.out;
   // Eq. (44) differentiated: 2 q2 u2 + 2 q3 u3 = 0. GiNaC orders factors and terms by hashes
   // that vary from run to run, so accept any order.
-  const std::string row = r.out.substr(r.out.find("holonomic[1]:"), r.out.find('\n', r.out.find("holonomic[1]:")) - r.out.find("holonomic[1]:"));
+  const std::string row = r.out.substr(r.out.find("holonomic[1]:"),
+                                       r.out.find('\n', r.out.find("holonomic[1]:")) - r.out.find("holonomic[1]:"));
   const std::regex term2("2\\*(u2\\*q2|q2\\*u2)"), term3("2\\*(u3\\*q3|q3\\*u3)");
   EXPECT_TRUE(std::regex_search(row, term2)) << row;
   EXPECT_TRUE(std::regex_search(row, term3)) << row;
@@ -73,7 +74,8 @@ TEST(Cli, ErrorsExitNonZeroWithFileAndLine) {
   }
   CliRun r = run("impulse " + path);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find(path + ":42:20: error: impact 'R': restitution must lie in [0, 1], got -0.1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(path + ":42:20: error: impact 'R': restitution must lie in [0, 1], got -0.1"), std::string::npos)
+      << r.out;
   CliRun missing = run("impulse /nonexistent.yaml");
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.out.find("cannot open model file"), std::string::npos);

@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <fstream>
-#include <sys/wait.h>
 
 namespace {
 
@@ -45,14 +45,15 @@ simulate:
   integrator: {method: rk4, step: 0.001}
   contacts: [{name: floor, point: P, gap: y, normal: [0, 1, 0], restitution: 0.5}]
   events: [{name: top, when: u1, direction: falling, terminal: true}]
-)", "model.yaml");
+)",
+                                                          "model.yaml");
   ASSERT_TRUE(d.loads.gravity);
   EXPECT_EQ(d.loads.forces.size(), 1u);
   EXPECT_EQ(d.loads.springs[0].point_b, "P");
   ASSERT_TRUE(d.simulate);
   EXPECT_EQ(d.simulate->method, integrate::Method::rk4);
   EXPECT_DOUBLE_EQ(d.simulate->step, 0.001);
-  EXPECT_DOUBLE_EQ(d.simulate->output, 0.002);  // duration / 1000 by default
+  EXPECT_DOUBLE_EQ(d.simulate->output, 0.002);      // duration / 1000 by default
   EXPECT_EQ(d.simulate->contacts[0].point_b, "O");  // a one-point contact strikes the fixed point
   EXPECT_DOUBLE_EQ(d.simulate->contacts[0].rest_speed, 1e-3);
   EXPECT_EQ(d.simulate->events[0].direction, model::EventDirection::falling);
@@ -64,10 +65,13 @@ TEST(DynamicsLoader, ErrorsNameTheLineTheItemAndWhatWasExpected) {
     std::string tail, expected;
   };
   const std::vector<Case> cases = {
-      {"simulate: {duration: 1, integrater: {method: bdf}}\n", "model.yaml:10:25: error: unknown key 'integrater' in simulate; did you mean 'integrator'?"},
-      {"simulate: {duration: 1, integrator: {method: euler}}\n", "model.yaml:10:46: error: integrator method 'euler': expected 'bdf', 'adams' or 'rk4'"},
+      {"simulate: {duration: 1, integrater: {method: bdf}}\n",
+       "model.yaml:10:25: error: unknown key 'integrater' in simulate; did you mean 'integrator'?"},
+      {"simulate: {duration: 1, integrator: {method: euler}}\n",
+       "model.yaml:10:46: error: integrator method 'euler': expected 'bdf', 'adams' or 'rk4'"},
       {"simulate: {duration: -1}\n", "model.yaml:10:22: error: simulate duration must be positive, got -1"},
-      {"simulate: {duration: 1, integrator: {method: bdf, step: 0.1}}\n", "integrator step: only the fixed-step method rk4 takes 'step:'"},
+      {"simulate: {duration: 1, integrator: {method: bdf, step: 0.1}}\n",
+       "integrator step: only the fixed-step method rk4 takes 'step:'"},
       {"simulate:\n  duration: 1\n  contacts: [{name: floor, point: P, gap: y, normal: [0, 1, 0], restitution: 1.5}]\n",
        "model.yaml:12:78: error: contact 'floor': restitution must lie in [0, 1], got 1.5"},
       {"simulate:\n  duration: 1\n  contacts: [{name: floor, point: Q, gap: y, normal: [0, 1, 0], restitution: 0.5}]\n",
@@ -78,14 +82,18 @@ TEST(DynamicsLoader, ErrorsNameTheLineTheItemAndWhatWasExpected) {
        "model.yaml:12:45: error: event 'e': cannot deactivate 'lokc': it is not a named constraint"},
       {"simulate:\n  duration: 1\n  active: [lokc]\n  events: [{name: e, when: y, activate: {holonomic: [{name: lock, expr: y}], dependent: [u1]}}]\n",
        "model.yaml:12:12: error: simulate active: 'lokc' is not a named constraint of any event's activate:; did you mean 'lock'?"},
-      {"simulate:\n  duration: 1\n  events: [{name: e, when: y, direction: up}]\n", "event 'e': direction 'up': expected 'rising', 'falling' or 'any'"},
+      {"simulate:\n  duration: 1\n  events: [{name: e, when: y, direction: up}]\n",
+       "event 'e': direction 'up': expected 'rising', 'falling' or 'any'"},
       {"loads: {gravity: [0, -y, 0]}\n", "model.yaml:10:23: error: gravity component 2 may not use coordinate 'y'"},
-      {"loads: {forces: [{point: R, force: [0, 1, 0]}]}\n", "model.yaml:10:26: error: force: unknown point 'R'; did you mean 'O'?"},
+      {"loads: {forces: [{point: R, force: [0, 1, 0]}]}\n",
+       "model.yaml:10:26: error: force: unknown point 'R'; did you mean 'O'?"},
       {"loads: {torques: [{body: B, torque: [0, 0, 1]}]}\n", "torque: unknown body 'B'"},
       {"loads: {springs: [{between: [P], stiffness: 1}]}\n", "spring 'between:' must be [P, Q], two points"},
       {"loads: {gravty: [0, -g, 0]}\n", "unknown key 'gravty' in loads; did you mean 'gravity'?"},
   };
-  for (const auto& c : cases) EXPECT_NE(error_of(kBall + c.tail).find(c.expected), std::string::npos) << c.tail << "\n got: " << error_of(kBall + c.tail);
+  for (const auto& c : cases)
+    EXPECT_NE(error_of(kBall + c.tail).find(c.expected), std::string::npos)
+        << c.tail << "\n got: " << error_of(kBall + c.tail);
 }
 
 using kanedyn::testing_support::CliRun;
@@ -120,7 +128,8 @@ TEST(DynamicsCli, ErrorsExitNonZeroWithAMessage) {
   const CliRun none = cli("simulate " + kExamples + "fourbar.yaml");
   EXPECT_EQ(none.status, 1);
   EXPECT_NE(none.out.find("has no 'simulate:' section"), std::string::npos) << none.out;
-  const CliRun signal = cli("simulate " + kExamples + "pendulum.yaml --plot " + testing::TempDir() + "p.svg --signals q2");
+  const CliRun signal =
+      cli("simulate " + kExamples + "pendulum.yaml --plot " + testing::TempDir() + "p.svg --signals q2");
   EXPECT_EQ(signal.status, 1);
   EXPECT_NE(signal.out.find("--signals: no signal 'q2'"), std::string::npos) << signal.out;
 }

@@ -1,9 +1,9 @@
 // Continuous and intermittent motion against truths: closed-form periods and precession rates,
 // two coordinate choices of one mechanism, conservation laws, the geometric series of a bouncing
 // ball and the rimless wheel's limit cycle.
-#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/kanedyn.hpp"
 
 #include <gtest/gtest.h>
 
@@ -217,8 +217,8 @@ TEST(Dynamics, ElbowLockConservesAngularMomentumAboutTheShoulder) {
   const double H_before = shoulder_momentum(e.q, e.u_before), H_after = shoulder_momentum(e.q, e.u_after);
   // The lock impulse is internal; its moment about O vanishes: equal to round-off.
   EXPECT_NEAR(H_after, H_before, 1e-12 * std::abs(H_before));
-  EXPECT_NEAR(e.q[1], 0.5, 1e-10);     // at the lock angle (root location)
-  EXPECT_NEAR(e.u_after[1], 0.0, 1e-12);  // the elbow stops
+  EXPECT_NEAR(e.q[1], 0.5, 1e-10);                    // at the lock angle (root location)
+  EXPECT_NEAR(e.u_after[1], 0.0, 1e-12);              // the elbow stops
   EXPECT_GT(e.energy_before - e.energy_after, 1e-3);  // a plastic latch dissipates
   double drift = 0;
   for (const auto& s : r.result.samples) drift = std::max(drift, std::abs(shoulder_momentum(s.q, s.u) - H_before));
@@ -259,8 +259,9 @@ TEST(Dynamics, IntegratorsAgreeOnThePendulum) {
     text << in.rdbuf();
     std::string yaml = text.str();
     const std::string from = "{method: bdf, rtol: 1e-12, atol: 1e-12}";
-    yaml.replace(yaml.find(from), from.size(),
-                 std::string(method) == "rk4" ? "{method: rk4, step: 1e-3}" : "{method: adams, rtol: 1e-12, atol: 1e-12}");
+    yaml.replace(
+        yaml.find(from), from.size(),
+        std::string(method) == "rk4" ? "{method: rk4, step: 1e-3}" : "{method: adams, rtol: 1e-12, atol: 1e-12}");
     const dynamics::Result other = simulate(loads(yaml, "pendulum.yaml"));
     ASSERT_EQ(other.samples.size(), bdf.result.samples.size()) << method;
     double worst = 0;

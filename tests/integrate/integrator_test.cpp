@@ -1,8 +1,8 @@
 // The integrator layer's hooks on problems with closed-form solutions: the observer sees every
 // accepted step, the post-step hook keeps a state on its manifold, roots are found where the
 // solution crosses zero, also when CVODE steps past a root beyond the requested stop.
-#include "kanedyn/error.hpp"
 #include "kanedyn/integrate/integrator.hpp"
+#include "kanedyn/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -68,7 +68,8 @@ TEST(Integrator, RootsWithAnObserverAreFoundAndNotLost) {
     long seen = 0;
     s.observer = [&](double, const double*) { ++seen; };
     RootFunctions g{1, {0}, [](double, const double* y, double* out) { out[0] = y[0]; }};
-    auto integrator = make_integrator(s, 1, [](double, const double*, double* f) { f[0] = 1; }, g);
+    auto integrator = make_integrator(
+        s, 1, [](double, const double*, double* f) { f[0] = 1; }, g);
     Eigen::VectorXd y(1);
     y << -(0.5 + 1e-6);
     integrator->reset(0, y);

@@ -1,8 +1,8 @@
 // Every user error the loader and the state preparation report: message, location, and that
 // nothing else escapes (no crash, no foreign exception type).
-#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
+#include "kanedyn/kanedyn.hpp"
 
 #include <gtest/gtest.h>
 
@@ -51,7 +51,8 @@ Error error_of(const std::string& text, const io::Overrides& overrides = {}) {
 
 void expect_error(const std::string& text, const Expected& want, const io::Overrides& overrides = {}) {
   const Error e = error_of(text, overrides);
-  EXPECT_NE(std::string(e.what()).find(want.message), std::string::npos) << "message: " << e.what() << "\nwanted: " << want.message;
+  EXPECT_NE(std::string(e.what()).find(want.message), std::string::npos)
+      << "message: " << e.what() << "\nwanted: " << want.message;
   if (want.line) {
     EXPECT_EQ(e.where().line, want.line) << e.what();
     EXPECT_EQ(e.where().file, "model.yaml") << e.what();
@@ -75,7 +76,8 @@ TEST(LoaderErrors, UnknownFunction) {
 }
 
 TEST(LoaderErrors, UnknownKeyNamesTheNearestKey) {
-  expect_error(replaced("particles:", "partcles:"), {"unknown key 'partcles' in the model; did you mean 'particles'?", 21});
+  expect_error(replaced("particles:", "partcles:"),
+               {"unknown key 'partcles' in the model; did you mean 'particles'?", 21});
 }
 
 TEST(LoaderErrors, SpeedNotLinearInRates) {
@@ -101,7 +103,8 @@ TEST(LoaderErrors, RedundantConstraintsAreNamed) {
   expect_error(text, {"the holonomic constraints are redundant at this configuration", 34});
   // holonomic[3] is twice holonomic[1]: either one may be named as the dependent one.
   const std::string message = error_of(text).what();
-  EXPECT_TRUE(message.find("holonomic[3]") != std::string::npos || message.find("holonomic[1]") != std::string::npos) << message;
+  EXPECT_TRUE(message.find("holonomic[3]") != std::string::npos || message.find("holonomic[1]") != std::string::npos)
+      << message;
 }
 
 TEST(LoaderErrors, NegativeMass) {
@@ -178,7 +181,8 @@ state:
 }
 
 TEST(LoaderErrors, DependentSpeedCountMustMatch) {
-  expect_error(replaced("dependent: [u2, u3]", "dependent: [u2]"), {"2 constraint(s) need exactly 2 dependent speed(s), got 1", 30});
+  expect_error(replaced("dependent: [u2, u3]", "dependent: [u2]"),
+               {"2 constraint(s) need exactly 2 dependent speed(s), got 1", 30});
 }
 
 TEST(LoaderErrors, ActivatedHolonomicConstraintMustHold) {
@@ -219,7 +223,7 @@ TEST(LoaderRobustness, DamagedFilesNeverEscapeAsAnythingButError) {
     }
   }
   EXPECT_GT(errors, static_cast<int>(corpus.size()) / 2);  // most damage must be detected
-  EXPECT_GT(loaded, 0);                                     // comment-only damage still loads
+  EXPECT_GT(loaded, 0);                                    // comment-only damage still loads
 }
 
 }  // namespace

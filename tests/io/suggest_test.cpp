@@ -1,8 +1,8 @@
 // The one "did you mean" of every name look-up: its wording, when it stays silent, and that the
 // model loader, the scenario loader and the command line (--set) all phrase suggestions through it.
+#include "kanedyn/io/suggest.hpp"
 #include "kanedyn/attitude/scenario.hpp"
 #include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/io/suggest.hpp"
 
 #include <gtest/gtest.h>
 
@@ -43,12 +43,14 @@ std::string error_of(auto&& f) {
 
 TEST(Suggest, EveryReaderUsesTheSameWording) {
   const std::string model = "kanedyn: 1\ncoordinates: [q1]\nframes: {N: inertial}\nstaet: {}\n";
-  EXPECT_NE(error_of([&] { io::load_model_from_string(model, "m.yaml"); })
-                .find("m.yaml:4:1: error: unknown key 'staet' in the model; did you mean 'state'?"),
+  EXPECT_NE(error_of([&] {
+              io::load_model_from_string(model, "m.yaml");
+            }).find("m.yaml:4:1: error: unknown key 'staet' in the model; did you mean 'state'?"),
             std::string::npos);
   const std::string scenario = "kanedyn: 1\nattitde: {}\n";
-  EXPECT_NE(error_of([&] { attitude::load_scenario_from_string(scenario, "s.yaml"); })
-                .find("s.yaml:2:1: error: unknown key 'attitde' in the scenario; did you mean 'attitude'?"),
+  EXPECT_NE(error_of([&] {
+              attitude::load_scenario_from_string(scenario, "s.yaml");
+            }).find("s.yaml:2:1: error: unknown key 'attitde' in the scenario; did you mean 'attitude'?"),
             std::string::npos);
   const std::string set = error_of([&] {
     io::load_model_from_string("kanedyn: 1\nparameters: {L1: 1}\ncoordinates: [q1]\nframes: {N: inertial}\n", "m.yaml",

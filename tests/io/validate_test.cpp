@@ -2,12 +2,12 @@
 // attitude scenarios: accepted and rejected values follow from the physics (a box and a lamina are
 // real bodies; the triangle inequality and positive definiteness are necessary for any mass
 // distribution), and both readers report the same broken rule.
+#include "kanedyn/model/validate.hpp"
 #include "kanedyn/attitude/scenario.hpp"
 #include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/model/validate.hpp"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <limits>
@@ -59,7 +59,8 @@ TEST(Validate, MassAndRestitution) {
 std::string model_error(const std::string& inertia) {
   const std::string text =
       "kanedyn: 1\ncoordinates: [q1]\nframes: {N: inertial, B: {parent: N, rotation: {axis: [0, 0, 1], angle: q1}}}\n"
-      "points: {O: {fixed_in: N}}\nbodies:\n  B: {frame: B, mass_center: O, mass: 1, inertia: " + inertia + "}\n";
+      "points: {O: {fixed_in: N}}\nbodies:\n  B: {frame: B, mass_center: O, mass: 1, inertia: " +
+      inertia + "}\n";
   try {
     io::load_model_from_string(text, "model.yaml");
   } catch (const Error& e) {
@@ -82,10 +83,16 @@ std::string scenario_error(const std::string& inertia) {
 TEST(Validate, ModelFilesAndScenariosShareTheRules) {
   // Principal moments (1, 1, 3): positive definite, but no mass distribution has them.
   const std::string m = model_error("[1, 1, 3, 0, 0, 0]"), s = scenario_error("[1, 1, 3]");
-  EXPECT_TRUE(contains(m, "model.yaml:6:") && contains(m, "inertia of body 'B': principal moments (1, 1, 3) violate the triangle inequality")) << m;
-  EXPECT_TRUE(contains(s, "case.yaml:3:") && contains(s, "inertia: principal moments (1, 1, 3) violate the triangle inequality")) << s;
-  EXPECT_TRUE(contains(model_error("[[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]"), "is not symmetric: Ixy = 0.500000 but Iyx = 0.000000"));
-  EXPECT_TRUE(contains(scenario_error("[[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]"), "is not symmetric: Ixy = 0.500000 but Iyx = 0.000000"));
+  EXPECT_TRUE(contains(m, "model.yaml:6:") &&
+              contains(m, "inertia of body 'B': principal moments (1, 1, 3) violate the triangle inequality"))
+      << m;
+  EXPECT_TRUE(contains(s, "case.yaml:3:") &&
+              contains(s, "inertia: principal moments (1, 1, 3) violate the triangle inequality"))
+      << s;
+  EXPECT_TRUE(contains(model_error("[[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]"),
+                       "is not symmetric: Ixy = 0.500000 but Iyx = 0.000000"));
+  EXPECT_TRUE(contains(scenario_error("[[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]"),
+                       "is not symmetric: Ixy = 0.500000 but Iyx = 0.000000"));
   EXPECT_EQ(model_error("[0.3, 0.4, 0.5, 0, 0, 0]"), "");
   EXPECT_EQ(scenario_error("[0.3, 0.4, 0.5]"), "");
 }

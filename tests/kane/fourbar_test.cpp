@@ -95,7 +95,7 @@ TEST_F(FourBar, ExitSpeedsAndImpulseMatchTheNote) {
 }
 
 TEST_F(FourBar, EnergyAndConstraintsAfterImpact) {
-  EXPECT_DOUBLE_EQ(s.result.kinetic_energy_before, 12.5);  // m3 5^2 / 2
+  EXPECT_DOUBLE_EQ(s.result.kinetic_energy_before, 12.5);                    // m3 5^2 / 2
   EXPECT_LT(s.result.kinetic_energy_after, s.result.kinetic_energy_before);  // e < 1 dissipates
   EXPECT_LT(s.result.constraint_residual, 1e-14);
   // Newton's law at the contact: u4 - cos(q1) u1 = -e (5 - 0), Eq. (59).
@@ -172,8 +172,8 @@ namespace {
 // the squared lengths, above the absolute tolerance.
 TEST(FourBarScaled, NewtonConvergesAtTheRoundOffFloorOfLargeMechanisms) {
   const double k = 1000;
-  const mech::Solved s(io::load_model(kFourbar, {{"L1", k}, {"L2", 3 * k}, {"L3", 2.5 * k}, {"L4", 2.5 * k},
-                                                 {"q2", -1.9 * k}, {"q3", -1.6 * k}}));
+  const mech::Solved s(io::load_model(
+      kFourbar, {{"L1", k}, {"L2", 3 * k}, {"L3", 2.5 * k}, {"L4", 2.5 * k}, {"q2", -1.9 * k}, {"q3", -1.6 * k}}));
   EXPECT_NEAR(s.state.q[1] / k, -1.9331973485199516, 1e-12);
   EXPECT_NEAR(s.state.q[2] / k, -1.585164979324054, 1e-12);
 }

@@ -16,10 +16,14 @@ std::string rod(double v, double w, double e) {
          "  Z: {from: C, position: [L/2, 0, 0], frame: B}\n  GA: {from: O, position: [-0.75, 0, 0], frame: N}\n"
          "  GZ: {from: O, position: [0.75, 0, 0], frame: N}\nbodies:\n"
          "  rod: {frame: B, mass_center: C, mass: m, inertia: [0.001, m*L^2/12, m*L^2/12, 0, 0, 0]}\n"
-         "state:\n  coordinates: {x: 0, y: 0, th: 0}\n  speeds: {u1: 0, u2: " + std::to_string(-v) +
-         ", u3: " + std::to_string(w) + "}\nimpulse:\n  impacts:\n"
-         "    - {name: left, points: [A, GA], normal: [0, 1, 0], restitution: " + std::to_string(e) + "}\n"
-         "    - {name: right, points: [Z, GZ], normal: [0, 1, 0], restitution: " + std::to_string(e) + "}\n";
+         "state:\n  coordinates: {x: 0, y: 0, th: 0}\n  speeds: {u1: 0, u2: " +
+         std::to_string(-v) + ", u3: " + std::to_string(w) +
+         "}\nimpulse:\n  impacts:\n"
+         "    - {name: left, points: [A, GA], normal: [0, 1, 0], restitution: " +
+         std::to_string(e) +
+         "}\n"
+         "    - {name: right, points: [Z, GZ], normal: [0, 1, 0], restitution: " +
+         std::to_string(e) + "}\n";
 }
 
 TEST(SimultaneousImpacts, RodFallingFlatBouncesWithoutSpin) {

@@ -3,8 +3,8 @@
 // velocity the derivation builds from closed forms equals the one obtained independently by
 // differentiating that matrix numerically (w_B^x = R^T dR/dt).
 #include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/kane/configuration.hpp"
+#include "kanedyn/kanedyn.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,9 +18,11 @@ Eigen::Matrix3d axis_rotation(int axis, double a) {
 }
 
 std::string model_with(const std::string& rotation, const std::string& coordinates, const std::string& values) {
-  return "kanedyn: 1\ncoordinates: [" + coordinates + "]\nframes:\n  N: inertial\n  B: {parent: N, rotation: " + rotation +
+  return "kanedyn: 1\ncoordinates: [" + coordinates +
+         "]\nframes:\n  N: inertial\n  B: {parent: N, rotation: " + rotation +
          "}\npoints:\n  O: {fixed_in: N}\nbodies:\n  body: {frame: B, mass_center: O, mass: 1, inertia: [1, 2, 2.5, 0.1, 0.2, 0.3]}\n"
-         "state:\n  coordinates: {" + values + "}\n";
+         "state:\n  coordinates: {" +
+         values + "}\n";
 }
 
 struct Evaluated {
@@ -33,7 +35,8 @@ Evaluated evaluate(const kane::System& s, kane::KinematicsWorkspace& ws, const k
   const kane::BodyLayout& b = s.bodies()[0];
   Evaluated e;
   e.R = Eigen::Map<const Eigen::Matrix3d>(ws.kin.data() + b.R_NB);
-  Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Wb(ws.kin.data() + b.Wb, 3, static_cast<Eigen::Index>(s.nu()));
+  Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Wb(ws.kin.data() + b.Wb, 3,
+                                                                static_cast<Eigen::Index>(s.nu()));
   e.w_B = Wb * st.u + Eigen::Map<const Eigen::Vector3d>(ws.kin.data() + b.w_t);
   return e;
 }
@@ -79,9 +82,9 @@ TEST_P(Sequences, MatrixAndAngularVelocity) {
 INSTANTIATE_TEST_SUITE_P(All24, Sequences,
                          ::testing::Values("body-123", "body-132", "body-213", "body-231", "body-312", "body-321",
                                            "body-121", "body-131", "body-212", "body-232", "body-313", "body-323",
-                                           "space-123", "space-132", "space-213", "space-231", "space-312",
-                                           "space-321", "space-121", "space-131", "space-212", "space-232",
-                                           "space-313", "space-323"),
+                                           "space-123", "space-132", "space-213", "space-231", "space-312", "space-321",
+                                           "space-121", "space-131", "space-212", "space-232", "space-313",
+                                           "space-323"),
                          [](const auto& test_param) {
                            std::string n = test_param.param;
                            n[n.find('-')] = '_';
@@ -107,7 +110,8 @@ TEST(Rotations, QuaternionEqualsAxisAngleAndItsRate) {
   // e0 = cos(angle/2), e = sin(angle/2) axis (Hamilton, scalar first).
   const Eigen::Vector3d k = Eigen::Vector3d(1, -1, 3).normalized();
   const double angle = 1.3;
-  const Eigen::Vector4d e(std::cos(angle / 2), std::sin(angle / 2) * k[0], std::sin(angle / 2) * k[1], std::sin(angle / 2) * k[2]);
+  const Eigen::Vector4d e(std::cos(angle / 2), std::sin(angle / 2) * k[0], std::sin(angle / 2) * k[1],
+                          std::sin(angle / 2) * k[2]);
   char values[256];
   std::snprintf(values, sizeof values, "e0: %.17g, e1: %.17g, e2: %.17g, e3: %.17g", e[0], e[1], e[2], e[3]);
   model::Description d =
@@ -151,7 +155,8 @@ state:
   const Evaluated e = evaluate(s, ws, st);
   EXPECT_LT((e.R - axis_rotation(2, 0.5) * axis_rotation(0, -0.2)).cwiseAbs().maxCoeff(), 1e-14);
   // w_B = a' z_A + b' x_B; in B components: a' R_x(b)^T z + b' x.
-  const Eigen::Vector3d expected = axis_rotation(0, -0.2).transpose() * Eigen::Vector3d(0, 0, 0.6) + Eigen::Vector3d(1.7, 0, 0);
+  const Eigen::Vector3d expected =
+      axis_rotation(0, -0.2).transpose() * Eigen::Vector3d(0, 0, 0.6) + Eigen::Vector3d(1.7, 0, 0);
   EXPECT_LT((e.w_B - expected).cwiseAbs().maxCoeff(), 1e-14);
 }
 

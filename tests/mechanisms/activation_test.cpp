@@ -93,9 +93,9 @@ TEST_F(JointLock, ExitSpeedsSatisfyTheLock) {
 }
 
 TEST_F(JointLock, VelocityFormAsNonholonomicGivesSameAnswer) {
-  const std::string text = variant(read_text(example("joint_lock.yaml")),
-                                   {{"holonomic:\n      - {name: lock, expr: \"q2 - qlock\"}",
-                                     "nonholonomic:\n      - {name: lock, expr: \"u2\"}"}});
+  const std::string text =
+      variant(read_text(example("joint_lock.yaml")), {{"holonomic:\n      - {name: lock, expr: \"q2 - qlock\"}",
+                                                       "nonholonomic:\n      - {name: lock, expr: \"u2\"}"}});
   Solved nh(io::load_model_from_string(text, "lock-nonholonomic.yaml"));
   for (const auto& row : nh.problem->activated()) EXPECT_FALSE(row.f) << row.name << " is holonomic";
   EXPECT_LT(max_diff(nh.result.u_after, s.result.u_after), kRoundoff);
@@ -152,10 +152,13 @@ TEST(FreeBars, LockConservesLinearAndAngularMomentum) {
   const Eigen::Vector3d G1(s.q("x"), s.q("y"), 0);
   const Eigen::Vector3d G2 = G1 + L1 / 2 * Eigen::Vector3d(std::sin(q1), -std::cos(q1), 0) +
                              L2 / 2 * Eigen::Vector3d(std::sin(q12), -std::cos(q12), 0);
-  auto p = [&](const Eigen::VectorXd& u) { return Eigen::Vector3d(m1 * s.velocity("G1", u) + m2 * s.velocity("G2", u)); };
+  auto p = [&](const Eigen::VectorXd& u) {
+    return Eigen::Vector3d(m1 * s.velocity("G1", u) + m2 * s.velocity("G2", u));
+  };
   // About the fixed origin O of N; bar 1 turns at u3, bar 2 at u3 + u4.
   auto H_O = [&](const Eigen::VectorXd& u) {
-    return I1 * u[2] + m1 * cross_z(G1, s.velocity("G1", u)) + I2 * (u[2] + u[3]) + m2 * cross_z(G2, s.velocity("G2", u));
+    return I1 * u[2] + m1 * cross_z(G1, s.velocity("G1", u)) + I2 * (u[2] + u[3]) +
+           m2 * cross_z(G2, s.velocity("G2", u));
   };
   const Eigen::VectorXd &u1 = s.result.u_before, &u2 = s.result.u_after;
   EXPECT_LT((p(u2) - p(u1)).cwiseAbs().maxCoeff(), kRoundoff);
@@ -214,7 +217,8 @@ TEST_F(Sled, KnifeEdgeHoldsAfter) {
 }
 
 TEST_F(Sled, OtherDependentSpeedGivesSameAnswer) {
-  const std::string text = variant(read_text(example("sled_knife_edge.yaml")), {{"dependent: [u2]", "dependent: [u3]"}});
+  const std::string text =
+      variant(read_text(example("sled_knife_edge.yaml")), {{"dependent: [u2]", "dependent: [u3]"}});
   Solved other(io::load_model_from_string(text, "sled-variant.yaml"));
   ASSERT_NE(other.problem->after().dependent, s.problem->after().dependent);
   EXPECT_LT(max_diff(other.result.u_after, s.result.u_after), kRoundoff);

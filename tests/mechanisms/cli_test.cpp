@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
 #include <sys/wait.h>
+#include <cstdio>
 
 namespace kanedyn::mech {
 namespace {
@@ -34,8 +34,8 @@ CliRun run(const std::string& args) {
 constexpr double kSame = 1e-12;
 
 void expect_matches(const nlohmann::json& j, const Solved& s) {
-  for (const char* key : {"model", "method", "coordinates", "speeds_before", "speeds_after", "impulses", "kinetic_energy",
-                          "T", "E", "constraint_residual", "constraint_impulses"})
+  for (const char* key : {"model", "method", "coordinates", "speeds_before", "speeds_after", "impulses",
+                          "kinetic_energy", "T", "E", "constraint_residual", "constraint_impulses"})
     EXPECT_TRUE(j.contains(key)) << key;
   const auto& d = s.description;
   EXPECT_EQ(j["model"].get<std::string>(), d.name);

@@ -28,7 +28,8 @@ loads:
 state:
   coordinates: {th: 0}
   speeds: {u1: -2}
-)" + impulse_section + R"(
+)" + impulse_section +
+         R"(
 simulate:
   duration: 0.3
   integrator: {method: bdf, rtol: 1e-12, atol: 1e-12}

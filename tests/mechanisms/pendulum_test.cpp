@@ -104,7 +104,8 @@ TEST_F(DoublePendulumWall, MatchesClosedForm) {
 TEST_F(DoublePendulumWall, ElasticImpactConservesEnergy) {
   Solved el(with_restitution(load_example("double_pendulum_wall.yaml"), 1.0));
   // KE ~ 5 J; round-off on a sum of O(1) squares: 1e-12 relative.
-  EXPECT_NEAR(el.result.kinetic_energy_after, el.result.kinetic_energy_before, kRoundoff * el.result.kinetic_energy_before);
+  EXPECT_NEAR(el.result.kinetic_energy_after, el.result.kinetic_energy_before,
+              kRoundoff * el.result.kinetic_energy_before);
   EXPECT_NEAR(el.v_after("P2").x(), -el.v_before("P2").x(), kRoundoff);
   // e = 0.7 loses energy; e = 1 does not: the test above can fail.
   EXPECT_GT(s.result.kinetic_energy_before - s.result.kinetic_energy_after, 0.1);
@@ -182,7 +183,8 @@ TEST_F(CartesianPendulum, MethodsAgreeAndElasticConservesEnergy) {
   Solved nm(d), mn(with_method(d, impulse::Method::minimal)), el(with_restitution(d, 1.0));
   EXPECT_LT(max_diff(mn.result.u_after, nm.result.u_after), kMethods);
   EXPECT_LT(max_diff(mn.result.impulses, nm.result.impulses), kMethods);
-  EXPECT_NEAR(el.result.kinetic_energy_after, el.result.kinetic_energy_before, kRoundoff * el.result.kinetic_energy_before);
+  EXPECT_NEAR(el.result.kinetic_energy_after, el.result.kinetic_energy_before,
+              kRoundoff * el.result.kinetic_energy_before);
 }
 
 }  // namespace

@@ -95,7 +95,8 @@ TEST_F(RigidBodyGround, MomentumChangesOnlyAlongTheNormal) {
 TEST_F(RigidBodyGround, ElasticImpactConservesEnergyAndMomentumAboutContact) {
   Solved el(with_restitution(load_example("rigid_body_ground.yaml"), 1.0));
   HandBody h(el);
-  EXPECT_NEAR(el.result.kinetic_energy_after, el.result.kinetic_energy_before, kRoundoff * el.result.kinetic_energy_before);
+  EXPECT_NEAR(el.result.kinetic_energy_after, el.result.kinetic_energy_before,
+              kRoundoff * el.result.kinetic_energy_before);
   EXPECT_NEAR(h.KE(el.result.u_after), h.KE(el.result.u_before), kRoundoff * el.result.kinetic_energy_before);
   EXPECT_LT((h.H_K(el.result.u_after) - h.H_K(el.result.u_before)).cwiseAbs().maxCoeff(), kRoundoff);
 }
@@ -146,8 +147,8 @@ TEST_F(RigidBodyGround, QuaternionDescriptionGivesSameExitSpeeds) {
   const Eigen::Quaterniond e = Eigen::Quaterniond(Eigen::AngleAxisd(s.q("a1"), Eigen::Vector3d::UnitX())) *
                                Eigen::Quaterniond(Eigen::AngleAxisd(s.q("a2"), Eigen::Vector3d::UnitY())) *
                                Eigen::Quaterniond(Eigen::AngleAxisd(s.q("a3"), Eigen::Vector3d::UnitZ()));
-  io::Overrides o{{"x", s.q("x")}, {"y", s.q("y")}, {"z", s.q("z")},
-                  {"e0", e.w()},   {"e1", e.x()},   {"e2", e.y()},   {"e3", e.z()}};
+  io::Overrides o{{"x", s.q("x")}, {"y", s.q("y")}, {"z", s.q("z")}, {"e0", e.w()},
+                  {"e1", e.x()},   {"e2", e.y()},   {"e3", e.z()}};
   for (int i = 0; i < 6; ++i) o.emplace_back("u" + std::to_string(i + 1), s.result.u_before[i]);
   Solved quat(io::load_model_from_string(kQuaternionBody, "quaternion.yaml", o));
   ASSERT_EQ(quat.system->nq(), 7u);
@@ -157,7 +158,8 @@ TEST_F(RigidBodyGround, QuaternionDescriptionGivesSameExitSpeeds) {
   EXPECT_LT((quat.v_before("K") - s.v_before("K")).cwiseAbs().maxCoeff(), kRoundoff);
   EXPECT_LT(max_diff(quat.result.u_after, s.result.u_after), kRoundoff);
   EXPECT_NEAR(quat.result.impulses[0], s.result.impulses[0], kRoundoff);
-  Solved quat_min(with_method(io::load_model_from_string(kQuaternionBody, "quaternion.yaml", o), impulse::Method::minimal));
+  Solved quat_min(
+      with_method(io::load_model_from_string(kQuaternionBody, "quaternion.yaml", o), impulse::Method::minimal));
   EXPECT_LT(max_diff(quat_min.result.u_after, s.result.u_after), kMethods);
 }
 
@@ -167,9 +169,9 @@ TEST(FreeRod, StruckAtItsEndMatchesTextbook) {
   // 1/m + (L/2)^2 / (m L^2/12) = 4/m, so lambda = (1 + e) m v / 4; v_G(after) = -v + lambda/m;
   // the moment of lambda k at r = (L/2) i is -(L/2) lambda j, so w_y = -6 lambda / (m L).
   const double L = 0.8, m = 2.0, v = 3.0, e = 0.8, I = m * L * L / 12;
-  io::Overrides o{{"Ixx", 1e-3}, {"Iyy", I},   {"Izz", I},  {"Ixy", 0},  {"Iyz", 0},  {"Izx", 0},  {"kx", L / 2},
-                  {"ky", 0},     {"kz", 0},    {"x", -L / 2}, {"y", 0}, {"z", 0},   {"a1", 0},  {"a2", 0},
-                  {"a3", 0},     {"u1", 0},    {"u2", 0},   {"u3", -v}, {"u4", 0},  {"u5", 0},  {"u6", 0}};
+  io::Overrides o{{"Ixx", 1e-3}, {"Iyy", I}, {"Izz", I},    {"Ixy", 0}, {"Iyz", 0}, {"Izx", 0}, {"kx", L / 2},
+                  {"ky", 0},     {"kz", 0},  {"x", -L / 2}, {"y", 0},   {"z", 0},   {"a1", 0},  {"a2", 0},
+                  {"a3", 0},     {"u1", 0},  {"u2", 0},     {"u3", -v}, {"u4", 0},  {"u5", 0},  {"u6", 0}};
   Solved rod(load_example("rigid_body_ground.yaml", o));
   const double lambda = (1 + e) * m * v / 4;
   EXPECT_NEAR(rod.result.impulses[0], lambda, kRoundoff);

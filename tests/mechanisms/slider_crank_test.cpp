@@ -41,7 +41,8 @@ TEST_F(SliderCrank, MatchesOneDegreeOfFreedomClosedForm) {
   const double k2 = -L1 * c1 / (L2 * c2);
   const Eigen::Vector2d dG2 = L1 * Eigen::Vector2d(-s1, c1) + 0.5 * L2 * k2 * Eigen::Vector2d(-s2, c2);
   const double k3 = -L1 * s1 - L2 * s2 * k2;
-  const double M = m1 * L1 * L1 / 4 + m1 * L1 * L1 / 12 + m2 * dG2.squaredNorm() + m2 * L2 * L2 / 12 * k2 * k2 + m3 * k3 * k3;
+  const double M =
+      m1 * L1 * L1 / 4 + m1 * L1 * L1 / 12 + m2 * dG2.squaredNorm() + m2 * L2 * L2 / 12 * k2 * k2 + m3 * k3 * k3;
   const double u1 = s.u_before("u1");
   ASSERT_DOUBLE_EQ(u1, -4.0);
 
@@ -74,9 +75,9 @@ TEST_F(SliderCrank, ExitVelocitiesKeepTheLoopClosed) {
 
 TEST_F(SliderCrank, SliderSpeedIndependentGivesSameAnswer) {
   // The crank speed dependent, the slider speed independent (possible away from dead centers).
-  const std::string text = variant(read_text(example("slider_crank.yaml")),
-                                   {{"dependent: [u2, u3, u4, u5]", "dependent: [u1, u2, u3, u4]"},
-                                    {"speeds: {u1: -4.0}", "speeds: {u5: 0.7}"}});
+  const std::string text = variant(
+      read_text(example("slider_crank.yaml")),
+      {{"dependent: [u2, u3, u4, u5]", "dependent: [u1, u2, u3, u4]"}, {"speeds: {u1: -4.0}", "speeds: {u5: 0.7}"}});
   Solved other(io::load_model_from_string(text, "slider-variant.yaml"), &s.state);
   ASSERT_EQ(other.system->independent(), std::vector<std::size_t>{4});
   EXPECT_LT(max_diff(other.result.u_after, s.result.u_after), kRoundoff);
@@ -91,7 +92,8 @@ TEST_F(SliderCrank, MinimalMethodAgrees) {
 
 TEST_F(SliderCrank, ElasticImpactConservesEnergy) {
   Solved el(with_restitution(load_example("slider_crank.yaml"), 1.0));
-  EXPECT_NEAR(el.result.kinetic_energy_after, el.result.kinetic_energy_before, kRoundoff * el.result.kinetic_energy_before);
+  EXPECT_NEAR(el.result.kinetic_energy_after, el.result.kinetic_energy_before,
+              kRoundoff * el.result.kinetic_energy_before);
   EXPECT_LT(max_diff(el.result.u_after, -el.result.u_before), kRoundoff);
 }
 

@@ -15,7 +15,7 @@ std::vector<kane::State> sweep(const kane::State& base, int n) {
     kane::State s = base;
     s.q[3] += 0.01 * i;
     s.q[5] -= 0.013 * i;
-    s.u[2] = -1.0 - 0.01 * i;   // always falling: the corner closes on the ground
+    s.u[2] = -1.0 - 0.01 * i;  // always falling: the corner closes on the ground
     s.u[4] = 0.5 * std::sin(0.1 * i);
     out.push_back(s);
   }

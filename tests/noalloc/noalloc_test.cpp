@@ -3,10 +3,10 @@
 // to count allocations; Eigen allocates with malloc, not new, so malloc and its relatives are
 // interposed too (forwarding to glibc's __libc_* entry points). This file is alone in its test
 // program so the replacement affects no other test.
-#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/impulse/solve.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
+#include "kanedyn/kanedyn.hpp"
 
 #include "../support/allocation_counter.hpp"
 
@@ -57,17 +57,16 @@ TEST_P(NoAllocSolve, AfterWarmUp) {
   EXPECT_NE(result.u_after, first);  // the solves did run
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Examples, NoAllocSolve,
-    ::testing::Values(std::pair{"double_pendulum_wall.yaml", impulse::Method::nonminimal},
-                      std::pair{"double_pendulum_wall.yaml", impulse::Method::minimal},
-                      std::pair{"slider_crank.yaml", impulse::Method::nonminimal},
-                      std::pair{"slider_crank.yaml", impulse::Method::minimal},
-                      std::pair{"rigid_body_ground.yaml", impulse::Method::nonminimal},
-                      std::pair{"rigid_body_ground.yaml", impulse::Method::minimal},
-                      std::pair{"joint_lock.yaml", impulse::Method::nonminimal},
-                      std::pair{"sled_knife_edge.yaml", impulse::Method::nonminimal},
-                      std::pair{"sled_knife_edge.yaml", impulse::Method::minimal}));
+INSTANTIATE_TEST_SUITE_P(Examples, NoAllocSolve,
+                         ::testing::Values(std::pair{"double_pendulum_wall.yaml", impulse::Method::nonminimal},
+                                           std::pair{"double_pendulum_wall.yaml", impulse::Method::minimal},
+                                           std::pair{"slider_crank.yaml", impulse::Method::nonminimal},
+                                           std::pair{"slider_crank.yaml", impulse::Method::minimal},
+                                           std::pair{"rigid_body_ground.yaml", impulse::Method::nonminimal},
+                                           std::pair{"rigid_body_ground.yaml", impulse::Method::minimal},
+                                           std::pair{"joint_lock.yaml", impulse::Method::nonminimal},
+                                           std::pair{"sled_knife_edge.yaml", impulse::Method::nonminimal},
+                                           std::pair{"sled_knife_edge.yaml", impulse::Method::minimal}));
 
 }  // namespace
 }  // namespace kanedyn

@@ -2,11 +2,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -72,7 +72,8 @@ TEST(Cli, BadInputGetsAClearErrorAndExitStatus1) {
     std::string args, message;
   } cases[] = {
       {"sweep " + kFourbar + " --vary q9=0:1:10", "--vary: unknown variable 'q9'; did you mean 'q1'?"},
-      {"sweep " + kFourbar + " --vary q1=0:1", "--vary q1=0:1: wrong number of ':'-separated fields; expected NAME=FROM:TO:COUNT"},
+      {"sweep " + kFourbar + " --vary q1=0:1",
+       "--vary q1=0:1: wrong number of ':'-separated fields; expected NAME=FROM:TO:COUNT"},
       {"sweep " + kFourbar + " --vary q1=1:0:5", "FROM must be less than TO"},
       {"sweep " + kFourbar + " --vary q3=0:1:5", "'q3' is solved from the holonomic constraints"},
       {"optimize " + kFourbar + " --maximize 'u3 + KE' --over q1=0:1", "--maximize: error: unknown name 'KE'"},

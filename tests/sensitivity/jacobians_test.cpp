@@ -1,8 +1,8 @@
 // Analytic Jacobians against central finite differences of the full pipeline (Newton for the
 // solved coordinates, dependent speeds before, impulse solve) on three mechanisms.
-#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/sensitivity/move.hpp"
 
 #include <gtest/gtest.h>
@@ -67,16 +67,24 @@ class Fixture {
 
   double nominal(const sensitivity::Variable& v) const {
     switch (v.kind) {
-      case sensitivity::VariableKind::speed_before: return state_.u[static_cast<Eigen::Index>(v.index)];
-      case sensitivity::VariableKind::coordinate: return state_.q[static_cast<Eigen::Index>(v.index)];
-      case sensitivity::VariableKind::parameter: return state_.parameters[static_cast<Eigen::Index>(v.index)];
-      case sensitivity::VariableKind::restitution: return spec_.impacts[v.index].restitution;
+      case sensitivity::VariableKind::speed_before:
+        return state_.u[static_cast<Eigen::Index>(v.index)];
+      case sensitivity::VariableKind::coordinate:
+        return state_.q[static_cast<Eigen::Index>(v.index)];
+      case sensitivity::VariableKind::parameter:
+        return state_.parameters[static_cast<Eigen::Index>(v.index)];
+      case sensitivity::VariableKind::restitution:
+        return spec_.impacts[v.index].restitution;
       case sensitivity::VariableKind::applied: {
         // The N components at the state (the models give them in N).
         GiNaC::exmap values;
-        for (std::size_t i = 0; i < d_.parameters.size(); ++i) values[d_.parameters[i]] = state_.parameters[static_cast<Eigen::Index>(i)];
-        for (std::size_t i = 0; i < d_.coordinates.size(); ++i) values[d_.coordinates[i]] = state_.q[static_cast<Eigen::Index>(i)];
-        return GiNaC::ex_to<GiNaC::numeric>(spec_.applied[v.index].value.components[v.component].value.subs(values).evalf()).to_double();
+        for (std::size_t i = 0; i < d_.parameters.size(); ++i)
+          values[d_.parameters[i]] = state_.parameters[static_cast<Eigen::Index>(i)];
+        for (std::size_t i = 0; i < d_.coordinates.size(); ++i)
+          values[d_.coordinates[i]] = state_.q[static_cast<Eigen::Index>(i)];
+        return GiNaC::ex_to<GiNaC::numeric>(
+                   spec_.applied[v.index].value.components[v.component].value.subs(values).evalf())
+            .to_double();
       }
     }
     return 0;
@@ -109,8 +117,10 @@ class Fixture {
       for (Eigen::Index c = 0; c < J.d_impulses.rows(); ++c)
         expect_near(J.d_impulses(c, static_cast<Eigen::Index>(j)), fd([&](const Outputs& o) { return o.lambda[c]; }),
                     "d lambda");
-      expect_near(J.d_kinetic_energy_before[static_cast<Eigen::Index>(j)], fd([](const Outputs& o) { return o.ke_before; }), "d KE before");
-      expect_near(J.d_kinetic_energy_after[static_cast<Eigen::Index>(j)], fd([](const Outputs& o) { return o.ke_after; }), "d KE after");
+      expect_near(J.d_kinetic_energy_before[static_cast<Eigen::Index>(j)],
+                  fd([](const Outputs& o) { return o.ke_before; }), "d KE before");
+      expect_near(J.d_kinetic_energy_after[static_cast<Eigen::Index>(j)],
+                  fd([](const Outputs& o) { return o.ke_after; }), "d KE after");
     }
     last_ = J;
   }
@@ -172,7 +182,8 @@ TEST(Jacobians, UnknownVariableNamesTheNearest) {
     sensitivity::find_variable(vars, "L5", "--vary");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("--vary: unknown variable 'L5'; did you mean 'L1'?"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--vary: unknown variable 'L5'; did you mean 'L1'?"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("restitution:R"), std::string::npos) << e.what();
   }
 }

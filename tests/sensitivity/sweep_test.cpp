@@ -1,9 +1,9 @@
 // Sweeps and optimization over configurations, on the four-bar of the Note.
+#include "kanedyn/sensitivity/sweep.hpp"
 #include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/kanedyn.hpp"
 #include "kanedyn/sensitivity/move.hpp"
 #include "kanedyn/sensitivity/optimize.hpp"
-#include "kanedyn/kanedyn.hpp"
-#include "kanedyn/sensitivity/sweep.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,6 @@
 
 namespace kanedyn {
 namespace {
-
 
 DesignStudy fourbar() { return design_study(std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar.yaml"); }
 
@@ -44,7 +43,8 @@ TEST(Sweep, FourBarIsSmoothAndPassesThroughTheNotesPoint) {
   const double h = r.values[1] - r.values[0];
   for (Eigen::Index i = 1; i + 1 < r.values.size(); ++i) {
     for (Eigen::Index j = 0; j < r.u_after.cols(); ++j)
-      EXPECT_NEAR((r.u_after(i + 1, j) - r.u_after(i - 1, j)) / (2 * h), r.d_u_after(i, j), 2.5e-4) << "q1 = " << r.values[i];
+      EXPECT_NEAR((r.u_after(i + 1, j) - r.u_after(i - 1, j)) / (2 * h), r.d_u_after(i, j), 2.5e-4)
+          << "q1 = " << r.values[i];
     EXPECT_NEAR((r.impulses(i + 1, 0) - r.impulses(i - 1, 0)) / (2 * h), r.d_impulses(i, 0), 2.5e-4);
   }
   // Every point satisfies the linkage constraints (Newton's tolerance).
@@ -94,8 +94,9 @@ void expect_optimum_matches_sweep(const std::string& text, bool maximize, double
     sensitivity::ObjectiveScratch scratch(objective);
     double best = maximize ? -INFINITY : INFINITY, best_x = 0;
     for (Eigen::Index i = 0; i < grid.values.size(); ++i) {
-      const double f = sensitivity::objective_value(objective, scratch, grid.u_after.row(i).transpose(),
-                                                    grid.impulses.row(i).transpose(), grid.energy(i, 0), grid.energy(i, 1));
+      const double f =
+          sensitivity::objective_value(objective, scratch, grid.u_after.row(i).transpose(),
+                                       grid.impulses.row(i).transpose(), grid.energy(i, 0), grid.energy(i, 1));
       if (maximize ? f > best : f < best) best = f, best_x = grid.values[i];
     }
     const double h = (to - from) / 4000;
@@ -140,10 +141,13 @@ TEST(Optimize, ObjectiveOfImpulseAndEnergiesHasTheChainRuleGradient) {
 TEST(Errors, RangesVariablesAndObjectivesSayWhatIsExpected) {
   const DesignStudy s = fourbar();
   auto range = [](const std::string& t, bool count) { return [=] { sensitivity::parse_range(t, "--vary", count); }; };
-  EXPECT_NE(error_of(range("q1=0:1.2", true)).find("--vary q1=0:1.2: wrong number of ':'-separated fields; expected NAME=FROM:TO:COUNT"), std::string::npos);
+  EXPECT_NE(error_of(range("q1=0:1.2", true))
+                .find("--vary q1=0:1.2: wrong number of ':'-separated fields; expected NAME=FROM:TO:COUNT"),
+            std::string::npos);
   EXPECT_NE(error_of(range("q1=1:0:10", true)).find("FROM must be less than TO"), std::string::npos);
   EXPECT_NE(error_of(range("q1=0:x:10", true)).find("TO 'x' is not a finite number"), std::string::npos);
-  EXPECT_NE(error_of(range("q1=0:1:1", true)).find("COUNT must be a whole number of grid points, at least 2"), std::string::npos);
+  EXPECT_NE(error_of(range("q1=0:1:1", true)).find("COUNT must be a whole number of grid points, at least 2"),
+            std::string::npos);
   EXPECT_NE(error_of(range("q1=0:1:2.5", true)).find("COUNT must be a whole number"), std::string::npos);
   EXPECT_NE(error_of(range("0:1:5", true)).find("no variable name before '='"), std::string::npos);
   auto var = [&](const std::string& name) {
@@ -160,13 +164,15 @@ TEST(Errors, RangesVariablesAndObjectivesSayWhatIsExpected) {
   const sensitivity::Objective u3(s.system, s.problem, "u3", "--maximize");
   sensitivity::OptimizeOptions o;
   o.algorithm = "bfgs";
-  EXPECT_NE(error_of([&] { sensitivity::optimize(s.system, s.problem, s.tangents, s.state, u3, {{q1, 0, 1}}, o); })
-                .find("unknown algorithm 'bfgs'; expected slsqp or mma"),
+  EXPECT_NE(error_of([&] {
+              sensitivity::optimize(s.system, s.problem, s.tangents, s.state, u3, {{q1, 0, 1}}, o);
+            }).find("unknown algorithm 'bfgs'; expected slsqp or mma"),
             std::string::npos);
   // No assembly exists with a rocker this long (L3 = 8 > L1 + L2 + L4): the sweep says where.
   const auto& L3 = sensitivity::state_variable(s.system, s.tangents, s.variables, "L3", "--vary");
   const sensitivity::Range far{"L3", 8.0, 9.0, 5};
-  const std::string no_assembly = error_of([&] { sensitivity::sweep(s.system, s.problem, s.tangents, s.state, L3, far, 1, false); });
+  const std::string no_assembly =
+      error_of([&] { sensitivity::sweep(s.system, s.problem, s.tangents, s.state, L3, far, 1, false); });
   EXPECT_NE(no_assembly.find("sweep at L3 = "), std::string::npos) << no_assembly;
   EXPECT_NE(no_assembly.find("could not be solved for [q2, q3]"), std::string::npos) << no_assembly;
 }

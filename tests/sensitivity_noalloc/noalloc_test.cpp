@@ -3,8 +3,8 @@
 // Jacobian evaluation. The allocation counting is the interposition of
 // tests/noalloc (global new/delete and malloc replaced); alone in its test program for that reason.
 #include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/sensitivity/move.hpp"
 #include "kanedyn/kanedyn.hpp"
+#include "kanedyn/sensitivity/move.hpp"
 #include "kanedyn/sensitivity/sweep.hpp"
 
 #include "../support/allocation_counter.hpp"

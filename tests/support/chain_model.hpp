@@ -13,13 +13,15 @@ enum class ChainAngles { relative, absolute };
 // angle of link i from the x axis (all frames children of N). State: every joint bent by 0.1 rad
 // (relative) and the first joint turning at 1 rad/s; the tip strikes a wall along -x.
 inline std::string chain_model(int n, ChainAngles angles, double restitution = 0.5) {
-  std::string y = "kanedyn: 1\nname: " + std::to_string(n) + "-link chain striking a wall\nparameters: {L: 1.0, m: 1.0}\n";
+  std::string y =
+      "kanedyn: 1\nname: " + std::to_string(n) + "-link chain striking a wall\nparameters: {L: 1.0, m: 1.0}\n";
   y += "coordinates: [";
   for (int i = 1; i <= n; ++i) y += (i > 1 ? ", q" : "q") + std::to_string(i);
   y += "]\nframes:\n  N: inertial\n";
   for (int i = 1; i <= n; ++i) {
     const std::string parent = angles == ChainAngles::relative && i > 1 ? "F" + std::to_string(i - 1) : "N";
-    y += "  F" + std::to_string(i) + ": {parent: " + parent + ", rotation: {axis: [0, 0, 1], angle: q" + std::to_string(i) + "}}\n";
+    y += "  F" + std::to_string(i) + ": {parent: " + parent + ", rotation: {axis: [0, 0, 1], angle: q" +
+         std::to_string(i) + "}}\n";
   }
   y += "points:\n  O: {fixed_in: N}\n  W: {from: O, position: [10, 0, 0], frame: N}\n";
   for (int i = 1; i <= n; ++i)
@@ -33,8 +35,8 @@ inline std::string chain_model(int n, ChainAngles angles, double restitution = 0
     y += (i > 1 ? ", q" : "q") + std::to_string(i) + ": " + std::to_string(q);
   }
   y += "}\n  speeds: {u1: 1}\n";  // relative: joint 1 turns; absolute: link 1 turns, the others still
-  y += "impulse:\n  impacts:\n    - {name: wall, points: [P" + std::to_string(n) + ", W], normal: [-1, 0, 0], restitution: " +
-       std::to_string(restitution) + "}\n";
+  y += "impulse:\n  impacts:\n    - {name: wall, points: [P" + std::to_string(n) +
+       ", W], normal: [-1, 0, 0], restitution: " + std::to_string(restitution) + "}\n";
   return y;
 }
 

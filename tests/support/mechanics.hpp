@@ -111,6 +111,8 @@ inline double max_diff(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return (a - b).cwiseAbs().maxCoeff();
 }
 
-inline Eigen::Matrix3d rot(int axis, double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::Unit(axis)).toRotationMatrix(); }
+inline Eigen::Matrix3d rot(int axis, double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
+}
 
 }  // namespace kanedyn::mech

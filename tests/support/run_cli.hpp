@@ -1,10 +1,10 @@
 // Runs the built kanedyn program (KANEDYN_CLI) for end-to-end tests.
 #pragma once
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 namespace kanedyn::testing_support {
 

@@ -38,8 +38,8 @@ Evaluation closed_loop(const Plant& plant, const Law& law, double t, const State
   const ControllerOutput c = evaluate(law, measure<Law>(t, q, w), controller_state_of(s));
   Evaluation e;
   e.u_B = saturate(plant, c.u_B);
-  const Eigen::Vector3d d = plant.disturbance.is_constant() ? plant.disturbance.constant
-                                                            : disturbance_torque(plant.disturbance, t, ws);
+  const Eigen::Vector3d d =
+      plant.disturbance.is_constant() ? plant.disturbance.constant : disturbance_torque(plant.disturbance, t, ws);
   const RigidBody& body = plant.body;
   e.rate[slot::eta] = -0.5 * q.eps.dot(w);
   e.rate.segment<3>(slot::eps) = 0.5 * (q.eta * w + q.eps.cross(w));

@@ -34,8 +34,8 @@ struct ControllerState {
   Eigen::Vector3d xi = Eigen::Vector3d::Zero();
 };
 struct ControllerOutput {
-  Eigen::Vector3d u_B;      // commanded torque, N m
-  ControllerState rate;     // d/dt of the controller state
+  Eigen::Vector3d u_B;   // commanded torque, N m
+  ControllerState rate;  // d/dt of the controller state
 };
 
 // 1. u = -kp ε - kd ω
@@ -93,10 +93,8 @@ inline ControllerOutput evaluate(const VelocityFreePi& c, const AttitudeMeasurem
 template <class Law>
 typename Law::Measurement measure(double t, const Quaternion& q_NB, const Eigen::Vector3d& w_NB_B) {
   const Quaternion& q_RB = q_NB;
-  if constexpr (std::is_same_v<typename Law::Measurement, AttitudeMeasurement>)
-    return AttitudeMeasurement{t, q_RB};
-  else
-    return FullStateMeasurement{t, q_RB, w_NB_B};
+  if constexpr (std::is_same_v<typename Law::Measurement, AttitudeMeasurement>) return AttitudeMeasurement{t, q_RB};
+  else return FullStateMeasurement{t, q_RB, w_NB_B};
 }
 
 // "full-state-pd", "full-state-pid", "velocity-free-pd", "velocity-free-pi".

@@ -14,9 +14,9 @@ double lyapunov(const RigidBody& body, const VelocityFreePd& law, const StateVec
 double lyapunov_rate(const VelocityFreePd& law, const StateVector& s);
 
 struct LyapunovCheck {
-  std::vector<double> V;     // at each sample of the run
-  double max_increase;       // max_k V[k+1] - V[k] (≤ 0 when V never increases)
-  bool nonincreasing;        // max_increase ≤ tolerance
+  std::vector<double> V;  // at each sample of the run
+  double max_increase;    // max_k V[k+1] - V[k] (≤ 0 when V never increases)
+  bool nonincreasing;     // max_increase ≤ tolerance
 };
 // tolerance: the integration error allowed per sample interval, in the units of V.
 LyapunovCheck check_lyapunov(const RigidBody& body, const VelocityFreePd& law, const Trajectory& run, double tolerance);

@@ -2,8 +2,8 @@
 // results do not depend on the number of threads, and every law sees the same cases.
 #pragma once
 
-#include "kanedyn/attitude/simulate.hpp"
 #include "kanedyn/attitude/metrics.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 
 #include <array>
 #include <cstdint>
@@ -17,22 +17,22 @@ struct MonteCarloSpec {
   long runs = 100;
   std::uint64_t seed = 1;
   std::array<double, 2> principal_moments{5, 60};  // uniform in [lo, hi], kg m², triangle inequality enforced
-  double max_rate = 0.05;          // each initial rate component uniform in ±max_rate, rad/s
-  double max_disturbance = 0.005;  // each constant disturbance component uniform in ±, N m
-  int threads = 0;                 // 0: std::thread::hardware_concurrency()
+  double max_rate = 0.05;                          // each initial rate component uniform in ±max_rate, rad/s
+  double max_disturbance = 0.005;                  // each constant disturbance component uniform in ±, N m
+  int threads = 0;                                 // 0: std::thread::hardware_concurrency()
 };
 
 struct MonteCarloCase {
-  Eigen::Matrix3d J_B;   // R diag(λ) Rᵀ with R uniform on SO(3)
-  Quaternion q0_NB;      // uniform on SO(3) (normalized 4-D Gaussian)
+  Eigen::Matrix3d J_B;  // R diag(λ) Rᵀ with R uniform on SO(3)
+  Quaternion q0_NB;     // uniform on SO(3) (normalized 4-D Gaussian)
   Eigen::Vector3d w0_NB_B;
   Eigen::Vector3d d_B;
 };
 MonteCarloCase random_case(const MonteCarloSpec& spec, long index);
 
 struct MonteCarloSample {
-  double lambda_max;     // largest principal moment of the case, kg m²
-  bool violates_bound;   // λ_max ≥ J_max of the law
+  double lambda_max;    // largest principal moment of the case, kg m²
+  bool violates_bound;  // λ_max ≥ J_max of the law
   Metrics metrics;
 };
 
@@ -45,7 +45,7 @@ std::vector<MonteCarloSample> monte_carlo(const Plant& base, const Controller& l
 struct MonteCarloStats {
   long runs = 0, converged = 0, violations = 0, converged_despite_violation = 0;
   double error_mean_deg = 0, error_median_deg = 0, error_p95_deg = 0, error_max_deg = 0;  // over converged runs
-  std::optional<double> settling_mean, settling_max;                                    // over converged runs
+  std::optional<double> settling_mean, settling_max;                                      // over converged runs
   double peak_torque_max = 0;
 };
 MonteCarloStats statistics(const std::vector<MonteCarloSample>& samples);

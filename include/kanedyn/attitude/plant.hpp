@@ -16,9 +16,9 @@
 namespace kanedyn::attitude {
 
 struct RigidBody {
-  Eigen::Matrix3d J_B;      // central inertia, components in B, kg m²
+  Eigen::Matrix3d J_B;  // central inertia, components in B, kg m²
   Eigen::Matrix3d J_B_inv;
-  double lambda_max;        // largest principal moment, kg m²
+  double lambda_max;  // largest principal moment, kg m²
 };
 // Throws kanedyn::Error unless J_B is symmetric (to 1e-9 relative) and positive definite.
 RigidBody make_rigid_body(const Eigen::Matrix3d& J_B);
@@ -27,7 +27,7 @@ RigidBody make_rigid_body(const Eigen::Matrix3d& J_B);
 struct Disturbance {
   Eigen::Vector3d constant = Eigen::Vector3d::Zero();
   Eigen::Vector3d amplitude = Eigen::Vector3d::Zero();
-  double frequency = 0;                            // rad/s
+  double frequency = 0;                             // rad/s
   Eigen::Vector3d phase = Eigen::Vector3d::Zero();  // rad
   std::shared_ptr<const compile::Tape> expression;  // inputs: t; outputs: 3 torque components
   bool is_constant() const { return amplitude.isZero() && !expression; }

@@ -13,8 +13,8 @@
 namespace kanedyn::attitude {
 
 struct Quaternion {
-  double eta = 1.0;                                // scalar part, cos(θ/2)
-  Eigen::Vector3d eps = Eigen::Vector3d::Zero();   // vector part, sin(θ/2) n
+  double eta = 1.0;                               // scalar part, cos(θ/2)
+  Eigen::Vector3d eps = Eigen::Vector3d::Zero();  // vector part, sin(θ/2) n
 };
 
 Quaternion operator*(const Quaternion& p, const Quaternion& q);  // Hamilton product p ⊗ q
@@ -57,7 +57,7 @@ std::array<double, 4> to_components(const Quaternion& q, ScalarPosition scalar);
 // "zyx" (yaw, pitch, roll): q_NB = q_z(a0) ⊗ q_y(a1) ⊗ q_x(a2), i.e. R_NB = Rz(a0) Ry(a1) Rx(a2).
 // The extrinsic sequence "abc" with angles (α, β, γ) is the intrinsic "cba" with (γ, β, α).
 struct EulerSequence {
-  std::array<int, 3> axes;  // 0 = x, 1 = y, 2 = z
+  std::array<int, 3> axes;                            // 0 = x, 1 = y, 2 = z
   bool proper() const { return axes[0] == axes[2]; }  // Euler (zxz, ...) rather than Tait–Bryan
 };
 // Accepts the 12 valid names (case-insensitive); throws kanedyn::Error otherwise.

@@ -3,9 +3,9 @@
 // line and column, the offending key and what was expected.
 #pragma once
 
-#include "kanedyn/attitude/simulate.hpp"
 #include "kanedyn/attitude/metrics.hpp"
 #include "kanedyn/attitude/monte_carlo.hpp"
+#include "kanedyn/attitude/simulate.hpp"
 
 #include <string>
 #include <vector>

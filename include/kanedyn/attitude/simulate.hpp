@@ -33,7 +33,7 @@ struct Trajectory {
   double effort = 0;            // ∫ |u| dt (trapezoid over integrator steps), N m s
   double max_norm_drift = 0;    // max over steps of | |q| - 1 | before renormalization
   long steps = 0;
-  long rhs_evaluations = 0;     // closed-loop right-hand sides the integrator asked for
+  long rhs_evaluations = 0;  // closed-loop right-hand sides the integrator asked for
 };
 
 Trajectory simulate(const Plant& plant, const Controller& law, const StateVector& s0, const IntegratorOptions& o,

@@ -11,8 +11,31 @@
 namespace kanedyn::compile {
 
 enum class Op : std::uint8_t {
-  add, sub, mul, div, neg, square, cube, recip, powi, pow,
-  sqrt, rsqrt, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, abs
+  add,
+  sub,
+  mul,
+  div,
+  neg,
+  square,
+  cube,
+  recip,
+  powi,
+  pow,
+  sqrt,
+  rsqrt,
+  sin,
+  cos,
+  tan,
+  asin,
+  acos,
+  atan,
+  atan2,
+  sinh,
+  cosh,
+  tanh,
+  exp,
+  log,
+  abs
 };
 
 struct Instruction {

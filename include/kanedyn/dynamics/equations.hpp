@@ -25,11 +25,11 @@ namespace kanedyn::dynamics {
 struct SwitchRow {
   std::string name;
   bool holonomic = true;
-  int dependent = -1;       // speed eliminated when active; -1 (contacts): chosen at activation
-  int event = -1;           // event whose activate: lists it, or -1 for a contact
-  int contact = -1;         // contact whose resting constraint it is, or -1
-  std::size_t C = 0;        // dynamics tape: C row (nu), then c, g, and for holonomic rows f, df/dq (nq)
-  std::size_t jump_C = 0;   // jump tape: C row (nu), then c, then (holonomic rows) f
+  int dependent = -1;      // speed eliminated when active; -1 (contacts): chosen at activation
+  int event = -1;          // event whose activate: lists it, or -1 for a contact
+  int contact = -1;        // contact whose resting constraint it is, or -1
+  std::size_t C = 0;       // dynamics tape: C row (nu), then c, g, and for holonomic rows f, df/dq (nq)
+  std::size_t jump_C = 0;  // jump tape: C row (nu), then c, then (holonomic rows) f
 };
 
 class Equations {

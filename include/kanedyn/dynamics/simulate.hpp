@@ -19,7 +19,7 @@ struct Sample {
 };
 
 struct Result {
-  std::vector<Sample> samples;   // every output interval, the start and the end
+  std::vector<Sample> samples;  // every output interval, the start and the end
   std::vector<EventRecord> events;
   Sample final;
   double energy_initial = 0, energy_final = 0;

@@ -27,10 +27,10 @@ struct ImpactPair {
 };
 
 struct Applied {
-  std::string label;         // "impulse on P" / "angular impulse on B"
+  std::string label;  // "impulse on P" / "angular impulse on B"
   bool angular = false;
-  std::size_t index = 0;     // point index, or body index when angular
-  std::size_t value = 0;     // offset of the N components in the tape output
+  std::size_t index = 0;  // point index, or body index when angular
+  std::size_t value = 0;  // offset of the N components in the tape output
 };
 
 // One constraint row that starts to hold at the instant: C_i u + c_i = 0, C_i[r] at C + r * stride.

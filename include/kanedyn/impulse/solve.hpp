@@ -21,45 +21,45 @@ namespace kanedyn::impulse {
 
 struct Result {
   Method method = Method::nonminimal;
-  Eigen::VectorXd u_before, u_after;   // nu
-  Eigen::VectorXd impulses;            // per impact, lambda >= 0 compressive
-  Eigen::VectorXd constraint_impulses; // per activated constraint (multiplier of C u + c = 0)
+  Eigen::VectorXd u_before, u_after;    // nu
+  Eigen::VectorXd impulses;             // per impact, lambda >= 0 compressive
+  Eigen::VectorXd constraint_impulses;  // per activated constraint (multiplier of C u + c = 0)
   double kinetic_energy_before = 0, kinetic_energy_after = 0;
   // Nonminimal: T (nu x nu) and E (nu) of Eq. (29)-(32), E including the solved impact impulses,
   // so T u_after = E. Minimal: Q~ (p x p) and its right-hand side.
   Eigen::MatrixXd T;
   Eigen::VectorXd E;
-  double constraint_residual = 0;      // max |C u_after + c| over the constraints after the instant
-  std::vector<std::string> warnings;   // negative impact impulse, energy gain
+  double constraint_residual = 0;     // max |C u_after + c| over the constraints after the instant
+  std::vector<std::string> warnings;  // negative impact impulse, energy gain
 };
 
 // Scratch for one thread: the System's workspace plus the problem's own buffers.
 struct ImpulseWorkspace {
   ImpulseWorkspace(const kane::System& system, const Problem& problem);
 
-  kane::KinematicsWorkspace kin;                 // kinematics, Q                     (evaluate_kinematics, assemble_mass_matrix)
-  std::vector<double> slots;           // problem tape registers
-  Eigen::VectorXd out;                 // problem tape outputs
-  Eigen::MatrixXd C_all;               // (m + m_a) x nu, rows after the instant
+  kane::KinematicsWorkspace kin;  // kinematics, Q                     (evaluate_kinematics, assemble_mass_matrix)
+  std::vector<double> slots;      // problem tape registers
+  Eigen::VectorXd out;            // problem tape outputs
+  Eigen::MatrixXd C_all;          // (m + m_a) x nu, rows after the instant
   Eigen::VectorXd c_all;
-  kane::PartitionScratch partition;    // A, B of the constraints after the instant
-  Eigen::MatrixXd G;                   // nu x k: generalized impulse per unit lambda
-  Eigen::MatrixXd Rr;                  // k x nu: restitution rows (relative normal speed)
-  Eigen::VectorXd r0;                  // k: relative normal speed from explicit-time terms
-  Eigen::VectorXd I_applied;           // nu: generalized impulse of the applied impulses
-  Eigen::MatrixXd T;                   // nu x nu (nonminimal) or p x p (minimal)
-  Eigen::VectorXd E0;                  // right-hand side without the impact impulses
-  Eigen::MatrixXd H;                   // rows of T's system x k: impact impulse columns
+  kane::PartitionScratch partition;  // A, B of the constraints after the instant
+  Eigen::MatrixXd G;                 // nu x k: generalized impulse per unit lambda
+  Eigen::MatrixXd Rr;                // k x nu: restitution rows (relative normal speed)
+  Eigen::VectorXd r0;                // k: relative normal speed from explicit-time terms
+  Eigen::VectorXd I_applied;         // nu: generalized impulse of the applied impulses
+  Eigen::MatrixXd T;                 // nu x nu (nonminimal) or p x p (minimal)
+  Eigen::VectorXd E0;                // right-hand side without the impact impulses
+  Eigen::MatrixXd H;                 // rows of T's system x k: impact impulse columns
   Eigen::PartialPivLU<Eigen::MatrixXd> T_lu;
-  Eigen::MatrixXd TinvH, S;            // T^-1 H, k x k Schur complement
+  Eigen::MatrixXd TinvH, S;  // T^-1 H, k x k Schur complement
   Eigen::VectorXd TinvE, s_rhs, lambda;
   Eigen::PartialPivLU<Eigen::MatrixXd> S_lu;
-  Eigen::MatrixXd Nmat;                // nu x p null-space basis N (minimal)
-  Eigen::VectorXd b0;                  // nu: particular solution [0; B] (minimal)
-  Eigen::MatrixXd Jt;                  // 3 x p scratch: v~ of one point (minimal)
-  Eigen::VectorXd x;                   // solution of the T system
-  Eigen::VectorXd momentum_residual;   // nu: Q du - I_applied - G lambda (constraint impulses)
-  Eigen::VectorXd r_dep, mu;           // m: its dependent rows; the multipliers
+  Eigen::MatrixXd Nmat;               // nu x p null-space basis N (minimal)
+  Eigen::VectorXd b0;                 // nu: particular solution [0; B] (minimal)
+  Eigen::MatrixXd Jt;                 // 3 x p scratch: v~ of one point (minimal)
+  Eigen::VectorXd x;                  // solution of the T system
+  Eigen::VectorXd momentum_residual;  // nu: Q du - I_applied - G lambda (constraint impulses)
+  Eigen::VectorXd r_dep, mu;          // m: its dependent rows; the multipliers
 };
 
 // Solves the problem at `state` (q, t, parameters, and the speeds before the instant, which must
@@ -68,6 +68,7 @@ struct ImpulseWorkspace {
 Result solve(const kane::System& system, ImpulseWorkspace& ws, const kane::State& state, const Problem& problem);
 
 // The same, writing into an existing Result whose buffers are reused (no allocation once sized).
-void solve(const kane::System& system, ImpulseWorkspace& ws, const kane::State& state, const Problem& problem, Result& result);
+void solve(const kane::System& system, ImpulseWorkspace& ws, const kane::State& state, const Problem& problem,
+           Result& result);
 
 }  // namespace kanedyn::impulse

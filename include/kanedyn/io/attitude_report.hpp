@@ -25,7 +25,8 @@ void print_studies(std::ostream& os, const attitude::Scenario& scenario, const s
 // Long format: one row per (controller, sample).
 void write_csv(const std::string& path, const std::vector<attitude::Study>& studies);
 // Principal angle, ε, ω, torque, V (law 3) and integral state, the controllers overlaid.
-void plot_studies(const std::string& path, const attitude::Scenario& scenario, const std::vector<attitude::Study>& studies);
+void plot_studies(const std::string& path, const attitude::Scenario& scenario,
+                  const std::vector<attitude::Study>& studies);
 
 nlohmann::json monte_carlo_json(const attitude::MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports);
 void print_monte_carlo(std::ostream& os, const attitude::MonteCarloSpec& spec,

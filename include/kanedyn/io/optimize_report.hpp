@@ -16,8 +16,9 @@ namespace kanedyn::io {
 //  gradient_norm, projected_gradient_norm, evaluations, status}
 nlohmann::json optimize_json(const sensitivity::Objective& objective, const std::vector<sensitivity::Bound>& bounds,
                              const sensitivity::OptimizeOptions& options, const sensitivity::OptimizeResult& r);
-void print_optimize(std::ostream& os, const sensitivity::Objective& objective, const std::vector<sensitivity::Bound>& bounds,
-                    const sensitivity::OptimizeOptions& options, const sensitivity::OptimizeResult& r);
+void print_optimize(std::ostream& os, const sensitivity::Objective& objective,
+                    const std::vector<sensitivity::Bound>& bounds, const sensitivity::OptimizeOptions& options,
+                    const sensitivity::OptimizeResult& r);
 
 // One panel per search variable: the objective on `points` grid points across its bounds, the
 // other variables at the optimum (a sweep from r.state), and the optimum as a vertical line.

@@ -25,9 +25,9 @@ struct Panel {
 struct Figure {
   std::string title;
   std::vector<Panel> panels;
-  int columns = 1;    // panels fill rows of this many
-  int width = 0;      // pixels; 0: 560 per column
-  int height = 0;     // pixels; 0: 320 per row
+  int columns = 1;  // panels fill rows of this many
+  int width = 0;    // pixels; 0: 560 per column
+  int height = 0;   // pixels; 0: 320 per row
 };
 
 struct PlotOptions {

@@ -25,7 +25,7 @@ void print_event_log(std::ostream& os, const dynamics::Equations& eq, const dyna
 void print_summary(std::ostream& os, const dynamics::Equations& eq, const dynamics::Result& result);
 
 // One panel per signal (a column name of the CSV) against t; default: the coordinates.
-void plot_signals(const dynamics::Equations& eq, const dynamics::Result& result, const std::vector<std::string>& signals,
-                  const std::string& output);
+void plot_signals(const dynamics::Equations& eq, const dynamics::Result& result,
+                  const std::vector<std::string>& signals, const std::string& output);
 
 }  // namespace kanedyn::io

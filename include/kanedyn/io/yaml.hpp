@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
-namespace YAML { class Node; }
+namespace YAML {
+class Node;
+}
 
 namespace kanedyn::io {
 

@@ -23,7 +23,8 @@ void complete_dependent_speeds(const System& system, const KinematicsWorkspace& 
 
 // The reason C_D is singular, as a message: redundant rows, or a bad choice of dependent speeds
 // (with a choice that works).
-std::string diagnose_singular_constraints(const Eigen::Ref<const Eigen::MatrixXd>& C, const ConstraintPartition& partition,
+std::string diagnose_singular_constraints(const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                          const ConstraintPartition& partition,
                                           const std::vector<std::string>& speed_names);
 
 }  // namespace kanedyn::kane

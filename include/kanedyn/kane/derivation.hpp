@@ -42,16 +42,16 @@ struct BodyKinematics {
 struct Derivation {
   symbolic::Graph graph;
   std::size_t nq = 0, nu = 0;
-  std::vector<std::vector<GiNaC::ex>> W;  // nq x nu
-  std::vector<GiNaC::ex> X;               // nq
-  std::vector<GiNaC::ex> holonomic;       // f(q, t), m_h
+  std::vector<std::vector<GiNaC::ex>> W;                   // nq x nu
+  std::vector<GiNaC::ex> X;                                // nq
+  std::vector<GiNaC::ex> holonomic;                        // f(q, t), m_h
   std::vector<std::vector<GiNaC::ex>> holonomic_jacobian;  // df/dq, m_h x nq
-  std::vector<std::vector<GiNaC::ex>> C;  // m x nu: holonomic rows, then nonholonomic rows
-  std::vector<GiNaC::ex> c;               // m
+  std::vector<std::vector<GiNaC::ex>> C;                   // m x nu: holonomic rows, then nonholonomic rows
+  std::vector<GiNaC::ex> c;                                // m
   std::vector<std::string> constraint_names;
-  std::vector<FrameKinematics> frames;    // as Description::frames
-  std::vector<PointKinematics> points;    // as Description::points
-  std::vector<BodyKinematics> bodies;     // as Description::bodies
+  std::vector<FrameKinematics> frames;  // as Description::frames
+  std::vector<PointKinematics> points;  // as Description::points
+  std::vector<BodyKinematics> bodies;   // as Description::bodies
 };
 
 Derivation derive(const model::Description& d);

@@ -20,16 +20,16 @@ namespace kanedyn::kane {
 // Where a point's or body's compiled quantities sit in the kinematic output buffer, and which
 // speeds can move it at all (structural sparsity used by the mass-matrix assembly).
 struct PointLayout {
-  std::size_t J = 0;          // 3 x nu partial velocities (column-major), N components
-  std::size_t v_t = 0;        // 3: velocity remainder (explicit time, X)
+  std::size_t J = 0;                            // 3 x nu partial velocities (column-major), N components
+  std::size_t v_t = 0;                          // 3: velocity remainder (explicit time, X)
   std::size_t first_speed = 0, last_speed = 0;  // nonzero columns lie in [first, last)
 };
 struct BodyLayout {
-  std::size_t point = 0;      // mass center (index into points)
-  std::size_t Wb = 0;         // 3 x nu partial angular velocities, body components
-  std::size_t w_t = 0;        // 3: angular velocity remainder, body components
-  std::size_t R_NB = 0;       // 9: rotation (column-major)
-  std::size_t mass = 0, inertia = 0;  // 1 and 9 (column-major, body components)
+  std::size_t point = 0;                        // mass center (index into points)
+  std::size_t Wb = 0;                           // 3 x nu partial angular velocities, body components
+  std::size_t w_t = 0;                          // 3: angular velocity remainder, body components
+  std::size_t R_NB = 0;                         // 9: rotation (column-major)
+  std::size_t mass = 0, inertia = 0;            // 1 and 9 (column-major, body components)
   std::size_t first_speed = 0, last_speed = 0;  // support of the partial angular velocities
 };
 struct ParticleLayout {
@@ -95,9 +95,9 @@ struct State {
 
 // u_D = A u_I + B (Eq. 17) and the factorization it came from.
 struct PartitionScratch {
-  Eigen::MatrixXd C_D, C_I;  // m x m, m x (nu - m): C split by dependent / independent columns
-  Eigen::MatrixXd A;         // m x (nu - m)
-  Eigen::VectorXd B;         // m
+  Eigen::MatrixXd C_D, C_I;                 // m x m, m x (nu - m): C split by dependent / independent columns
+  Eigen::MatrixXd A;                        // m x (nu - m)
+  Eigen::VectorXd B;                        // m
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // of C_D
   void resize(Eigen::Index m, Eigen::Index nu);
 };
@@ -106,16 +106,16 @@ struct PartitionScratch {
 struct KinematicsWorkspace {
   explicit KinematicsWorkspace(const System& system);
 
-  Eigen::VectorXd inputs;          // [q | t | parameters]               (evaluate_kinematics)
-  std::vector<double> kin_slots;   // kinematic tape registers            (evaluate_kinematics)
-  std::vector<double> hol_slots;   // holonomic tape registers            (configuration)
-  Eigen::VectorXd kin;             // kinematic outputs, System layout    (evaluate_kinematics)
-  Eigen::VectorXd hol;             // f then df/dq                       (configuration)
-  Eigen::MatrixXd Q;               // nu x nu generalized mass matrix      (assemble_mass_matrix)
-  PartitionScratch constraints;    // A, B of u_D = A u_I + B               (partition_constraints)
-  Eigen::MatrixXd F_s;             // m_h x m_h: df/dq of the solved coordinates (configuration)
+  Eigen::VectorXd inputs;                       // [q | t | parameters]               (evaluate_kinematics)
+  std::vector<double> kin_slots;                // kinematic tape registers            (evaluate_kinematics)
+  std::vector<double> hol_slots;                // holonomic tape registers            (configuration)
+  Eigen::VectorXd kin;                          // kinematic outputs, System layout    (evaluate_kinematics)
+  Eigen::VectorXd hol;                          // f then df/dq                       (configuration)
+  Eigen::MatrixXd Q;                            // nu x nu generalized mass matrix      (assemble_mass_matrix)
+  PartitionScratch constraints;                 // A, B of u_D = A u_I + B               (partition_constraints)
+  Eigen::MatrixXd F_s;                          // m_h x m_h: df/dq of the solved coordinates (configuration)
   Eigen::PartialPivLU<Eigen::MatrixXd> F_s_lu;  //                         (configuration)
-  Eigen::VectorXd f, dq, q_trial;  // m_h, m_h, nq                         (configuration)
+  Eigen::VectorXd f, dq, q_trial;               // m_h, m_h, nq                         (configuration)
 };
 
 // Copies (q, t, parameters) into ws.inputs, the input vector of every tape.
@@ -129,7 +129,8 @@ Eigen::Map<const Eigen::MatrixXd> W(const System& s, const KinematicsWorkspace& 
 Eigen::Map<const Eigen::VectorXd> X(const System& s, const KinematicsWorkspace& ws);
 Eigen::Map<const Eigen::MatrixXd> C(const System& s, const KinematicsWorkspace& ws);
 Eigen::Map<const Eigen::VectorXd> c(const System& s, const KinematicsWorkspace& ws);
-Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> J(const System& s, const KinematicsWorkspace& ws, std::size_t point);
+Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> J(const System& s, const KinematicsWorkspace& ws,
+                                                             std::size_t point);
 Eigen::Map<const Eigen::Vector3d> v_t(const System& s, const KinematicsWorkspace& ws, std::size_t point);
 
 // Q = sum over particles m J^T J + over bodies (m Jc^T Jc + Wb^T I Wb), from ws.kin into ws.Q.

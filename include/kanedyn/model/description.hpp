@@ -33,11 +33,11 @@ struct Vector {
 struct Rotation {
   enum class Type { axis_angle, sequence, quaternion };
   Type type = Type::axis_angle;
-  std::array<double, 3> axis{};  // axis_angle: unit axis, components in the parent frame
-  Expr angle;                    // axis_angle
-  bool space_fixed = false;      // sequence: body- (false) or space- (true)
-  std::array<int, 3> axes{};     // sequence: 0-based axis numbers, e.g. {0, 1, 2} for 123
-  std::array<Expr, 3> angles;    // sequence
+  std::array<double, 3> axis{};    // axis_angle: unit axis, components in the parent frame
+  Expr angle;                      // axis_angle
+  bool space_fixed = false;        // sequence: body- (false) or space- (true)
+  std::array<int, 3> axes{};       // sequence: 0-based axis numbers, e.g. {0, 1, 2} for 123
+  std::array<Expr, 3> angles;      // sequence
   std::array<Expr, 4> quaternion;  // quaternion: e0 (scalar), e1, e2, e3
   Location where;
 };
@@ -90,10 +90,10 @@ struct SpeedDefinition {
   enum class Type { expression, angular_velocity, velocity };
   std::string name;
   Type type = Type::expression;
-  Expr expr;                        // expression
-  std::string target;               // angular_velocity: a body or frame; velocity: a point
-  std::string frame;                // frame of the axis components (inertial when empty)
-  std::array<double, 3> axis{};     // unit axis
+  Expr expr;                     // expression
+  std::string target;            // angular_velocity: a body or frame; velocity: a point
+  std::string frame;             // frame of the axis components (inertial when empty)
+  std::array<double, 3> axis{};  // unit axis
   Location where;
 };
 
@@ -191,7 +191,7 @@ struct SimulateSpec {
   double output = 0;  // sample interval of the time series; 0: duration / 1000
   integrate::Method method = integrate::Method::bdf;
   double rtol = 1e-8, atol = 1e-10;
-  double step = 0;    // rk4 step; 0: output / 10
+  double step = 0;                  // rk4 step; 0: output / 10
   std::vector<std::string> active;  // names of events' constraints that are in force at the start
   std::vector<Contact> contacts;
   std::vector<Event> events;
@@ -213,7 +213,7 @@ struct Description {
   std::vector<GiNaC::symbol> coordinates;  // q
   std::vector<GiNaC::symbol> rates;        // q'
   std::vector<std::string> speed_names;
-  std::vector<GiNaC::symbol> speeds;       // u
+  std::vector<GiNaC::symbol> speeds;  // u
 
   // Exactly one of these describes how speeds and rates relate:
   std::vector<SpeedDefinition> speed_definitions;  // `speeds:` u = Y q' + Z

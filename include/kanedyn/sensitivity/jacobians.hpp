@@ -42,9 +42,9 @@ const Variable& find_variable(const std::vector<Variable>& variables, const std:
                               const std::string& context);
 
 struct Jacobians {
-  impulse::Result result;             // the solve the derivatives are taken at
-  Eigen::MatrixXd d_speeds_after;     // nu x nv
-  Eigen::MatrixXd d_impulses;         // k x nv
+  impulse::Result result;                                              // the solve the derivatives are taken at
+  Eigen::MatrixXd d_speeds_after;                                      // nu x nv
+  Eigen::MatrixXd d_impulses;                                          // k x nv
   Eigen::RowVectorXd d_kinetic_energy_before, d_kinetic_energy_after;  // nv
   Eigen::MatrixXd d_speeds_d_generalized_impulse;    // nu x nu: d u2 / d I (I the holonomic generalized impulse)
   Eigen::MatrixXd d_impulses_d_generalized_impulse;  // k x nu
@@ -53,30 +53,31 @@ struct Jacobians {
 // Scratch for one thread; sized for up to max_variables variables at a time.
 struct SensitivityWorkspace {
   SensitivityWorkspace(const kane::System& system, const impulse::Problem& problem, const Tangents& tangents,
-            std::size_t max_variables);
+                       std::size_t max_variables);
 
   impulse::ImpulseWorkspace impulse;
-  std::vector<double> slots;     // tangent tape registers
-  Eigen::MatrixXd D;             // rows x bases: partial derivatives
-  Eigen::MatrixXd chain;         // bases x nv: d base / d variable (solved coordinates follow)
-  Eigen::MatrixXd dK;            // rows x nv: total derivative of each quantity along each variable
-  Eigen::MatrixXd F_s, F_rhs;    // m_h x m_h, m_h x nv
+  std::vector<double> slots;   // tangent tape registers
+  Eigen::MatrixXd D;           // rows x bases: partial derivatives
+  Eigen::MatrixXd chain;       // bases x nv: d base / d variable (solved coordinates follow)
+  Eigen::MatrixXd dK;          // rows x nv: total derivative of each quantity along each variable
+  Eigen::MatrixXd F_s, F_rhs;  // m_h x m_h, m_h x nv
   Eigen::PartialPivLU<Eigen::MatrixXd> F_lu;
-  Eigen::MatrixXd du1;           // nu x nv: speeds before
-  Eigen::MatrixXd a, b, cc;      // right-hand sides: nu x nv, m x nv, k x nv
-  Eigen::MatrixXd y, w, Sw;      // reduced solve scratch
+  Eigen::MatrixXd du1;                       // nu x nv: speeds before
+  Eigen::MatrixXd a, b, cc;                  // right-hand sides: nu x nv, m x nv, k x nv
+  Eigen::MatrixXd y, w, Sw;                  // reduced solve scratch
   Eigen::MatrixXd F_sol, b_sol, z, dlambda;  // solutions (never in place)
-  Eigen::MatrixXd dC;            // m x nu
+  Eigen::MatrixXd dC;                        // m x nu
   Eigen::VectorXd dc, mu, r, rD, v, tmp_m0, tmp_m0_sol;
-  Eigen::MatrixXd dG;            // nu x k
-  Eigen::VectorXd q_saved;       // move_state: configuration to fall back to
-  std::vector<double> from;      // move_state: variables' previous values
+  Eigen::MatrixXd dG;        // nu x k
+  Eigen::VectorXd q_saved;   // move_state: configuration to fall back to
+  std::vector<double> from;  // move_state: variables' previous values
 };
 
 // Solves the problem at `state` (as impulse::solve) and differentiates the result with respect to
 // each of `variables`. state.u must satisfy the constraints in force before the instant, and
 // state.q the holonomic constraints. No allocation once `out` and `ws` are sized.
-void jacobians(const kane::System& system, SensitivityWorkspace& ws, const kane::State& state, const impulse::Problem& problem,
-               const Tangents& tangents, std::span<const Variable> variables, Jacobians& out);
+void jacobians(const kane::System& system, SensitivityWorkspace& ws, const kane::State& state,
+               const impulse::Problem& problem, const Tangents& tangents, std::span<const Variable> variables,
+               Jacobians& out);
 
 }  // namespace kanedyn::sensitivity

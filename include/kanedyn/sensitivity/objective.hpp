@@ -20,7 +20,7 @@ class Objective {
 
   const std::string& text() const { return text_; }
   std::size_t num_inputs() const { return tape_.num_inputs(); }  // nu speeds, k impulses, 3 energies
-  const compile::Tape& tape() const { return tape_; }           // outputs: value, then d/d input
+  const compile::Tape& tape() const { return tape_; }            // outputs: value, then d/d input
 
  private:
   std::string text_;
@@ -34,7 +34,8 @@ struct ObjectiveScratch {
 };
 
 // The objective at given exit speeds, impulses and kinetic energies (before, after).
-double objective_value(const Objective& objective, ObjectiveScratch& scratch, const Eigen::Ref<const Eigen::VectorXd>& u_after,
+double objective_value(const Objective& objective, ObjectiveScratch& scratch,
+                       const Eigen::Ref<const Eigen::VectorXd>& u_after,
                        const Eigen::Ref<const Eigen::VectorXd>& impulses, double energy_before, double energy_after);
 
 // The objective at J.result and its gradient (one entry per variable J was taken for).

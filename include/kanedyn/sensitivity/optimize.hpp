@@ -25,14 +25,14 @@ struct OptimizeOptions {
 };
 
 struct OptimizeResult {
-  std::vector<double> x;            // per bound, the optimum
+  std::vector<double> x;  // per bound, the optimum
   double objective = 0;
-  Eigen::VectorXd gradient;         // d objective / d variable at the optimum
+  Eigen::VectorXd gradient;  // d objective / d variable at the optimum
   double gradient_norm = 0;
   double projected_gradient_norm = 0;  // without the components held by an active bound
   int evaluations = 0;
-  std::string status;               // NLopt's reason for stopping
-  kane::State state;                // at the optimum
+  std::string status;  // NLopt's reason for stopping
+  kane::State state;   // at the optimum
 };
 
 // Starts from `state` (values clamped into the bounds). Throws kanedyn::Error for an unknown

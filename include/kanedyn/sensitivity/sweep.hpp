@@ -24,14 +24,15 @@ Range parse_range(const std::string& text, const std::string& option, bool with_
 // independent speed before. Throws kanedyn::Error naming what `name` is instead (a solved
 // coordinate, a restitution, unknown: with the nearest name) and what is expected.
 const Variable& state_variable(const kane::System& system, const Tangents& tangents,
-                               const std::vector<Variable>& variables, const std::string& name, const std::string& option);
+                               const std::vector<Variable>& variables, const std::string& name,
+                               const std::string& option);
 
 struct SweepResult {
   Variable variable;
-  Eigen::VectorXd values;                      // n grid values
-  Eigen::MatrixXd q, u_after, impulses;        // n x nq, n x nu, n x k
-  Eigen::MatrixXd energy;                      // n x 2: before, after
-  Eigen::MatrixXd d_u_after, d_impulses;       // n x nu, n x k, along the variable (with derivatives)
+  Eigen::VectorXd values;                 // n grid values
+  Eigen::MatrixXd q, u_after, impulses;   // n x nq, n x nu, n x k
+  Eigen::MatrixXd energy;                 // n x 2: before, after
+  Eigen::MatrixXd d_u_after, d_impulses;  // n x nu, n x k, along the variable (with derivatives)
 };
 
 SweepResult sweep(const kane::System& system, const impulse::Problem& problem, const Tangents& tangents,

@@ -39,7 +39,7 @@ class Graph {
  private:
   GiNaC::exset base_symbols(const GiNaC::ex& e) const;
   std::vector<Definition> defs_;
-  GiNaC::exmap index_;                    // intermediate symbol -> position in defs_ (as numeric)
+  GiNaC::exmap index_;                   // intermediate symbol -> position in defs_ (as numeric)
   std::vector<GiNaC::exmap> diff_memo_;  // per definition: base symbol -> derivative
   mutable GiNaC::exmap inline_memo_;
 };

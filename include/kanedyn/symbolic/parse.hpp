@@ -11,9 +11,9 @@ namespace kanedyn::symbolic {
 
 struct ParseContext {
   const SymbolTable* symbols = nullptr;
-  Location where;             // location of the expression's first character in its file
+  Location where;  // location of the expression's first character in its file
   KindMask allowed = kAnyKind;
-  std::string what;           // e.g. "holonomic constraint 2": used in messages about forbidden kinds
+  std::string what;  // e.g. "holonomic constraint 2": used in messages about forbidden kinds
 };
 
 // Grammar: sums and products of numbers, names, `name'` (the rate of a coordinate), function

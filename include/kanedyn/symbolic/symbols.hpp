@@ -21,7 +21,7 @@ constexpr KindMask kAnyKind = ~0u;
 struct Entry {
   GiNaC::ex value;  // a symbol, or the expression of a definition / constant
   Kind kind;
-  int index = -1;   // position within its kind (coordinate number, speed number, ...)
+  int index = -1;  // position within its kind (coordinate number, speed number, ...)
 };
 
 class SymbolTable {
