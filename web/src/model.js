@@ -302,8 +302,9 @@ export function parseDocument(raw) {
   need(raw.version === FORMAT_VERSION, '$.version', `expected ${FORMAT_VERSION}, got ${JSON.stringify(raw.version)}`);
   need(KINDS.includes(raw.kind), '$.kind', `expected one of ${KINDS.join(', ')}`);
   const model = parseModel(raw.model ?? {}, '$.model');
+  if (raw.kind === 'impulse')
+    need(raw.frames?.t?.length === 1, '$.frames.t', 'an impulse document holds exactly one sample');
   const frames = parseFrames(raw.frames, '$.frames', model);
-  if (raw.kind === 'impulse') need(frames.n === 1, '$.frames.t', 'an impulse document holds exactly one sample');
   const doc = {
     kind: raw.kind,
     title: raw.title === undefined ? model.name : str(raw.title, '$.title'),
