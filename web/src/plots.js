@@ -6,6 +6,21 @@ const PALETTE = ['#2e86de', '#d63031', '#20a040', '#8e44ad', '#e0701a', '#16a085
 
 export function color(i) { return PALETTE[i % PALETTE.length]; }
 
+// Tick labels that stay distinct for tiny ranges (a constraint residual at
+// rounding level would otherwise print as "0, 0, 0").
+export function tickLabel(v, step) {
+  if (v === 0) return '0';
+  const a = Math.abs(step || v);
+  if (a < 1e-3 || a >= 1e5) {
+    // Mantissa digits down to the tick step's decade.
+    const digits = Math.floor(Math.log10(Math.abs(v))) - Math.floor(Math.log10(a));
+    return v.toExponential(Math.max(0, Math.min(6, digits)));
+  }
+  return String(Number(v.toPrecision(6)));
+}
+
+const yValues = (_u, splits) => splits.map((v) => tickLabel(v, splits.length > 1 ? splits[1] - splits[0] : v));
+
 // Time-series chart: series = [{label, values}] over time `t`.
 export class TimePlot {
   constructor(parent, title, t, series, { yLabel = '', timeline = null } = {}) {
@@ -19,7 +34,7 @@ export class TimePlot {
       cursor: { drag: { x: true, y: false }, sync: { key: 'kanedyn' } },
       legend: { live: false },
       scales: { x: { time: false } },
-      axes: [{ label: 't [s]' }, { label: yLabel, size: 60 }],
+      axes: [{ label: 't [s]' }, { label: yLabel, size: 70, values: yValues }],
       series: [{ label: 't' }, ...series.map((s, i) => ({ label: s.label, stroke: color(i), width: 1.5, points: { show: false } }))],
     };
     this.plot = new uPlot(opts, [t, ...series.map((s) => s.values)], this.box);
@@ -77,7 +92,7 @@ export function scatterPlot(parent, mc, controllers) {
     height: 220,
     legend: { live: false },
     scales: { x: { time: false, range: [lo - pad, hi + pad] } },
-    axes: [{ label: 'largest principal moment [kg·m²]' }, { label: 'settling time [s]', size: 60 }],
+    axes: [{ label: 'largest principal moment [kg·m²]' }, { label: 'settling time [s]', size: 70, values: yValues }],
     series: [{ label: 'J' }, ...controllers.map((c, i) => ({ label: c, stroke: color(i), fill: color(i), paths: () => null, points: { show: true, size: 7 } }))],
     hooks: { draw: [jMaxLine] },
   }, [x, ...ys], box);

@@ -72,3 +72,10 @@ test('plot groups: chosen signals, then energy, then constraint residual', () =>
   delete raw.signal_units.energy;
   assert.deepEqual(plotGroups(parseDocument(raw)).map((g) => g.names), [['theta', 'omega'], ['constraint_residual']]);
 });
+
+test('tick labels stay distinct at rounding-level ranges', async () => {
+  const { tickLabel } = await import('../../src/plots.js');
+  assert.deepEqual([0, 5e-17, 1e-16, 1.5e-16].map((v) => tickLabel(v, 5e-17)), ['0', '5e-17', '1.0e-16', '1.5e-16']);
+  assert.deepEqual([0.25, 0.5, 1].map((v) => tickLabel(v, 0.25)), ['0.25', '0.5', '1']);
+  assert.equal(tickLabel(2e5, 1e5), '2e+5');
+});
