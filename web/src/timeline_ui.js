@@ -36,7 +36,7 @@ export function buildTimelineUI(parent, timeline) {
   const span = timeline.t1 - timeline.t0;
   const frac = (t) => (span > 0 ? (t - timeline.t0) / span : 0);
   for (const e of timeline.events) {
-    const m = el('button', `kd-event kd-event-${e.kind}`);
+    const m = el('button', `kd-event kd-event-${e.kind.replace(/[^A-Za-z0-9_-]/g, '_')}`);
     m.type = 'button';
     m.style.left = `${100 * frac(e.t)}%`;
     m.title = `${e.name} (${e.kind}) at t = ${e.t} s`;

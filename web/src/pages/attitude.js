@@ -5,7 +5,7 @@
 import * as THREE from 'three';
 import { SceneView, setPose, axes, mat, arrow, COLORS } from '../scene.js';
 import { TimePlot, scatterPlot, color } from '../plots.js';
-import { layout, animate, div } from './common.js';
+import { layout, animate, legend } from './common.js';
 import { arrowScale } from './impulse.js';
 
 // Distance between neighbouring bodies along x: the body's largest size
@@ -71,10 +71,7 @@ export function attitudePage(app, doc) {
   const plots = [];
   const { timeline, hook } = animate(doc, view, bottom, (t, i) => { pose(i); plots.forEach((p) => p.setTime(t)); });
   const series = (f) => att.controllers.map((c) => ({ label: c.name, values: f(c) }));
-  const legend = div('kd-legend');
-  legend.innerHTML = att.controllers.map((c, k) => `<span class="kd-swatch" style="background:${color(k)}"></span>${c.name}`).join(' ')
-    + ' · faded axes: target frame T · purple: torque';
-  side.append(legend);
+  side.append(legend([...names.map((n, k) => [color(k), n]), [null, '· faded axes: target frame T · purple: torque']]));
   plots.push(new TimePlot(side, 'attitude error', doc.t, series((c) => c.error), { yLabel: 'rad', timeline }));
   plots.push(new TimePlot(side, 'torque |τ|', doc.t, series((c) => norms3(c.torque_N)), { yLabel: 'N·m', timeline }));
   plots.push(new TimePlot(side, 'Lyapunov function V', doc.t, series((c) => c.V), { timeline }));

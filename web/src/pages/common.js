@@ -22,6 +22,21 @@ export function layout(app, doc, subtitle) {
   return { scene, side, bottom };
 }
 
+// Legend of [css colour or null, text] entries; names stay text, never HTML.
+export function legend(entries) {
+  const box = div('kd-legend');
+  for (const [colour, text] of entries) {
+    if (colour) {
+      const sw = document.createElement('span');
+      sw.className = 'kd-swatch';
+      sw.style.background = colour;
+      box.append(sw);
+    }
+    box.append(document.createTextNode(`${text} `));
+  }
+  return box;
+}
+
 export function div(cls) {
   const d = document.createElement('div');
   d.className = cls;

@@ -2,7 +2,7 @@
 // of every point before and after, impulse vectors at the contacts, and the
 // table of speeds, impulses and energy.
 import { SceneView, arrow, COLORS } from '../scene.js';
-import { layout, animate, sceneHooks, div } from './common.js';
+import { layout, animate, sceneHooks, legend } from './common.js';
 import { pointAt } from '../model.js';
 
 // Arrow lengths: the largest vector of a kind is drawn 0.4 of the scene size,
@@ -29,11 +29,8 @@ export function impulsePage(app, doc) {
   for (const c of imp.impulses) view.root.add(arrow(pointAt(doc, c.point, 0), c.P_N, COLORS.impulse, pScale));
   for (const c of imp.impulses) view.flash(pointAt(doc, c.point, 0));
 
-  const legend = div('kd-legend');
-  legend.innerHTML = '<span class="kd-swatch" style="background:#2e86de"></span>velocity before '
-    + '<span class="kd-swatch" style="background:#d63031"></span>velocity after '
-    + '<span class="kd-swatch" style="background:#20a040"></span>impulse';
-  side.append(legend);
+  const css = (c) => `#${c.toString(16).padStart(6, '0')}`;
+  side.append(legend([[css(COLORS.before), 'velocity before'], [css(COLORS.after), 'velocity after'], [css(COLORS.impulse), 'impulse']]));
   side.append(table('generalized speeds', ['speed', 'before', 'after', 'jump'],
     imp.speeds.map((s) => [s.name, fmt(s.before), fmt(s.after), fmt(s.after - s.before)])));
   side.append(table('impulses at the contacts (N components)', ['contact', 'point', 'P_x', 'P_y', 'P_z', '|P|'],

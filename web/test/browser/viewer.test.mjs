@@ -158,3 +158,30 @@ test('a 10 000-sample run: load time and frame rate (reported, not asserted)', a
   t.diagnostic(report);
   assert.ok(fps > 0, 'the page renders while playing');
 });
+
+test('hostile names stay text: no script end, no markup', async () => {
+  const raw = fixture('attitude');
+  const evil = '<img src=x onerror="window.pwned=1"></script><script>window.pwned=2</script><!--';
+  raw.title = evil;
+  raw.attitude.controllers[0].name = evil;
+  raw.attitude.monte_carlo.runs.forEach((run) => { if (run.controller === 'PD') run.controller = evil; });
+  raw.events[0].name = evil;
+  raw.events[0].kind = evil;
+  const r = await open(browser, writePage('hostile', raw));
+  await clean(r);
+  const { page } = r;
+  assert.equal(await page.evaluate(() => window.pwned ?? null), null);
+  assert.equal(await page.evaluate(() => document.querySelectorAll('img').length), 0);
+  assert.equal(await page.evaluate(() => document.querySelector('h1').textContent), evil);
+  assert.ok((await page.evaluate(() => document.querySelector('.kd-legend').textContent)).includes(evil));
+  assert.deepEqual((await page.evaluate(() => window.kanedynViewer.events())).map((e) => e.name), [evil]);
+});
+
+test('a refused document shows its fault and logs one console error', async () => {
+  const raw = fixture('pendulum');
+  raw.frames.points.P.pop();
+  const r = await open(browser, writePage('refused', raw));
+  assert.equal(r.problems.length, 1);
+  assert.match(r.problems[0], /\$\.frames\.points\.P: expected 903 numbers, got 902/);
+  assert.match(await r.page.evaluate(() => document.querySelector('.kd-error').textContent), /frames\.points\.P/);
+});
