@@ -111,5 +111,10 @@ export function sceneHooks(view, setTime) {
       return [e[0], e[4], e[8], e[1], e[5], e[9], e[2], e[6], e[10]];
     },
     screenPosition: (name) => { view.render(); return view.screenPosition(object(name)); },
+    // Unit vector from the orbit target to the camera (front view: [0, 0, 1]).
+    cameraDirection: () => {
+      const d = view.camera.position.clone().sub(view.controls.target).normalize();
+      return [d.x, d.y, d.z];
+    },
   };
 }

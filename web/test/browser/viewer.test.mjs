@@ -69,9 +69,14 @@ test('simulate page: pendulum', async () => {
   assert.deepEqual(events, raw.events.map(({ t, name, kind }) => ({ t, name, kind })).sort((a, b) => a.t - b.t));
   assert.equal(await page.evaluate(() => document.querySelectorAll('.uplot').length), 3, 'signals, energy, residual plots');
 
+  // Planar model: front view, looking along -z.
+  near(await page.evaluate(() => window.kanedynViewer.cameraDirection()), [0, 0, 1], 'camera direction');
+
   // Scrub with the mouse: a click at 30 % of the slider.
   await page.evaluate(() => window.kanedynViewer.setTime(0));
   const p0 = await page.evaluate(() => window.kanedynViewer.pointPosition('P'));
+  const cursors = () => page.evaluate(() => Array.from(document.querySelectorAll('.kd-plot-cursor'), (c) => parseFloat(c.style.left)));
+  const c0 = await cursors();
   const box = await (await page.$('.kd-scrub')).boundingBox();
   await page.mouse.click(box.x + 0.3 * box.width, box.y + box.height / 2);
   const ts = await page.evaluate(() => window.kanedynViewer.time());
@@ -80,6 +85,10 @@ test('simulate page: pendulum', async () => {
   const i1 = last(ts, t);
   near(p1, raw.frames.points.P.slice(3 * i1, 3 * i1 + 3), 'P after scrubbing');
   assert.ok(Math.hypot(p1[0] - p0[0], p1[1] - p0[1]) > 0.05, 'scrubbing moved the bob');
+  // Every plot's cursor moved right with the scene time (same x scale in all).
+  const c1 = await cursors();
+  assert.equal(c1.length, 3);
+  c1.forEach((x, k) => assert.ok(x > c0[k] + 50, `plot ${k} cursor ${c0[k]} -> ${x} px`));
 
   await page.evaluate(() => window.kanedynViewer.setTime(0));
   await bodiesVisible(page, 'pendulum', ['rod']);
