@@ -29,6 +29,11 @@ void warn_inertia_bound(const attitude::Scenario& sc, const attitude::Controller
 
 void run_attitude(const AttitudeOptions& o) {
   if (!o.plot.empty()) io::check_plot_path(o.plot);
+  // Every run's samples are kept for the report: 10^5 runs is hours of CPU and about 1 GB.
+  constexpr long kMaxMonteCarloRuns = 100000;
+  if (o.monte_carlo < 0 || o.monte_carlo > kMaxMonteCarloRuns)
+    throw Error("--monte-carlo " + std::to_string(o.monte_carlo) + ": expected 1 to " +
+                std::to_string(kMaxMonteCarloRuns) + " runs per controller (the limit of docs/reliability.md)");
   const attitude::Scenario sc = attitude::load_scenario(o.scenario);
   if (o.monte_carlo > 0) {
     if (!o.csv.empty()) throw Error("--csv writes time histories of single runs; omit it with --monte-carlo");

@@ -6,14 +6,23 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
+#include <cmath>
+#include <iomanip>
 #include <map>
 #include <set>
 #include <sstream>
 
 namespace kanedyn::attitude {
-
 namespace {
+
+// Fixed RK4 steps per run at most: 10^7 steps of the attitude plant take about a minute.
+constexpr double kMaxSteps = 1e7;
+
+std::string format_number(double v) {
+  std::ostringstream os;
+  os << std::setprecision(3) << v;
+  return os.str();
+}
 
 using io::check_keys;
 using io::location_of;
@@ -48,6 +57,7 @@ class Reader {
     if (const YAML::Node& n = a["saturation"])
       s.plant.torque_limit_B = positive_vector(n, "saturation (torque limit per axis, N m)");
     integrator(a, s.integrator);
+    if (s.plant.disturbance.expression) check_disturbance(a["disturbance"]["expression"], s);
     if (const YAML::Node& n = a["settling"]) {
       check_keys(n, {"angle_deg", "rate"}, "settling", file_);
       if (n["angle_deg"]) s.settling.angle_deg = positive(n["angle_deg"], "settling.angle_deg");
@@ -200,6 +210,21 @@ class Reader {
     return d;
   }
 
+  // A disturbance that is not finite somewhere in the run (sqrt(-1-t), 1/(t-5)) would turn the whole
+  // state into NaN with no error: sample it over the run (kDisturbanceSamples points) instead.
+  void check_disturbance(const YAML::Node& e, const Scenario& s) {
+    static constexpr int kDisturbanceSamples = 1000;
+    PlantWorkspace ws(s.plant);
+    for (int k = 0; k <= kDisturbanceSamples; ++k) {
+      const double t = s.integrator.duration * k / kDisturbanceSamples;
+      const Eigen::Vector3d d = disturbance_torque(s.plant.disturbance, t, ws);
+      for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(d[i]))
+          throw Error(at(e[i]), "disturbance.expression " + std::to_string(i + 1) +
+                                    " is not finite at t = " + format_number(t) + " s (" + format_number(d[i]) + ")");
+    }
+  }
+
   void integrator(const YAML::Node& a, IntegratorOptions& o) {
     o.duration = positive(required(a, "duration", "the attitude section"), "duration (s)");
     if (a["step"] && a["tolerance"])
@@ -210,6 +235,11 @@ class Reader {
     } else if (a["step"]) {
       o.step = positive(a["step"], "step (s)");
       if (o.step > o.duration) throw Error(at(a["step"]), "step must not exceed duration");
+      // duration/step must fit the step counter and finish: kMaxSteps (docs/reliability.md).
+      if (o.duration / o.step > static_cast<double>(kMaxSteps))
+        throw Error(at(a["step"]), "step " + format_number(o.step) + " s needs " + format_number(o.duration / o.step) +
+                                       " RK4 steps over " + format_number(o.duration) + " s, beyond the limit of " +
+                                       format_number(kMaxSteps) + "; use a larger step or 'tolerance:' (adaptive)");
     }
     if (a["output_step"]) o.output_step = positive(a["output_step"], "output_step (s)");
     else o.output_step = std::max(o.method == Method::rk4 ? o.step : 0.0, o.duration / 3000);
@@ -286,11 +316,7 @@ Scenario load_scenario_from_string(const std::string& yaml, const std::string& n
 }
 
 Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot open scenario file '" + path + "' (no such file, or not readable)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_scenario_from_string(buffer.str(), path);
+  return load_scenario_from_string(io::read_text_file(path, "scenario file"), path);
 }
 
 }  // namespace kanedyn::attitude

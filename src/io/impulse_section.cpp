@@ -38,6 +38,7 @@ void ModelReader::impulse(const YAML::Node& node) {
       if (im.point_a == im.point_b) throw Error(at(pts), what + ": a point cannot strike itself");
       if (!v["normal"]) throw Error(at(v), what + " needs 'normal: [x, y, z]'");
       im.normal = vector(v["normal"], v["frame"], kGeometry, what + " normal");
+      check_nonzero_normal(v["normal"], im.normal, what);
       if (!v["restitution"]) throw Error(at(v), what + " needs 'restitution: e' (0 plastic ... 1 elastic)");
       im.restitution = read_number(v["restitution"], what + " restitution", file_);
       if (const std::string problem = model::restitution_problem(im.restitution); !problem.empty())

@@ -64,12 +64,27 @@ void ModelReader::speed_names(const YAML::Node& root) {
   }
 }
 
+// A definition is substituted wherever it is used, and GiNaC differentiates the substituted tree
+// (its shared subexpressions are not remembered): a chain d_i = sin(d_{i-1}) + cos(d_{i-1}) doubles
+// at every link, and its derivatives take exponential time. Bound the tree (counting stops at the
+// limit, so the check itself stays cheap).
+void ModelReader::check_expanded_size(const YAML::Node& node, const std::string& name, const GiNaC::ex& value) const {
+  constexpr std::size_t kMaxDefinitionTerms = 20000;
+  std::size_t terms = 0;
+  for (auto it = value.preorder_begin(); it != value.preorder_end(); ++it)
+    if (++terms > kMaxDefinitionTerms)
+      throw Error(at(node), "definition '" + name + "' expands to more than " + std::to_string(kMaxDefinitionTerms) +
+                                " terms once the definitions it uses are substituted (limit of the derivation); "
+                                "introduce a coordinate or simplify the chain of definitions");
+}
+
 void ModelReader::definitions(const YAML::Node& node) {
   if (!node) return;
   if (!node.IsMap()) throw Error(at(node), "definitions must be a mapping name: expression");
   for (const auto& kv : node) {
     const std::string name = kv.first.as<std::string>();
     Expr e = expression(kv.second, symbolic::kAnyKind, "definition '" + name + "'");
+    check_expanded_size(kv.second, name, e.value);
     add_symbol(kv.first, name, e.value, Kind::definition);
   }
 }
@@ -121,6 +136,22 @@ model::Rotation ModelReader::rotation(const YAML::Node& node, const std::string&
     throw Error(at(node), what + " must have 'axis'/'angle', 'sequence'/'angles' or 'quaternion'");
   }
   return r;
+}
+
+// The name of another frame or point: a non-empty scalar (an empty one would read as "no parent").
+std::string ModelReader::reference(const YAML::Node& node, const std::string& what, const std::string& kind) const {
+  if (!node.IsScalar() || node.Scalar().empty())
+    throw Error(at(node), what + " must name a " + kind + ", got an empty value");
+  return node.Scalar();
+}
+
+// A normal that is identically zero has no direction to normalise (the impulse solver divides by
+// its length): refuse it here, where its line is known.
+void ModelReader::check_nonzero_normal(const YAML::Node& node, const model::Vector& normal,
+                                       const std::string& what) const {
+  for (const auto& c : normal.components)
+    if (!c.value.is_zero()) return;
+  throw Error(at(node), what + ": the normal is zero; give its direction, e.g. [0, 1, 0]");
 }
 
 // Order in which items can be built so that each one's dependency comes first; reports unknown
@@ -177,7 +208,7 @@ void ModelReader::frames(const YAML::Node& node) {
       throw Error(at(kv.second), "frame '" + f.name + "': expected 'inertial' or {parent: F, rotation: ...}");
     check_keys(kv.second, {"parent", "rotation"}, "frame '" + f.name + "'", file_);
     if (!kv.second["parent"]) throw Error(at(kv.second), "frame '" + f.name + "' needs 'parent:'");
-    f.parent = kv.second["parent"].as<std::string>();
+    f.parent = reference(kv.second["parent"], "frame '" + f.name + "' parent", "frame");
     others.push_back(std::move(f));
     nodes.push_back(kv.second);
   }
@@ -219,7 +250,7 @@ void ModelReader::points(const YAML::Node& node) {
     } else {
       if (!v["from"] || !v["position"])
         throw Error(at(v), "point '" + p.name + "' needs 'from:' and 'position:' (or 'fixed_in:')");
-      p.from = v["from"].as<std::string>();
+      p.from = reference(v["from"], "point '" + p.name + "' from", "point");
     }
     pending.push_back(std::move(p));
     nodes.push_back(v);

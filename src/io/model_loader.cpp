@@ -5,6 +5,7 @@
 #include "kanedyn/io/suggest.hpp"
 #include "model_reader.hpp"
 
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -22,6 +23,9 @@ Overrides parse_overrides(const std::vector<std::string>& assignments) {
     double v = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0' || !std::isfinite(v))
       throw Error("--set " + a.substr(0, eq) + ": expected a number after '=', got '" + value + "'");
+    // GiNaC's floats cannot hold subnormals: 1e-320 would fail later as a bare "underflow".
+    if (v != 0 && std::fabs(v) < DBL_MIN)
+      throw Error("--set " + a.substr(0, eq) + ": " + value + " is below the smallest normal double (2.2e-308)");
     out.emplace_back(a.substr(0, eq), v);
   }
   return out;
@@ -92,11 +96,7 @@ model::Description load_model_from_string(const std::string& yaml, const std::st
 }
 
 model::Description load_model(const std::string& path, const Overrides& overrides) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot open model file '" + path + "' (no such file, or not readable)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_model_from_string(buffer.str(), path, overrides);
+  return load_model_from_string(read_text_file(path, "model file"), path, overrides);
 }
 
 }  // namespace kanedyn::io

@@ -78,6 +78,9 @@ class ModelReader {
   void speed_names(const YAML::Node& root);
   void definitions(const YAML::Node& node);
   model::Rotation rotation(const YAML::Node& node, const std::string& what);
+  std::string reference(const YAML::Node& node, const std::string& what, const std::string& kind) const;
+  void check_nonzero_normal(const YAML::Node& node, const model::Vector& normal, const std::string& what) const;
+  void check_expanded_size(const YAML::Node& node, const std::string& name, const GiNaC::ex& value) const;
   std::vector<std::size_t> topological(const std::vector<std::string>& names, const std::vector<std::string>& deps,
                                        const std::vector<Location>& where, const std::string& kind,
                                        const std::vector<std::string>& known_before);

@@ -4,7 +4,24 @@
 #include "kanedyn/io/suggest.hpp"
 #include "kanedyn/model/validate.hpp"
 
+#include <iomanip>
+#include <sstream>
+
 namespace kanedyn::io::detail {
+namespace {
+
+// Resource limits (docs/reliability.md): every output sample is kept in memory, and a fixed step
+// below duration/kMaxSteps would never finish.
+constexpr double kMaxOutputSamples = 1e7;
+constexpr double kMaxSteps = 1e9;
+
+std::string format_count(double n) {
+  std::ostringstream os;
+  os << std::setprecision(3) << n;
+  return os.str();
+}
+
+}  // namespace
 
 void ModelReader::simulate(const YAML::Node& node) {
   if (!node.IsMap())
@@ -23,6 +40,15 @@ void ModelReader::simulate(const YAML::Node& node) {
       throw Error(at(node["output"]), "simulate output interval must be positive, got " + node["output"].Scalar());
   }
   if (const YAML::Node& in = node["integrator"]) integrator(in, s);
+  if (s.duration / s.output > kMaxOutputSamples)
+    throw Error(at(node["output"] ? node["output"] : node["duration"]),
+                "simulate: duration / output = " + format_count(s.duration / s.output) +
+                    " samples exceeds the limit of 10^7 kept in memory; raise 'output:' (the interval) or shorten "
+                    "'duration:'");
+  if (s.method == integrate::Method::rk4 && node["integrator"]["step"] && s.duration / s.step > kMaxSteps)
+    throw Error(at(node["integrator"]["step"]),
+                "integrator step: duration / step = " + format_count(s.duration / s.step) +
+                    " steps exceeds the limit of 10^9; raise 'step:' or use method bdf (adaptive)");
   if (const YAML::Node& list = node["contacts"]) {
     if (!list.IsSequence()) throw Error(at(list), "contacts must be a list of {name, point, gap, normal, restitution}");
     for (std::size_t i = 0; i < list.size(); ++i) s.contacts.push_back(contact(list[i], i));
@@ -108,6 +134,7 @@ model::Contact ModelReader::contact(const YAML::Node& v, std::size_t i) {
   for (const char* key : {"gap", "normal", "restitution"}) required(v, key, what, form);
   c.gap = expression(v["gap"], kGeometry, what + " gap");
   c.normal = vector(v["normal"], v["frame"], kGeometry, what + " normal");
+  check_nonzero_normal(v["normal"], c.normal, what);
   c.restitution = read_number(v["restitution"], what + " restitution", file_);
   if (const std::string problem = model::restitution_problem(c.restitution); !problem.empty())
     throw Error(at(v["restitution"]), what + problem + ", got " + v["restitution"].Scalar());

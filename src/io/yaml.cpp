@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 
 namespace kanedyn::io {
 
@@ -42,6 +43,22 @@ double read_number(const YAML::Node& node, const std::string& what, const std::s
   if (text.empty() || *end != '\0' || !std::isfinite(v))
     throw Error(location_of(node, file), what + " must be a finite number, got '" + text + "'");
   return v;
+}
+
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open " + what + " '" + path + "' (no such file, or not readable)");
+  // Read at most one byte past the limit: /dev/zero, /dev/urandom or a FIFO must not fill the memory.
+  std::string text(kMaxInputFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxInputFileBytes)
+    throw Error(Location{path, 1, 1}, what + " is larger than the limit of " +
+                                          std::to_string(kMaxInputFileBytes >> 20) +
+                                          " MiB (is it a model file? split large data out of it)");
+  if (text.find('\0') != std::string::npos)
+    throw Error(Location{path, 1, 1}, what + " contains NUL bytes: it is not a text file");
+  return text;
 }
 
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {

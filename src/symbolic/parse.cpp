@@ -4,7 +4,10 @@
 #include "kanedyn/symbolic/parse.hpp"
 
 #include <cctype>
+#include <cfloat>
+#include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 
 namespace kanedyn::symbolic {
 namespace {
@@ -14,6 +17,9 @@ class Parser {
   Parser(const std::string& text, const ParseContext& ctx) : s_(text), ctx_(ctx) {}
 
   GiNaC::ex run() {
+    if (s_.size() > kMaxExpressionLength)
+      fail(0, "expression of " + std::to_string(s_.size()) + " characters exceeds the limit of " +
+                  std::to_string(kMaxExpressionLength) + " (use definitions: to name its parts)");
     skip();
     if (pos_ >= s_.size()) fail(0, "empty expression; expected a number, a name or '('");
     GiNaC::ex e = expression(0);
@@ -26,11 +32,54 @@ class Parser {
   const std::string& s_;
   const ParseContext& ctx_;
   std::size_t pos_ = 0;
+  std::size_t depth_ = 0;  // current recursion depth of expression(): bounded by kMaxNestingDepth
+
+  // Recursion guard: parentheses, unary signs, calls and '^' chains each nest one level.
+  struct Nest {
+    Parser& p;
+    explicit Nest(Parser& parser, std::size_t at) : p(parser) {
+      if (++p.depth_ > kMaxNestingDepth)
+        p.fail(at, "expression nested deeper than " + std::to_string(kMaxNestingDepth) +
+                       " levels (parentheses, signs, calls or '^'); use definitions: to name its parts");
+    }
+    ~Nest() { --p.depth_; }
+    Nest(const Nest&) = delete;
+    Nest& operator=(const Nest&) = delete;
+  };
+
+  // GiNaC evaluates constant subexpressions eagerly: a division by zero or a floating-point
+  // overflow inside it becomes an error at the operator, not an "internal error" later.
+  template <class F>
+  GiNaC::ex evaluate(std::size_t at, const char* what, F&& f) const {
+    try {
+      return f();
+    } catch (const std::exception& e) {
+      fail(at, std::string("cannot evaluate ") + what + ": " + e.what());
+    }
+  }
+
+  // An exact constant power is evaluated exactly by GiNaC: 2^2^2^2^2^2^2 would take minutes and
+  // gigabytes. Refuse any constant power beyond the double range, where it could not be used anyway.
+  void check_constant_power(std::size_t at, const GiNaC::ex& base, const GiNaC::ex& exponent) const {
+    if (!GiNaC::is_a<GiNaC::numeric>(base) || !GiNaC::is_a<GiNaC::numeric>(exponent)) return;
+    const auto& b = GiNaC::ex_to<GiNaC::numeric>(base);
+    const auto& x = GiNaC::ex_to<GiNaC::numeric>(exponent);
+    if (!b.is_real() || !x.is_real() || b.is_zero()) return;
+    const double log2_magnitude = x.to_double() * std::log2(std::fabs(b.to_double()));
+    if (std::fabs(log2_magnitude) > DBL_MAX_EXP)
+      fail(at,
+           "constant power is outside the double range (about 2^" + std::to_string(std::llround(log2_magnitude)) + ")");
+  }
 
   [[noreturn]] void fail(std::size_t at, const std::string& message) const {
     Location where = ctx_.where;
     if (where.line > 0) where.column = (where.column > 0 ? where.column : 1) + static_cast<int>(at);
-    throw Error(where, message + " in \"" + s_ + "\"");
+    // Quote at most 80 characters around the error: a hostile expression can be 10^5 long.
+    constexpr std::size_t kQuote = 80;
+    const std::size_t from = at > kQuote / 2 ? at - kQuote / 2 : 0;
+    const std::string quoted =
+        (from > 0 ? "..." : "") + s_.substr(from, kQuote) + (from + kQuote < s_.size() ? "..." : "");
+    throw Error(where, message + " in \"" + quoted + "\"");
   }
 
   void skip() {
@@ -53,6 +102,7 @@ class Parser {
   }
 
   GiNaC::ex expression(int min_prec) {
+    Nest nest(*this, pos_);
     GiNaC::ex lhs = unary();
     for (;;) {
       skip();
@@ -60,26 +110,25 @@ class Parser {
       char op = s_[pos_];
       int prec = precedence(op);
       if (prec < 0 || prec < min_prec) return lhs;
-      ++pos_;
+      const std::size_t at = pos_++;
       // '^' is right-associative; the others left-associative.
       GiNaC::ex rhs = expression(op == '^' ? prec : prec + 1);
-      switch (op) {
-        case '+':
-          lhs = lhs + rhs;
-          break;
-        case '-':
-          lhs = lhs - rhs;
-          break;
-        case '*':
-          lhs = lhs * rhs;
-          break;
-        case '/':
-          lhs = lhs / rhs;
-          break;
-        case '^':
-          lhs = GiNaC::pow(lhs, rhs);
-          break;
-      }
+      if (op == '/' && rhs.is_zero()) fail(at, "division by zero");
+      if (op == '^') check_constant_power(at, lhs, rhs);
+      lhs = evaluate(at, "this operation", [&]() -> GiNaC::ex {
+        switch (op) {
+          case '+':
+            return lhs + rhs;
+          case '-':
+            return lhs - rhs;
+          case '*':
+            return lhs * rhs;
+          case '/':
+            return lhs / rhs;
+          default:
+            return GiNaC::pow(lhs, rhs);
+        }
+      });
     }
   }
 
@@ -116,8 +165,15 @@ class Parser {
     char* end = nullptr;
     double value = std::strtod(begin, &end);
     if (end == begin) fail(start, "malformed number");
-    std::string digits(begin, static_cast<std::size_t>(end - begin));
-    pos_ += static_cast<std::size_t>(end - begin);
+    if (!std::isfinite(value)) fail(start, "number is beyond the double range (about 1.8e308)");
+    // Subnormal or underflowing literals (1e-320, 1e-400): GiNaC's floats cannot hold them.
+    const std::string literal(begin, static_cast<std::size_t>(end - begin));
+    const bool nonzero_mantissa =
+        literal.substr(0, literal.find_first_of("eE")).find_first_of("123456789") != std::string::npos;
+    if (nonzero_mantissa && std::fabs(value) < DBL_MIN)
+      fail(start, "number is below the smallest normal double (2.2e-308); write 0 if zero is meant");
+    const std::string& digits = literal;
+    pos_ += literal.size();
     // Integers stay exact (so x^2 differentiates to 2*x, not 2.0*x); decimals are doubles.
     bool exact_integer = digits.find_first_not_of("0123456789") == std::string::npos && digits.size() < 16;
     if (exact_integer) return GiNaC::numeric(digits.c_str());
@@ -175,6 +231,10 @@ class Parser {
     if (args.size() != want)
       fail(start, "function '" + fn + "' takes " + std::to_string(want) + " argument" + (want > 1 ? "s" : "") +
                       ", got " + std::to_string(args.size()));
+    return evaluate(start, ("'" + fn + "'").c_str(), [&] { return apply(fn, args); });
+  }
+
+  static GiNaC::ex apply(const std::string& fn, const std::vector<GiNaC::ex>& args) {
     const GiNaC::ex& x = args[0];
     if (fn == "sin") return GiNaC::sin(x);
     if (fn == "cos") return GiNaC::cos(x);

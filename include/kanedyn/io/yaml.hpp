@@ -4,6 +4,7 @@
 
 #include "kanedyn/error.hpp"
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,13 @@ class Node;
 }
 
 namespace kanedyn::io {
+
+// Input files larger than this are refused before parsing (docs/reliability.md): model and
+// scenario files are a few kilobytes; the limit keeps /dev/zero or a FIFO from filling the memory.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{16} << 20;
+
+// The whole text of an input file, at most kMaxInputFileBytes; `what` names it in errors.
+std::string read_text_file(const std::string& path, const std::string& what);
 
 // Parses YAML text; a syntax error becomes a kanedyn::Error at its line and column.
 YAML::Node parse_yaml(const std::string& text, const std::string& file);

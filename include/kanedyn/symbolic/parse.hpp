@@ -5,9 +5,15 @@
 #include "kanedyn/error.hpp"
 #include "kanedyn/symbolic/symbols.hpp"
 
+#include <cstddef>
 #include <string>
 
 namespace kanedyn::symbolic {
+
+// Input limits (docs/reliability.md): deeper nesting or longer text is an error at parse time, so
+// that no expression can overflow the stack of the recursive passes (parser, GiNaC, tape builder).
+inline constexpr std::size_t kMaxNestingDepth = 200;
+inline constexpr std::size_t kMaxExpressionLength = 100000;
 
 struct ParseContext {
   const SymbolTable* symbols = nullptr;

@@ -1,0 +1,115 @@
+// The regression corpus of hostile and careless input (tests/data/regression, docs/reliability.md):
+// each input must end in exit status 1 with a located message (FILE:LINE:COL, or the option named),
+// within bounded time and memory. The bounds are enforced from outside: `timeout` kills a run
+// after kSeconds and `ulimit -v` caps its address space, so a hang or a runaway allocation fails
+// the test instead of the machine.
+#include "../support/run_cli.hpp"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <string>
+
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;  // ASan reserves terabytes of shadow: no ulimit -v
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+// Every case is a parse-time or first-step error: 30 s is generous on a loaded 2-core machine
+// (each finishes in well under a second alone), and 2 GiB is three times the compile of the
+// largest example.
+constexpr int kSeconds = 30;
+constexpr long kKibibytes = 2L << 20;
+
+const std::string kData = std::string(KANEDYN_SOURCE_DIR) + "/tests/data/regression/";
+const std::string kExamples = std::string(KANEDYN_SOURCE_DIR) + "/examples/";
+
+kanedyn::testing_support::CliRun run_bounded(const std::string& args) {
+  const std::string limit = kAddressSanitizer ? "" : "ulimit -v " + std::to_string(kKibibytes) + "; ";
+  const std::string cmd = "sh -c '" + limit + "exec timeout -s KILL " + std::to_string(kSeconds) + " " + KANEDYN_CLI +
+                          " " + args + "' 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+struct Case {
+  std::string args;     // command line after `kanedyn`; {D} is the corpus folder, {E} examples/
+  std::string located;  // regex the message must match: its location and the gist of the error
+};
+
+std::string expand(std::string s) {
+  for (const auto& [key, value] : {std::pair{std::string("{D}"), kData}, std::pair{std::string("{E}"), kExamples}})
+    for (std::size_t at; (at = s.find(key)) != std::string::npos;) s.replace(at, key.size(), value);
+  return s;
+}
+
+class Corpus : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Corpus, EndsInALocatedErrorWithinBounds) {
+  const Case& c = GetParam();
+  const auto r = run_bounded(expand(c.args));
+  EXPECT_EQ(r.status, 1) << c.args << "\n" << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(c.located))) << c.args << "\nexpected /" << c.located << "/ in\n"
+                                                               << r.out;
+  EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
+}
+
+const std::string kAt = R"(\.(yaml|txt):[0-9]+:[0-9]+: error: .*)";  // FILE:LINE:COL, then the gist
+
+INSTANTIATE_TEST_SUITE_P(
+    Reproducers, Corpus,
+    ::testing::Values(
+        // Memory safety: an empty parent, and nesting that overflowed the parser's stack.
+        Case{"equations {D}frame_empty_parent.yaml",
+             "frame_empty_parent" + kAt + "frame 'A' parent must name a frame, got an empty value"},
+        Case{"equations {D}fuzz_crash_empty_parent_orig.yaml", "fuzz_crash_empty_parent_orig" + kAt + ".*empty value"},
+        Case{"simulate {D}expr_paren_3e4.yaml", "expr_paren_3e4" + kAt + "expression nested deeper than 200"},
+        Case{"simulate {D}expr_unary_1e5.yaml",
+             "expr_unary_1e5" + kAt + "expression of 100002 characters exceeds the limit"},
+        Case{"simulate {D}expr_sin_nest_1e4.yaml", "expr_sin_nest_1e4" + kAt + "expression nested deeper than 200"},
+        Case{"simulate {D}expr_sin_nest_3e3.yaml", "expr_sin_nest_3e3" + kAt + "expression nested deeper than 200"},
+        Case{"attitude {D}att_dist_expr_paren.yaml",
+             "att_dist_expr_paren" + kAt + "characters exceeds the limit of 100000"},
+        Case{"optimize {E}fourbar.yaml --minimize \"$(cat {D}objective_paren_3e4.txt)\" --over q1=0:0.5",
+             "--minimize.*expression nested deeper than 200"},
+        // Unbounded time or memory from a tiny input.
+        Case{"simulate {D}expr_tower7.yaml", "expr_tower7" + kAt + "constant power is outside the double range"},
+        Case{"simulate {D}expr_bigint_pow.yaml",
+             "expr_bigint_pow" + kAt + "constant power is outside the double range"},
+        Case{"simulate {D}mass_tower.yaml", "mass_tower" + kAt + "constant power is outside the double range"},
+        Case{"simulate {D}defs_bomb2_20.yaml", "defs_bomb2_20" + kAt + "expands to more than 20000 terms"},
+        Case{"simulate {D}sim_rk4_step_tiny.yaml", "sim_rk4_step_tiny" + kAt + "exceeds the limit of 10\\^9"},
+        Case{"simulate {D}sim_dur_1e12_out.yaml", "sim_dur_1e12_out" + kAt + "exceeds the limit of 10\\^7"},
+        Case{"impulse /dev/zero", "/dev/zero:1:1: error: model file is larger than the limit of 16 MiB"},
+        // Non-finite values.
+        Case{"attitude {D}att_step_tiny.yaml", "att_step_tiny" + kAt + "beyond the limit of 1e\\+07"},
+        Case{"attitude {D}att_dist_expr_sqrtneg.yaml", "att_dist_expr_sqrtneg" + kAt + "is not finite at t = 0"},
+        // Constant arithmetic that used to escape as "internal error".
+        Case{"simulate {D}expr_divzero_const.yaml", "expr_divzero_const" + kAt + "division by zero"},
+        Case{"simulate {D}expr_1e400.yaml", "expr_1e400" + kAt + "beyond the double range"},
+        Case{"equations {D}fuzz_internal_divzero.yaml",
+             "fuzz_internal_divzero" + kAt + "key 'description' is given twice"},
+        Case{"impulse {D}imp_normal_zero.yaml", "imp_normal_zero" + kAt + "impact 'R': the normal is zero"},
+        Case{"impulse {E}fourbar.yaml --set m1=1e-320", "--set m1: 1e-320 is below the smallest normal double"},
+        Case{"attitude {E}attitude/pd_vs_pi.yaml --monte-carlo 1000000000",
+             "--monte-carlo 1000000000: expected 1 to 100000"},
+        Case{"equations {D}fuzz_internal_underflow.yaml", "fuzz_internal_underflow" + kAt + "smallest normal double"},
+        Case{"impulse {D}imp_normal_tiny.yaml", "imp_normal_tiny" + kAt + "smallest normal double"},
+        // Silently ignored input.
+        Case{"simulate {D}dup_toplevel.yaml", "dup_toplevel" + kAt + "key 'coordinates' is given twice"},
+        Case{"impulse {D}imp_dupkey.yaml", "imp_dupkey" + kAt + "key 'restitution' is given twice"}));
+
+}  // namespace
