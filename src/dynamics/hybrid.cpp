@@ -101,11 +101,33 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
     return false;
   };
 
+  JumpProblems jumps;
+  std::vector<int> crossed;
+  // Contacts at the start. A root finder sees no sign change from a gap that is already 0, so a
+  // touching, closing contact gets its impact (or comes to rest) here; a penetrating one is an
+  // input error. The tolerance is that of the constraints a resting contact would hold (atol).
+  {
+    std::vector<double> g(roots.count);
+    evaluate_roots(eq, ws, t, y.data(), g.data());
+    const std::size_t ne = spec.events.size(), nc = spec.contacts.size();
+    std::vector<int> touching(roots.count, 0);
+    for (std::size_t c = 0; c < nc; ++c) {
+      const double gap = g[ne + c];
+      if (gap < -spec.atol) {
+        std::ostringstream os;
+        os << "contact '" << spec.contacts[c].name << "' is violated at the start: gap = " << gap
+           << " < 0 (the bodies interpenetrate); start from a state where the gap is >= 0";
+        throw Error(spec.contacts[c].where, os.str());
+      }
+      if (gap <= spec.atol) touching[ne + c] = -1;
+    }
+    if (std::any_of(touching.begin(), touching.end(), [](int c) { return c != 0; }) &&
+        handle_roots(eq, ws, jumps, t, y, touching, res.events).changed)
+      project(eq, ws, t, y);
+  }
   integrator->reset(t, y);
   sample(false);
   res.energy_initial = res.samples.front().energy;
-  JumpProblems jumps;
-  std::vector<int> crossed;
   // Output times as multiples of the interval from t0, so long runs do not accumulate round-off.
   long k = 1;
   bool stop = false;
