@@ -40,6 +40,17 @@ target_link_libraries(kanedyn PRIVATE yaml-cpp PkgConfig::NLOPT)
 target_link_libraries(kanedyn PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
 kanedyn_sanitize(kanedyn)
 
+# The viewer page template (web/dist/template.html, a committed build product of web/) compiled into
+# the library, so that `--html` needs neither the source tree nor Node at run time.
+set(KANEDYN_VIEW_TEMPLATE_CPP ${CMAKE_BINARY_DIR}/generated/view_template.cpp)
+add_custom_command(OUTPUT ${KANEDYN_VIEW_TEMPLATE_CPP}
+                   COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_SOURCE_DIR}/web/dist/template.html
+                           -DOUTPUT=${KANEDYN_VIEW_TEMPLATE_CPP} -DNAMESPACE=kanedyn::io -DFUNCTION=view_template
+                           -P ${CMAKE_SOURCE_DIR}/cmake/embed_file.cmake
+                   DEPENDS ${CMAKE_SOURCE_DIR}/web/dist/template.html ${CMAKE_SOURCE_DIR}/cmake/embed_file.cmake
+                   COMMENT "Embedding web/dist/template.html")
+target_sources(kanedyn PRIVATE ${KANEDYN_VIEW_TEMPLATE_CPP})
+
 file(GLOB KANEDYN_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/kanedyn/*.cpp)
 add_executable(kanedyn_cli ${KANEDYN_APP_SOURCES})
 set_target_properties(kanedyn_cli PROPERTIES OUTPUT_NAME kanedyn RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

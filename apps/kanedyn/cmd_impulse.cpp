@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include "kanedyn/io/html_report.hpp"
 #include "kanedyn/io/impulse_report.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kanedyn.hpp"
@@ -14,7 +15,7 @@ struct ImpulseOptions {
   std::string model;
   std::vector<std::string> sets;
   bool json = false;
-  std::string method;
+  std::string method, html;
 };
 
 void run_impulse(const ImpulseOptions& o) {
@@ -27,6 +28,7 @@ void run_impulse(const ImpulseOptions& o) {
   const kane::System& system = compiled.system();
   impulse::ImpulseWorkspace ws(system, problem);
   const impulse::Result result = impulse::solve(system, ws, state, problem);
+  if (!o.html.empty()) io::write_view_page(o.html, io::impulse_view(compiled, state, problem, result, ws));
   if (o.json) {
     std::cout << io::impulse_json(system, state, problem, result).dump(2) << "\n";
     for (const auto& w : result.warnings) std::cerr << "kanedyn: warning: " << w << "\n";
@@ -44,6 +46,7 @@ void add_impulse_command(CLI::App& app) {
   cmd->add_option("--set", o->sets, "override a parameter or state value: NAME=VALUE (repeatable)");
   cmd->add_flag("--json", o->json, "print the result as JSON (stable keys, see docs/model-format.md)");
   cmd->add_option("--method", o->method, "override impulse.method")->check(CLI::IsMember({"nonminimal", "minimal"}));
+  cmd->add_option("--html", o->html, "write the instant's interactive page (self-contained HTML, docs/viewer.md) to FILE");
   cmd->callback([o] { run_impulse(*o); });
 }
 

@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include "kanedyn/io/html_report.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/io/simulate_report.hpp"
 #include "kanedyn/kanedyn.hpp"
@@ -16,7 +17,7 @@ struct SimulateOptions {
   std::string model;
   std::vector<std::string> sets;
   bool json = false;
-  std::string csv, plot;
+  std::string csv, plot, html;
   std::vector<std::string> signals;
 };
 
@@ -49,6 +50,7 @@ void run_simulate(const SimulateOptions& o) {
     io::write_csv(out, eq, result);
   }
   if (!o.plot.empty()) io::plot_signals(eq, result, o.signals, o.plot);
+  if (!o.html.empty()) io::write_view_page(o.html, io::simulate_view(compiled, result, o.signals));
   if (o.json) {
     std::cout << io::simulate_json(eq, result).dump(2) << "\n";
     return;
@@ -65,6 +67,7 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--json", o->json, "print the summary as JSON (stable keys, see docs/dynamics.md)");
   cmd->add_option("--csv", o->csv, "write the time series (t, q, u, energy, residuals) to FILE");
   cmd->add_option("--plot", o->plot, "plot signals to FILE.svg or FILE.png (gnuplot)");
+  cmd->add_option("--html", o->html, "write the run's interactive page (self-contained HTML, docs/viewer.md) to FILE");
   cmd->add_option("--signals", o->signals, "signals to plot (CSV column names; default: the coordinates)")
       ->delimiter(',');
   cmd->callback([o] { run_simulate(*o); });
