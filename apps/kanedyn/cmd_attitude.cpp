@@ -3,6 +3,7 @@
 #include "kanedyn/attitude/scenario.hpp"
 #include "kanedyn/attitude/study.hpp"
 #include "kanedyn/io/attitude_report.hpp"
+#include "kanedyn/io/html_report.hpp"
 #include "kanedyn/io/plot.hpp"
 
 #include <iostream>
@@ -14,7 +15,7 @@ namespace {
 struct AttitudeOptions {
   std::string scenario;
   bool json = false;
-  std::string csv, plot;
+  std::string csv, plot, html;
   long monte_carlo = 0;
   std::uint64_t seed = 1;
 };
@@ -25,6 +26,15 @@ void warn_inertia_bound(const attitude::Scenario& sc, const attitude::Controller
             << "): lambda_max(J) = " << sc.plant.body.lambda_max
             << " kg m^2 is not below its inertia bound J_max = " << *attitude::inertia_bound_formula(c.law)
             << " kg m^2; the linearized closed loop is unstable (integral action bounds the admissible inertia)\n";
+}
+
+std::vector<attitude::Study> run_studies(const attitude::Scenario& sc) {
+  std::vector<attitude::Study> studies;
+  for (const auto& c : sc.controllers) {
+    warn_inertia_bound(sc, c);
+    studies.push_back(attitude::run_study(sc, c));
+  }
+  return studies;
 }
 
 void run_attitude(const AttitudeOptions& o) {
@@ -50,17 +60,16 @@ void run_attitude(const AttitudeOptions& o) {
     if (o.json) std::cout << io::monte_carlo_json(spec, reports).dump(2) << "\n";
     else io::print_monte_carlo(std::cout, spec, reports);
     if (!o.plot.empty()) io::plot_monte_carlo(o.plot, reports);
+    // The page shows the scenario's own runs beside the scatter of the cases.
+    if (!o.html.empty()) io::write_view_page(o.html, io::attitude_view(sc, run_studies(sc), &spec, &reports));
     return;
   }
-  std::vector<attitude::Study> studies;
-  for (const auto& c : sc.controllers) {
-    warn_inertia_bound(sc, c);
-    studies.push_back(attitude::run_study(sc, c));
-  }
+  const std::vector<attitude::Study> studies = run_studies(sc);
   if (o.json) std::cout << io::studies_json(sc, studies).dump(2) << "\n";
   else io::print_studies(std::cout, sc, studies);
   if (!o.csv.empty()) io::write_csv(o.csv, studies);
   if (!o.plot.empty()) io::plot_studies(o.plot, sc, studies);
+  if (!o.html.empty()) io::write_view_page(o.html, io::attitude_view(sc, studies));
 }
 }  // namespace
 
@@ -72,6 +81,7 @@ void add_attitude_command(CLI::App& app) {
   cmd->add_flag("--json", o->json, "print the results as JSON (stable keys, docs/attitude.md)");
   cmd->add_option("--csv", o->csv, "write the time histories to this CSV file");
   cmd->add_option("--plot", o->plot, "plot to this file (.svg or .png, needs gnuplot)");
+  cmd->add_option("--html", o->html, "write the interactive page (self-contained HTML, docs/viewer.md) to FILE");
   cmd->add_option("--monte-carlo", o->monte_carlo, "run N random cases per controller instead of the scenario's one")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "seed of the Monte Carlo cases (default 1)");

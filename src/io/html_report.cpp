@@ -1,5 +1,8 @@
 #include "kanedyn/io/html_report.hpp"
 
+#include "kanedyn/attitude/closed_loop.hpp"
+#include "kanedyn/attitude/controllers.hpp"
+#include "kanedyn/attitude/quaternion.hpp"
 #include "kanedyn/io/view_poses.hpp"
 #include "kanedyn/model/description.hpp"
 #include "view_template.hpp"
@@ -7,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 
 namespace kanedyn::io {
 
@@ -234,6 +238,68 @@ json impulse_view(const CompiledModel& m, const kane::State& state, const impuls
                     {"speeds", speeds},
                     {"energy", {{"before", r.kinetic_energy_before}, {"after", r.kinetic_energy_after}}}};
   return doc;
+}
+
+json attitude_view(const attitude::Scenario& sc, const std::vector<attitude::Study>& studies,
+                   const attitude::MonteCarloSpec* spec, const std::vector<MonteCarloReport>* monte_carlo) {
+  if (studies.empty()) throw Error(Location{sc.file}, "the attitude page needs at least one controller");
+  // The samples shown: a repeated time keeps its last sample, so that t increases strictly.
+  std::vector<double> t;
+  std::vector<std::size_t> kept;
+  const auto& first = studies.front().run.samples;
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    if (!kept.empty() && first[k].t <= t.back()) {
+      t.pop_back();
+      kept.pop_back();
+    }
+    t.push_back(first[k].t);
+    kept.push_back(k);
+  }
+  json controllers = json::array(), events = json::array();
+  for (const auto& st : studies) {
+    const auto& samples = st.run.samples;
+    if (samples.size() != first.size()) throw Error(Location{sc.file}, "the controllers' runs have different output times");
+    std::vector<double> q_NB, torque_N, error, V;
+    for (const std::size_t k : kept) {
+      if (samples[k].t != first[k].t) throw Error(Location{sc.file}, "the controllers' runs have different output times");
+      if (st.lyapunov) V.push_back(st.lyapunov->V[k]);
+      const attitude::Quaternion q = attitude::quaternion_of(samples[k].s);
+      q_NB.insert(q_NB.end(), {q.eta, q.eps[0], q.eps[1], q.eps[2]});
+      const Eigen::Vector3d u_N = attitude::rotation_matrix(q) * samples[k].u_B;
+      torque_N.insert(torque_N.end(), {u_N[0], u_N[1], u_N[2]});
+      error.push_back(attitude::principal_angle(q));  // the target is N: the error is q_NB itself
+    }
+    json c = {{"name", st.name}, {"q_NB", q_NB}, {"torque_N", torque_N}, {"error", error}};
+    c["V"] = st.lyapunov ? json(V) : json(nullptr);  // null: the law has no Lyapunov function
+    controllers.push_back(c);
+    if (st.metrics.settling_time && *st.metrics.settling_time <= t.back())
+      events.push_back({{"t", *st.metrics.settling_time}, {"name", st.name + " settles"}, {"kind", "settle"}});
+  }
+  // Inertia-equivalent box of J_B's principal moments. The scenario has no mass: the box is drawn
+  // for the mass that makes its longest edge 1 m (only its proportions carry information).
+  const Eigen::Vector3d J = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sc.plant.body.J_B).eigenvalues();
+  Eigen::Vector3d size;
+  for (int i = 0; i < 3; ++i) size[i] = std::sqrt(std::max(0.0, 6 * (J[(i + 1) % 3] + J[(i + 2) % 3] - J[i])));
+  size /= size.maxCoeff();
+  json att = {{"body", {{"size", {size[0], size[1], size[2]}}}},
+              {"target", {{"R_NT", {1, 0, 0, 0, 1, 0, 0, 0, 1}}}},
+              {"controllers", controllers}};
+  if (monte_carlo) {
+    // The scatter's J_max line: the smallest inertia bound of the controllers that have one.
+    std::optional<double> J_max;
+    json runs = json::array();
+    for (const auto& r : *monte_carlo) {
+      if (const auto bound = attitude::inertia_bound_formula(r.law)) J_max = std::min(J_max.value_or(*bound), *bound);
+      for (const auto& s : r.samples)
+        runs.push_back({{"controller", r.name},
+                        {"J_principal_max", s.lambda_max},
+                        {"settling_time", s.metrics.settling_time ? json(*s.metrics.settling_time) : json(nullptr)}});
+    }
+    att["monte_carlo"] = {{"J_max", J_max.value_or(spec ? spec->principal_moments[1] : 0.0)}, {"runs", runs}};
+  }
+  return {{"format", "kanedyn-view"}, {"version", 1}, {"kind", "attitude"}, {"title", sc.name},
+          {"model", json::object()}, {"frames", {{"t", t}, {"points", json::object()}, {"bodies", json::object()}}},
+          {"events", events}, {"attitude", att}};
 }
 
 std::string view_page(const json& document) {

@@ -269,7 +269,8 @@ function parseAttitude(d, path, n) {
       R: orientation(c, cp, n),
       torque_N: numbers(c.torque_N, `${cp}.torque_N`, 3 * n),
       error: numbers(c.error, `${cp}.error`, n),
-      V: numbers(c.V, `${cp}.V`, n),
+      // null or absent: the law has no Lyapunov function (it is left out of the V plot).
+      V: c.V === undefined || c.V === null ? null : numbers(c.V, `${cp}.V`, n),
     };
   });
   let monteCarlo = null;

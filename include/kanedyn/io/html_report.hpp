@@ -4,8 +4,10 @@
 #pragma once
 
 #include "kanedyn/api/compiled_model.hpp"
+#include "kanedyn/attitude/study.hpp"
 #include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/impulse/solve.hpp"
+#include "kanedyn/io/attitude_report.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +27,12 @@ nlohmann::json simulate_view(const CompiledModel& model, const dynamics::Result&
 // problem's normals at `state`).
 nlohmann::json impulse_view(const CompiledModel& model, const kane::State& state, const impulse::Problem& problem,
                             const impulse::Result& result, const impulse::ImpulseWorkspace& ws);
+
+// Kind `attitude`: one run per controller (the same output times), the target frame (N itself in
+// kanedyn's scenarios), settling times as events, and, when given, the Monte Carlo cases.
+nlohmann::json attitude_view(const attitude::Scenario& scenario, const std::vector<attitude::Study>& studies,
+                             const attitude::MonteCarloSpec* spec = nullptr,
+                             const std::vector<MonteCarloReport>* monte_carlo = nullptr);
 
 // The template with `document` inlined (FORMAT.md, "Inlining").
 std::string view_page(const nlohmann::json& document);

@@ -74,7 +74,9 @@ export function attitudePage(app, doc) {
   side.append(legend([...names.map((n, k) => [color(k), n]), [null, '· faded axes: target frame T · purple: torque']]));
   plots.push(new TimePlot(side, 'attitude error', doc.t, series((c) => c.error), { yLabel: 'rad', timeline }));
   plots.push(new TimePlot(side, 'torque |τ|', doc.t, series((c) => norms3(c.torque_N)), { yLabel: 'N·m', timeline }));
-  plots.push(new TimePlot(side, 'Lyapunov function V', doc.t, series((c) => c.V), { timeline }));
+  const withV = att.controllers.filter((c) => c.V !== null);
+  if (withV.length)
+    plots.push(new TimePlot(side, 'Lyapunov function V', doc.t, withV.map((c) => ({ label: c.name, values: c.V })), { timeline }));
   if (att.monteCarlo) scatterPlot(side, att.monteCarlo, names);
   plots.forEach((p) => p.setTime(timeline.time));
 

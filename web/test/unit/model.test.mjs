@@ -109,3 +109,15 @@ test('refused: a non-unit quaternion, and an impulse document with more than one
   f.frames.t = [0, 1];
   assert.throws(() => parseDocument(f), (e) => e.path === '$.frames.t');
 });
+
+test('attitude: a law without a Lyapunov function has V null (or absent); a V of the wrong length is refused', () => {
+  const raw = fixture('attitude');
+  raw.attitude.controllers[0].V = null;
+  delete raw.attitude.controllers[1].V;
+  const doc = parseDocument(raw);
+  assert.equal(doc.attitude.controllers[0].V, null);
+  assert.equal(doc.attitude.controllers[1].V, null);
+  const bad = fixture('attitude');
+  bad.attitude.controllers[0].V.pop();
+  assert.throws(() => parseDocument(bad), FormatError);
+});
