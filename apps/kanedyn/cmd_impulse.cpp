@@ -46,7 +46,8 @@ void add_impulse_command(CLI::App& app) {
   cmd->add_option("--set", o->sets, "override a parameter or state value: NAME=VALUE (repeatable)");
   cmd->add_flag("--json", o->json, "print the result as JSON (stable keys, see docs/model-format.md)");
   cmd->add_option("--method", o->method, "override impulse.method")->check(CLI::IsMember({"nonminimal", "minimal"}));
-  cmd->add_option("--html", o->html, "write the instant's interactive page (self-contained HTML, docs/viewer.md) to FILE");
+  cmd->add_option("--html", o->html,
+                  "write the instant's interactive page (self-contained HTML, docs/viewer.md) to FILE");
   cmd->callback([o] { run_impulse(*o); });
 }
 

@@ -133,8 +133,8 @@ json model_and_frames(const CompiledModel& m, PoseSampler& sampler, json& doc) {
       // The plane the gap is measured from, taking the gap as the distance along the unit normal:
       // A's position at the first sample moved back by its gap.
       const std::size_t a = static_cast<std::size_t>(d.point_index(contact.point_a));
-      const Eigen::Vector3d on = Eigen::Vector3d(out[3 * a], out[3 * a + 1], out[3 * a + 2]) -
-                                 out[sampler.view_poses().contact_gap[c]] * n;
+      const Eigen::Vector3d on =
+          Eigen::Vector3d(out[3 * a], out[3 * a + 1], out[3 * a + 2]) - out[sampler.view_poses().contact_gap[c]] * n;
       contacts.push_back({{"name", contact.name},
                           {"point", contact.point_a},
                           {"plane", {{"point", {on[0], on[1], on[2]}}, {"normal", {n[0], n[1], n[2]}}}}});
@@ -179,6 +179,8 @@ json simulate_view(const CompiledModel& m, const dynamics::Result& r, const std:
   for (std::size_t i = 0; i < d.speed_names.size(); ++i)
     series(d.speed_names[i], [i](const dynamics::Sample& s) { return s.u[static_cast<Eigen::Index>(i)]; });
   series("energy", [](const dynamics::Sample& s) { return s.energy; });
+  series("residual_position", [](const dynamics::Sample& s) { return s.residual.position; });
+  series("residual_velocity", [](const dynamics::Sample& s) { return s.residual.velocity; });
   series("constraint_residual", [](const dynamics::Sample& s) { return s.residual.max(); });
   units["energy"] = "J";
   units["constraint_residual"] = "max(|f|, |C u + c|)";
@@ -186,7 +188,7 @@ json simulate_view(const CompiledModel& m, const dynamics::Result& r, const std:
   doc["signal_units"] = units;
   json plotted = json::array();
   for (const auto& s : signals.empty() ? d.coordinate_names : signals) {
-    if (!sig.contains(s)) throw Error("--signals: no signal '" + s + "' (a coordinate, a speed or energy)");
+    if (!sig.contains(s)) throw Error("--signals: no signal '" + s + "' (a column of --csv)");
     plotted.push_back(s);
   }
   doc["plot_signals"] = plotted;
@@ -258,10 +260,12 @@ json attitude_view(const attitude::Scenario& sc, const std::vector<attitude::Stu
   json controllers = json::array(), events = json::array();
   for (const auto& st : studies) {
     const auto& samples = st.run.samples;
-    if (samples.size() != first.size()) throw Error(Location{sc.file}, "the controllers' runs have different output times");
+    if (samples.size() != first.size())
+      throw Error(Location{sc.file}, "the controllers' runs have different output times");
     std::vector<double> q_NB, torque_N, error, V;
     for (const std::size_t k : kept) {
-      if (samples[k].t != first[k].t) throw Error(Location{sc.file}, "the controllers' runs have different output times");
+      if (samples[k].t != first[k].t)
+        throw Error(Location{sc.file}, "the controllers' runs have different output times");
       if (st.lyapunov) V.push_back(st.lyapunov->V[k]);
       const attitude::Quaternion q = attitude::quaternion_of(samples[k].s);
       q_NB.insert(q_NB.end(), {q.eta, q.eps[0], q.eps[1], q.eps[2]});
@@ -297,9 +301,10 @@ json attitude_view(const attitude::Scenario& sc, const std::vector<attitude::Stu
     }
     att["monte_carlo"] = {{"J_max", J_max.value_or(spec ? spec->principal_moments[1] : 0.0)}, {"runs", runs}};
   }
-  return {{"format", "kanedyn-view"}, {"version", 1}, {"kind", "attitude"}, {"title", sc.name},
-          {"model", json::object()}, {"frames", {{"t", t}, {"points", json::object()}, {"bodies", json::object()}}},
-          {"events", events}, {"attitude", att}};
+  return {{"format", "kanedyn-view"}, {"version", 1},
+          {"kind", "attitude"},       {"title", sc.name},
+          {"model", json::object()},  {"frames", {{"t", t}, {"points", json::object()}, {"bodies", json::object()}}},
+          {"events", events},         {"attitude", att}};
 }
 
 std::string view_page(const json& document) {
