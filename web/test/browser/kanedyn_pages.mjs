@@ -119,7 +119,7 @@ async function check(page, entry) {
     await page.evaluate(() => window.kanedynViewer.setTime(0));
   }
 
-  // Screenshot: not blank, and the mechanism's colour (bodies orange, else particles blue)
+  // Screenshot: not blank, and the mechanism's colours (bodies orange, particles blue)
   // around where the page puts it on screen.
   const png = await page.screenshot();
   saveScreenshot(`kanedyn_${entry.name}`, png);
@@ -127,12 +127,14 @@ async function check(page, entry) {
   let coloured = 0, region = 0, differing = 0, total = 1;
   for (const name of targets) {
     const [x, y] = await page.evaluate((n) => window.kanedynViewer.screenPosition(n), name);
-    const s = await pixels(page, png, { x: x - 30, y: y - 30, w: 60, h: 60 });
-    coloured += entry.bodies.length ? s.body : s.particle;
+    // 24 px boxes: a whole 30 s rimless wheel run framed at once draws the wheel ~25 px across.
+    const s = await pixels(page, png, { x: x - 12, y: y - 12, w: 24, h: 24 });
+    coloured += s.body + s.particle;
     region += s.region;
     ({ differing, total } = s);
   }
-  assert.ok(differing > 0.05 * total, `screenshot looks blank (${differing} of ${total} pixels differ)`);
-  // 2 % of the boxes around the mechanism: drawn there, not a stray antialiased edge.
+  assert.ok(differing > 0.01 * total, `screenshot looks blank (${differing} of ${total} pixels differ)`);
+  // Not blank: 1 % of the image differs from its corner (sparse line drawings of a whole run
+  // framed at once stay near 3 %). 2 % of the boxes around the mechanism: drawn there, not a stray antialiased edge.
   assert.ok(coloured > 0.02 * region, `${coloured} of ${region} pixels of the mechanism's colour`);
 }
