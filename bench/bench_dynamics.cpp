@@ -68,6 +68,8 @@ void rhs(benchmark::State& bs, const std::string& key) {
     dynamics::evaluate_rhs(*m.eq, ws, 0.0, y.data(), yd.data());
     benchmark::DoNotOptimize(yd.data());
   }
+  // Size of the compiled equations: the load-independent measure of the derivation's scaling.
+  bs.counters["tape_ops"] = static_cast<double>(m.eq->tape().num_instructions());
 }
 
 void baseline(benchmark::State& bs, const std::string& key) {
@@ -101,8 +103,8 @@ void BM_ChainSimulate10s(benchmark::State& s) { simulate10(s, std::to_string(s.r
 BENCHMARK(BM_FourbarBaseline);
 BENCHMARK(BM_FourbarRhs);
 BENCHMARK(BM_FourbarSimulate10s)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ChainBaseline)->RangeMultiplier(2)->Range(2, 32);
-BENCHMARK(BM_ChainRhs)->RangeMultiplier(2)->Range(2, 32);
+BENCHMARK(BM_ChainBaseline)->RangeMultiplier(2)->Range(2, 64);
+BENCHMARK(BM_ChainRhs)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainSimulate10s)->RangeMultiplier(2)->Range(2, 32)->Unit(benchmark::kMillisecond);
 
 }  // namespace

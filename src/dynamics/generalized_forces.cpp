@@ -7,9 +7,24 @@ using kane::Vec3;
 
 namespace {
 
+using Mat3 = std::array<ex, 9>;  // row-major
+
 ex dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Vec3 scale(const Vec3& a, const ex& s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+Vec3 zero3() { return {0, 0, 0}; }
+Vec3 mul(const Mat3& a, const Vec3& v) {
+  Vec3 r;
+  for (int i = 0; i < 3; ++i) r[i] = a[3 * i] * v[0] + a[3 * i + 1] * v[1] + a[3 * i + 2] * v[2];
+  return r;
+}
+Vec3 mul_transpose(const Mat3& a, const Vec3& v) {
+  Vec3 r;
+  for (int i = 0; i < 3; ++i) r[i] = a[i] * v[0] + a[3 + i] * v[1] + a[6 + i] * v[2];
+  return r;
 }
 
 class ForceDeriver {
@@ -49,21 +64,70 @@ class ForceDeriver {
 
   const kane::LinearInSpeeds& velocity(const std::string& point) { return der_.points[d_.point_index(point)].v_NP_N; }
 
+  // Velocity-dependent accelerations (u' = 0) of every frame and point, frame on parent and point
+  // on point as the derivation built the velocities (the forward pass of Newton-Euler): a few
+  // named terms each. L then costs O(N^2) for an N-link chain (its dot products with the
+  // partials), where differentiating every point's full velocity cost O(N^3).
+  std::vector<Vec3> w_N_, alpha_N_;  // per frame: angular velocity and its remainder, N components
+  std::vector<Vec3> a_N_;            // per point: acceleration remainder, N components
+
+  Vec3 derivative(const Vec3& v) { return {D(v[0]), D(v[1]), D(v[2])}; }
+
+  void accelerations() {
+    const std::size_t nf = d_.frames.size(), np = d_.points.size();
+    w_N_.assign(nf, zero3());
+    alpha_N_.assign(nf, zero3());
+    a_N_.assign(np, zero3());
+    for (std::size_t f = 1; f < nf; ++f) {
+      const auto p = static_cast<std::size_t>(d_.frame_index(d_.frames[f].parent));
+      const kane::LinearInSpeeds& local = der_.frames[f].w_PF_P;
+      Vec3 w_PF_P = local.remainder;
+      for (std::size_t j = 0; j < der_.nq; ++j)
+        for (int i = 0; i < 3; ++i) w_PF_P[i] += local.partial[j][i] * D.qdot(j);
+      w_PF_P = name(w_PF_P, "wrel");
+      const Mat3& R_NP = der_.frames[p].R_NF;
+      const Vec3 w_PF_N = name(mul(R_NP, w_PF_P), "wrel");
+      w_N_[f] = name(add(w_N_[p], w_PF_N), "wF");
+      // d/dt (R_NP w_PF_P) = w_NP x (R_NP w_PF_P) + R_NP w_PF_P'
+      alpha_N_[f] = name(add(add(alpha_N_[p], cross(w_N_[p], w_PF_N)), mul(R_NP, derivative(w_PF_P))), "alF");
+    }
+    for (std::size_t k = 0; k < np; ++k) {
+      const model::Point& pt = d_.points[k];
+      const auto& c = pt.position.components;
+      if (pt.from.empty() && c[0].value.is_zero() && c[1].value.is_zero() && c[2].value.is_zero()) continue;
+      const auto fi =
+          pt.position.frame.empty() ? std::size_t{0} : static_cast<std::size_t>(d_.frame_index(pt.position.frame));
+      const Mat3& R = der_.frames[fi].R_NF;
+      const Vec3 r_F{c[0].value, c[1].value, c[2].value};
+      const Vec3 r_N = name(mul(R, r_F), "rP");
+      const Vec3 dr_F = derivative(r_F);
+      const Vec3 Rdr = name(mul(R, dr_F), "drP");
+      const Vec3& w = w_N_[fi];
+      const Vec3 a0 = pt.from.empty() ? zero3() : a_N_[static_cast<std::size_t>(d_.point_index(pt.from))];
+      // v_P = v_O + w x r + R r_F'  =>  a_P = a_O + alpha x r + w x (w x r) + 2 w x R r_F' + R r_F''
+      const Vec3 wxr = name(cross(w, r_N), "wxr");
+      const Vec3 a = add(add(add(a0, cross(alpha_N_[fi], r_N)), cross(w, wxr)), scale(cross(w, Rdr), 2));
+      a_N_[k] = name(add(a, mul(R, derivative(dr_F))), "aP");
+    }
+  }
+
   // L_r = m v_r . a_rem (+ w_r . (I alpha_rem + w x I w) for bodies), a_rem the acceleration at u' = 0.
   void inertia(GeneralizedForces& out) {
+    accelerations();
     auto translation = [&](const std::string& point, const ex& m) {
-      const kane::LinearInSpeeds& v = velocity(point);
-      const Vec3 vv = value(v, "vP");
-      const Vec3 a = name({D(vv[0]), D(vv[1]), D(vv[2])}, "aP");
-      for (std::size_t r = 0; r < der_.nu; ++r) out.L[r] += m * dot(v.partial[r], a);
+      const auto k = static_cast<std::size_t>(d_.point_index(point));
+      const kane::LinearInSpeeds& v = der_.points[k].v_NP_N;
+      for (std::size_t r = 0; r < der_.nu; ++r) out.L[r] += m * dot(v.partial[r], a_N_[k]);
     };
     for (const auto& p : d_.particles) translation(p.point, p.mass.value);
     for (std::size_t b = 0; b < d_.bodies.size(); ++b) {
       const model::Body& body = d_.bodies[b];
       translation(body.mass_center, body.mass.value);
-      const kane::LinearInSpeeds& w = der_.bodies[b].w_NB_B;
-      const Vec3 wv = value(w, "wB");
-      const Vec3 alpha = name({D(wv[0]), D(wv[1]), D(wv[2])}, "alB");
+      const auto f = static_cast<std::size_t>(d_.frame_index(body.frame));
+      const Mat3& R_NB = der_.frames[f].R_NF;
+      // In B components: d/dt (R_NB^T w_N) = R_NB^T alpha_N (the w x w term vanishes).
+      const Vec3 wv = name(mul_transpose(R_NB, w_N_[f]), "wB");
+      const Vec3 alpha = name(mul_transpose(R_NB, alpha_N_[f]), "alB");
       const auto& I = body.inertia;  // Ixx, Iyy, Izz, Ixy, Iyz, Izx
       auto times_I = [&](const Vec3& x) -> Vec3 {
         return {I[0].value * x[0] + I[3].value * x[1] + I[5].value * x[2],
@@ -73,6 +137,7 @@ class ForceDeriver {
       const Vec3 Iw = name(times_I(wv), "IwB");
       const Vec3 Ia = times_I(alpha), gyro = cross(wv, Iw);
       const Vec3 M = name({Ia[0] + gyro[0], Ia[1] + gyro[1], Ia[2] + gyro[2]}, "MB");
+      const kane::LinearInSpeeds& w = der_.bodies[b].w_NB_B;
       for (std::size_t r = 0; r < der_.nu; ++r) out.L[r] += dot(w.partial[r], M);
     }
   }

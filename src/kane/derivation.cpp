@@ -178,6 +178,7 @@ class Deriver {
       for (std::size_t j = 0; j < rates_.size(); ++j)
         w.partial[j] = name(add(w_rate_[p].partial[j], mul(R_NP, local.partial[j])), "w" + fr.name);
       w.remainder = name(add(w_rate_[p].remainder, mul(R_NP, local.remainder)), "w" + fr.name);
+      out_.frames[f].w_PF_P = std::move(local);
     }
   }
 

@@ -62,31 +62,36 @@ Eigen::Map<const Eigen::Vector3d> v_t(const System& s, const KinematicsWorkspace
 }
 
 void assemble_mass_matrix(const System& s, KinematicsWorkspace& ws) {
+  // The lower triangle only, as scalar loops over each field's speed support (Q is symmetric; the
+  // rank-3 products are too thin for Eigen's blocked kernels to pay), then mirrored once.
   ws.Q.setZero();
   const Index nu = static_cast<Index>(s.nu());
-  auto add_block = [&](const double* J, double m, std::size_t first, std::size_t last) {
-    const Index f = static_cast<Index>(first), n = static_cast<Index>(last - first);
-    if (n <= 0) return;
-    Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Jb(J + 3 * f, 3, n);
-    ws.Q.block(f, f, n, n).noalias() += m * Jb.transpose() * Jb;
+  const double* kin = ws.kin.data();
+  auto add_point = [&](const PointLayout& pl, double m) {
+    const double* J = kin + pl.J;
+    for (std::size_t c = pl.first_speed; c < pl.last_speed; ++c) {
+      const double* Jc = J + 3 * c;
+      const double x = m * Jc[0], y = m * Jc[1], z = m * Jc[2];
+      double* Qc = &ws.Q(0, static_cast<Index>(c));
+      for (std::size_t r = c; r < pl.last_speed; ++r) {
+        const double* Jr = J + 3 * r;
+        Qc[r] += Jr[0] * x + Jr[1] * y + Jr[2] * z;
+      }
+    }
   };
-  for (const auto& p : s.particles()) {
-    const PointLayout& pl = s.points()[p.point];
-    add_block(ws.kin.data() + pl.J, ws.kin[static_cast<Index>(p.mass)], pl.first_speed, pl.last_speed);
-  }
+  for (const auto& p : s.particles()) add_point(s.points()[p.point], kin[p.mass]);
   for (const auto& b : s.bodies()) {
-    const PointLayout& pl = s.points()[b.point];
-    add_block(ws.kin.data() + pl.J, ws.kin[static_cast<Index>(b.mass)], pl.first_speed, pl.last_speed);
-    Eigen::Map<const Eigen::Matrix3d> I(ws.kin.data() + b.inertia);
-    Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Wb(ws.kin.data() + b.Wb, 3, nu);
-    // Column by column with fixed-size I w_r: the product I * Wb of a 3 x n block would be a
-    // heap temporary on every evaluation.
-    for (std::size_t r = b.first_speed; r < b.last_speed; ++r) {
-      const Eigen::Vector3d Iw = I * Wb.col(static_cast<Index>(r));
-      for (std::size_t k = b.first_speed; k < b.last_speed; ++k)
-        ws.Q(static_cast<Index>(k), static_cast<Index>(r)) += Wb.col(static_cast<Index>(k)).dot(Iw);
+    add_point(s.points()[b.point], kin[b.mass]);
+    Eigen::Map<const Eigen::Matrix3d> I(kin + b.inertia);
+    for (std::size_t c = b.first_speed; c < b.last_speed; ++c) {
+      const Eigen::Vector3d Iw = I * Eigen::Map<const Eigen::Vector3d>(kin + b.Wb + 3 * c);
+      double* Qc = &ws.Q(0, static_cast<Index>(c));
+      for (std::size_t r = c; r < b.last_speed; ++r)
+        Qc[r] += Eigen::Map<const Eigen::Vector3d>(kin + b.Wb + 3 * r).dot(Iw);
     }
   }
+  for (Index c = 1; c < nu; ++c)
+    for (Index r = 0; r < c; ++r) ws.Q(r, c) = ws.Q(c, r);
 }
 
 double kinetic_energy(const System& s, const KinematicsWorkspace& ws, const Eigen::VectorXd& u) {

@@ -26,6 +26,7 @@ class TimeDerivative {
  public:
   TimeDerivative(const model::Description& d, kane::Derivation& derivation);
   GiNaC::ex operator()(const GiNaC::ex& e);
+  const GiNaC::ex& qdot(std::size_t j) const { return qdot_[j]; }  // q'_j, named
 
  private:
   const model::Description& d_;

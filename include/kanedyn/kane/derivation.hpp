@@ -28,6 +28,9 @@ struct LinearInSpeeds {
 struct FrameKinematics {
   std::array<GiNaC::ex, 9> R_NF;  // row-major; column j = F's basis vector j in N components
   LinearInSpeeds w_NF_N;          // angular velocity of F in N, N components
+  // Angular velocity of F in its parent P, P components, in rate form: partial[j] multiplies the
+  // coordinate rate q'_j (nq entries; empty for N). The recursive accelerations start from it.
+  LinearInSpeeds w_PF_P;
 };
 
 struct PointKinematics {

@@ -1,0 +1,156 @@
+// MuJoCo as a peer (built only when libmujoco-dev is found): the planar N-link chain of
+// bench_dynamics (links of length 1 / N, point masses 1 / N at the joints, gravity, no contacts)
+// as an MJCF model. mj_forward against kanedyn's right-hand side, and a 10 s run with MuJoCo's RK4
+// at several fixed steps against kanedyn's integrators at several tolerances: CPU time and the
+// error of the final joint angles against a tight kanedyn reference (BDF, rtol 1e-12), the points
+// of a work-precision figure.
+#include "kanedyn/dynamics/simulate.hpp"
+#include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/kanedyn.hpp"
+
+#include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace {
+
+using namespace kanedyn;
+
+// The same initial state as bench_dynamics: q1 = -0.5, the other joints bent 0.1, at rest.
+double initial_angle(int i) { return i == 0 ? -0.5 : 0.1; }
+
+std::string chain_yaml(int n, const std::string& method, double rtol) {
+  std::ostringstream y;
+  y << "kanedyn: 1\nname: chain " << n << "\nparameters: {l: " << 1.0 / n << ", m: " << 1.0 / n
+    << ", g: 9.81}\ncoordinates: [";
+  for (int i = 1; i <= n; ++i) y << (i > 1 ? ", " : "") << "q" << i;
+  y << "]\nframes:\n  N: inertial\n";
+  for (int i = 1; i <= n; ++i)
+    y << "  F" << i << ": {parent: " << (i == 1 ? std::string("N") : "F" + std::to_string(i - 1))
+      << ", rotation: {axis: [0, 0, 1], angle: q" << i << "}}\n";
+  y << "points:\n  P0: {fixed_in: N}\n";
+  for (int i = 1; i <= n; ++i)
+    y << "  P" << i << ": {from: P" << i - 1 << ", position: [l, 0, 0], frame: F" << i << "}\n";
+  y << "particles:\n";
+  for (int i = 1; i <= n; ++i) y << "  P" << i << ": {mass: m}\n";
+  y << "loads: {gravity: [0, -g, 0]}\nstate:\n  coordinates: {";
+  for (int i = 1; i <= n; ++i) y << (i > 1 ? ", " : "") << "q" << i << ": " << initial_angle(i - 1);
+  y << "}\nsimulate: {duration: 10, output: 10, integrator: {method: " << method << ", rtol: " << rtol
+    << ", atol: " << rtol * 1e-2 << "}}\n";
+  return y.str();
+}
+
+// Nested hinge bodies about z; each body's point mass sits at its far joint. The tiny diagonal
+// inertia (MuJoCo needs one) is 1e-12, below 1e-7 of the smallest link's m l^2 at N = 64.
+std::string chain_mjcf(int n, double dt) {
+  std::ostringstream x;
+  const double l = 1.0 / n, m = 1.0 / n;
+  x << "<mujoco><option timestep=\"" << dt << "\" integrator=\"RK4\" gravity=\"0 -9.81 0\">"
+    << "<flag contact=\"disable\"/></option><worldbody>";
+  for (int i = 0; i < n; ++i) {
+    x << "<body pos=\"" << (i == 0 ? 0.0 : l) << " 0 0\"><joint type=\"hinge\" axis=\"0 0 1\"/>"
+      << "<inertial pos=\"" << l << " 0 0\" mass=\"" << m << "\" diaginertia=\"1e-12 1e-12 1e-12\"/>";
+  }
+  for (int i = 0; i < n; ++i) x << "</body>";
+  x << "</worldbody></mujoco>";
+  return x.str();
+}
+
+struct Mj {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  Mj(int n, double dt) {
+    char error[1000] = "";
+    auto vfs = std::make_unique<mjVFS>();  // megabytes: not on the stack
+    mj_defaultVFS(vfs.get());
+    const std::string xml = chain_mjcf(n, dt);
+    if (mj_makeEmptyFileVFS(vfs.get(), "chain.xml", static_cast<int>(xml.size())) != 0)
+      throw std::runtime_error("MuJoCo VFS");
+    const int f = mj_findFileVFS(vfs.get(), "chain.xml");
+    std::memcpy(vfs->filedata[f], xml.data(), xml.size());
+    m = mj_loadXML("chain.xml", vfs.get(), error, sizeof error);
+    mj_deleteVFS(vfs.get());
+    if (!m) throw std::runtime_error(std::string("MuJoCo: ") + error);
+    d = mj_makeData(m);
+    reset();
+  }
+  void reset() {
+    mj_resetData(m, d);
+    for (int i = 0; i < m->nq; ++i) d->qpos[i] = initial_angle(i);
+  }
+  ~Mj() {
+    mj_deleteData(d);
+    mj_deleteModel(m);
+  }
+  Mj(const Mj&) = delete;
+  Mj& operator=(const Mj&) = delete;
+};
+
+// Final joint angles of the tight reference, per N.
+const Eigen::VectorXd& reference(int n) {
+  static std::map<int, Eigen::VectorXd> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  const CompiledModel cm = compile_model(io::load_model_from_string(chain_yaml(n, "bdf", 1e-12), "chain.yaml"));
+  dynamics::DynamicsWorkspace ws(cm.equations());
+  const dynamics::Result r = dynamics::simulate(cm.equations(), dynamics::initial_state(cm.equations(), ws));
+  return cache.emplace(n, r.final.q).first->second;
+}
+
+void BM_MujocoForward(benchmark::State& bs) {
+  const int n = static_cast<int>(bs.range(0));
+  Mj mj(n, 1e-3);
+  for (int i = 0; i < n; ++i) mj.d->qvel[i] = 0.3;
+  for (auto _ : bs) {
+    mj_forward(mj.m, mj.d);
+    benchmark::DoNotOptimize(mj.d->qacc);
+  }
+}
+BENCHMARK(BM_MujocoForward)->RangeMultiplier(2)->Range(2, 64);
+
+// MuJoCo RK4 for 10 s at step 10^-k: range(0) = N, range(1) = k.
+void BM_MujocoRk4_10s(benchmark::State& bs) {
+  const int n = static_cast<int>(bs.range(0));
+  const double dt = std::pow(10.0, -static_cast<double>(bs.range(1)));
+  const Eigen::VectorXd& ref = reference(n);
+  double error = 0;
+  Mj mj(n, dt);
+  for (auto _ : bs) {
+    mj.reset();
+    const long steps = std::lround(10.0 / dt);
+    for (long s = 0; s < steps; ++s) mj_step(mj.m, mj.d);
+    error = 0;
+    for (int i = 0; i < n; ++i) error = std::max(error, std::abs(mj.d->qpos[i] - ref[i]));
+  }
+  bs.counters["error"] = error;
+}
+BENCHMARK(BM_MujocoRk4_10s)->ArgsProduct({{8, 16}, {2, 3, 4}})->Unit(benchmark::kMillisecond);
+
+// kanedyn for 10 s at rtol 10^-k: range(0) = N, range(1) = k, range(2) = method (0 bdf, 1 adams).
+void BM_KanedynSimulate10s(benchmark::State& bs) {
+  const int n = static_cast<int>(bs.range(0));
+  const double rtol = std::pow(10.0, -static_cast<double>(bs.range(1)));
+  const std::string method = bs.range(2) == 0 ? "bdf" : "adams";
+  const Eigen::VectorXd& ref = reference(n);
+  const CompiledModel cm = compile_model(io::load_model_from_string(chain_yaml(n, method, rtol), "chain.yaml"));
+  dynamics::DynamicsWorkspace ws(cm.equations());
+  const kane::State start = dynamics::initial_state(cm.equations(), ws);
+  double error = 0;
+  for (auto _ : bs) {
+    const dynamics::Result r = dynamics::simulate(cm.equations(), start);
+    error = (r.final.q - ref).cwiseAbs().maxCoeff();
+  }
+  bs.counters["error"] = error;
+  bs.SetLabel(method);
+}
+BENCHMARK(BM_KanedynSimulate10s)->ArgsProduct({{8, 16}, {6, 8}, {0, 1}})->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
