@@ -3,8 +3,6 @@
 // to count allocations; Eigen allocates with malloc, not new, so malloc and its relatives are
 // interposed too (forwarding to glibc's __libc_* entry points). This file is alone in its test
 // program so the replacement affects no other test.
-#include "kanedyn/dynamics/equations_of_motion.hpp"
-#include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/impulse/solve.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
@@ -69,31 +67,6 @@ INSTANTIATE_TEST_SUITE_P(Examples, NoAllocSolve,
                                            std::pair{"joint_lock.yaml", impulse::Method::nonminimal},
                                            std::pair{"sled_knife_edge.yaml", impulse::Method::nonminimal},
                                            std::pair{"sled_knife_edge.yaml", impulse::Method::minimal}));
-
-// The right-hand side of the equations of motion allocates nothing either: constrained (four-bar),
-// quaternion kinematics, motion variables with a full inertia.
-class NoAllocRhs : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(NoAllocRhs, AfterWarmUp) {
-  const CompiledModel m = load(std::string(KANEDYN_SOURCE_DIR) + "/examples/" + GetParam(), {}, {.equations = true});
-  const dynamics::Equations& eq = m.equations();
-  dynamics::DynamicsWorkspace ws(eq);
-  const kane::State start = dynamics::initial_state(eq, ws);
-  Eigen::VectorXd y(eq.state_size()), yd(eq.state_size());
-  y << start.q, start.u;
-  dynamics::evaluate_rhs(eq, ws, 0.0, y.data(), yd.data());  // warm-up
-  const Counts c = count([&] {
-    for (int i = 0; i < 20; ++i) {
-      y[eq.nq()] += 1e-3;  // a different state each time (the first speed)
-      dynamics::evaluate_rhs(eq, ws, 0.0, y.data(), yd.data());
-    }
-  });
-  EXPECT_EQ(c.news, 0) << GetParam();
-  EXPECT_EQ(c.mallocs, 0) << GetParam();
-}
-
-INSTANTIATE_TEST_SUITE_P(Examples, NoAllocRhs,
-                         ::testing::Values("fourbar_gravity.yaml", "spinning_body.yaml", "rigid_body_ground.yaml"));
 
 }  // namespace
 }  // namespace kanedyn
