@@ -29,7 +29,9 @@ TEST(HtmlReport, PendulumFramesAreTheClosedFormPositionsOfTheRun) {
   ASSERT_EQ(P.size(), 3 * t.size());
   ASSERT_GT(t.size(), 900u);  // 10 s every 0.01 s
   for (std::size_t k = 0; k < t.size(); ++k) {
-    if (k) EXPECT_GT(t[k].get<double>(), t[k - 1].get<double>());
+    if (k) {
+      EXPECT_GT(t[k].get<double>(), t[k - 1].get<double>());
+    }
     const double q = q1[k];
     // P = l (sin q1, -cos q1, 0), l = 1: the tape and libm round differently by a few ulps.
     EXPECT_NEAR(P[3 * k].get<double>(), std::sin(q), 1e-14);
