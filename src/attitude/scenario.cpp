@@ -243,17 +243,21 @@ class Reader {
     if (!n["type"])
       throw Error(
           at(n),
-          "controller is missing 'type' (one of: full-state-pd, full-state-pid, velocity-free-pd, velocity-free-pi)");
+          "controller is missing 'type' (one of: full-state-pd, full-state-pid, velocity-free-pd, velocity-free-pi, "
+          "velocity-free-pi-bounded)");
     const std::string type = n["type"].as<std::string>();
-    const std::vector<std::string> types{"full-state-pd", "full-state-pid", "velocity-free-pd", "velocity-free-pi"};
+    const std::vector<std::string> types{"full-state-pd", "full-state-pid", "velocity-free-pd", "velocity-free-pi",
+                                         "velocity-free-pi-bounded"};
     const std::map<std::string, std::vector<std::string>> gains{{"full-state-pd", {"kp", "kd"}},
                                                                 {"full-state-pid", {"kp", "kd", "ki"}},
                                                                 {"velocity-free-pd", {"kp", "kd", "a", "b"}},
-                                                                {"velocity-free-pi", {"kp", "kd", "ki", "a", "b"}}};
+                                                                {"velocity-free-pi", {"kp", "kd", "ki", "a", "b"}},
+                                                                {"velocity-free-pi-bounded", {"kp", "kd", "ki", "a", "b", "xi_max"}}};
     if (!gains.count(type))
       throw Error(at(n["type"]),
                   "unknown controller type '" + type + "'" + io::did_you_mean(type, types) +
-                      " (expected one of: full-state-pd, full-state-pid, velocity-free-pd, velocity-free-pi)");
+                      " (expected one of: full-state-pd, full-state-pid, velocity-free-pd, velocity-free-pi, "
+                      "velocity-free-pi-bounded)");
     ControllerSpec spec;
     spec.name = n["name"] ? n["name"].as<std::string>() : type;
     const std::string what = "controller '" + spec.name + "' (" + type + ")";
@@ -269,6 +273,8 @@ class Reader {
     if (type == "full-state-pid") spec.law = FullStatePid{v["kp"], v["kd"], v["ki"]};
     if (type == "velocity-free-pd") spec.law = VelocityFreePd{v["kp"], v["kd"], v["a"], v["b"]};
     if (type == "velocity-free-pi") spec.law = VelocityFreePi{v["kp"], v["kd"], v["ki"], v["a"], v["b"]};
+    if (type == "velocity-free-pi-bounded")
+      spec.law = VelocityFreePiBounded{v["kp"], v["kd"], v["ki"], v["a"], v["b"], v["xi_max"]};
     if (const auto p = gain_problem(spec.law)) throw Error(at(n[p->gain]), what + ": " + p->message);
     return spec;
   }

@@ -1,4 +1,4 @@
-// The four attitude laws of docs/attitude.md. Each law declares the measurement it reads; the
+// The five attitude laws of docs/attitude.md. Each law declares the measurement it reads; the
 // velocity-free laws read AttitudeMeasurement, which has no angular velocity in it, so a rate
 // cannot reach them (tests/attitude/test_measurement_types.cpp documents this at compile time).
 #pragma once
@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <variant>
@@ -53,13 +54,23 @@ struct VelocityFreePd {
   using Measurement = AttitudeMeasurement;
   double kp, kd, a, b;
 };
-// 4. as 3, plus -ki ξ with dξ/dt = ε  (Subbarao & Akella 2004)
+// 4. as 3, plus -ki ξ with dξ/dt = ε  (an integral extension in the spirit of Subbarao & Akella 2004)
 struct VelocityFreePi {
   using Measurement = AttitudeMeasurement;
   double kp, kd, ki, a, b;
 };
+// 5. as 4 with an integrator that cannot wind up: |ξ| ≤ xi_max by a smooth projection,
+//    dξ/dt = ε - φ(ξ) max(0, ξ·ε) ξ / |ξ|²,  φ = max(0, (|ξ|² - ξ₀²) / (xi_max² - ξ₀²)),  ξ₀ = ½ xi_max.
+//    Inside |ξ| ≤ ξ₀ it is law 4 exactly; on |ξ| = xi_max the outward rate is zero, beyond it is
+//    inward (φ > 1), so a numerical overshoot is pulled back. Needs ki xi_max < kp.
+struct VelocityFreePiBounded {
+  using Measurement = AttitudeMeasurement;
+  double kp, kd, ki, a, b, xi_max;
+};
+// ξ₀ / xi_max of law 5: the integral torque that law 5 reproduces exactly is ki ξ₀.
+constexpr double kBoundedIntegratorInner = 0.5;
 
-using Controller = std::variant<FullStatePd, FullStatePid, VelocityFreePd, VelocityFreePi>;
+using Controller = std::variant<FullStatePd, FullStatePid, VelocityFreePd, VelocityFreePi, VelocityFreePiBounded>;
 
 // Gᵀ(q) y = η y - ε × y
 inline Eigen::Vector3d G_transpose_times(const Quaternion& q, const Eigen::Vector3d& y) {
@@ -87,6 +98,18 @@ inline ControllerOutput evaluate(const VelocityFreePi& c, const AttitudeMeasurem
   out.rate.xi = m.q_RB.eps;
   return out;
 }
+inline ControllerOutput evaluate(const VelocityFreePiBounded& c, const AttitudeMeasurement& m,
+                                 const ControllerState& s) {
+  const Eigen::Vector3d y = s.x + c.b * m.q_RB.eps;
+  ControllerOutput out{-c.kp * m.q_RB.eps - c.ki * s.xi - 0.5 * c.kd * G_transpose_times(m.q_RB, y), {}};
+  out.rate.x = -c.a * y;
+  out.rate.xi = m.q_RB.eps;
+  const double r2 = s.xi.squaredNorm(), inner2 = std::pow(kBoundedIntegratorInner * c.xi_max, 2);
+  const double outward = s.xi.dot(m.q_RB.eps);
+  if (r2 > inner2 && outward > 0)
+    out.rate.xi -= (r2 - inner2) / (c.xi_max * c.xi_max - inner2) * outward / r2 * s.xi;
+  return out;
+}
 
 // The only place a measurement is made from the true state: a law gets exactly its Measurement.
 // The target frame R of kanedyn's scenarios is N itself (q_NR = identity), so q_RB = q_NB.
@@ -97,12 +120,12 @@ typename Law::Measurement measure(double t, const Quaternion& q_NB, const Eigen:
   else return FullStateMeasurement{t, q_RB, w_NB_B};
 }
 
-// "full-state-pd", "full-state-pid", "velocity-free-pd", "velocity-free-pi".
+// "full-state-pd", "full-state-pid", "velocity-free-pd", "velocity-free-pi", "velocity-free-pi-bounded".
 std::string type_name(const Controller& c);
 bool has_filter(const Controller& c);
 bool has_integral(const Controller& c);
 // The first violated gain condition, or nullopt when the gains are valid: every gain positive and
-// finite; for the velocity-free PI also a b kd / 2 > ki.
+// finite; for the velocity-free PIs also a b kd / 2 > ki, and for law 5 ki xi_max < kp.
 struct GainProblem {
   std::string gain;     // the offending gain's name
   std::string message;  // a sentence naming it and what was expected
@@ -115,7 +138,7 @@ ControllerState initial_controller_state(const Controller& c, const Quaternion& 
 
 // J_max from Routh–Hurwitz on the per-axis characteristic polynomial (docs/attitude.md):
 //   full-state PID:    kd kp / ki
-//   velocity-free PI:  (a kp + ki)(a b kd / 2 - ki) / (2 a³ ki)
+//   velocity-free PI (laws 4 and 5):  (a kp + ki)(a b kd / 2 - ki) / (2 a³ ki)
 // nullopt for the laws that are stable for every inertia.
 std::optional<double> inertia_bound_formula(const Controller& c);
 
