@@ -33,8 +33,8 @@ std::vector<std::pair<const char*, double>> gains(const Controller& c) {
                 {"kp", g.kp}, {"kd", g.kd}, {"ki", g.ki}, {"a", g.a}, {"b", g.b}};
           },
           [](const VelocityFreePiBounded& g) {
-            return std::vector<std::pair<const char*, double>>{
-                {"kp", g.kp}, {"kd", g.kd}, {"ki", g.ki}, {"a", g.a}, {"b", g.b}, {"xi_max", g.xi_max}};
+            return std::vector<std::pair<const char*, double>>{{"kp", g.kp}, {"kd", g.kd}, {"ki", g.ki},
+                                                               {"a", g.a},   {"b", g.b},   {"xi_max", g.xi_max}};
           },
       },
       c);
@@ -65,7 +65,11 @@ std::optional<GainProblem> gain_problem(const Controller& c) {
     }
   const auto pi = std::visit(
       [](const auto& g) -> std::optional<std::array<double, 5>> {
-        if constexpr (requires { g.a; g.ki; }) return std::array<double, 5>{g.kp, g.kd, g.ki, g.a, g.b};
+        if constexpr (requires {
+                        g.a;
+                        g.ki;
+                      })
+          return std::array<double, 5>{g.kp, g.kd, g.ki, g.a, g.b};
         else return std::nullopt;
       },
       c);
@@ -103,7 +107,10 @@ std::optional<double> inertia_bound_formula(const Controller& c) {
   if (const auto* g = std::get_if<FullStatePid>(&c)) return g->kd * g->kp / g->ki;
   return std::visit(
       [](const auto& g) -> std::optional<double> {
-        if constexpr (requires { g.a; g.ki; })
+        if constexpr (requires {
+                        g.a;
+                        g.ki;
+                      })
           return (g.a * g.kp + g.ki) * (g.a * g.b * g.kd / 2 - g.ki) / (2 * g.a * g.a * g.a * g.ki);
         else return std::nullopt;
       },

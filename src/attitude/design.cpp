@@ -7,7 +7,6 @@
 
 namespace kanedyn::attitude {
 
-
 double ki_max_closed_form(double kp, double kd, double a, double b, double lambda) {
   const double B = 4 * a * a * lambda - b * kd + 2 * kp;
   return a / 4 * (-B + std::sqrt(B * B + 8 * b * kd * kp));

@@ -248,11 +248,12 @@ class Reader {
     const std::string type = n["type"].as<std::string>();
     const std::vector<std::string> types{"full-state-pd", "full-state-pid", "velocity-free-pd", "velocity-free-pi",
                                          "velocity-free-pi-bounded"};
-    const std::map<std::string, std::vector<std::string>> gains{{"full-state-pd", {"kp", "kd"}},
-                                                                {"full-state-pid", {"kp", "kd", "ki"}},
-                                                                {"velocity-free-pd", {"kp", "kd", "a", "b"}},
-                                                                {"velocity-free-pi", {"kp", "kd", "ki", "a", "b"}},
-                                                                {"velocity-free-pi-bounded", {"kp", "kd", "ki", "a", "b", "xi_max"}}};
+    const std::map<std::string, std::vector<std::string>> gains{
+        {"full-state-pd", {"kp", "kd"}},
+        {"full-state-pid", {"kp", "kd", "ki"}},
+        {"velocity-free-pd", {"kp", "kd", "a", "b"}},
+        {"velocity-free-pi", {"kp", "kd", "ki", "a", "b"}},
+        {"velocity-free-pi-bounded", {"kp", "kd", "ki", "a", "b", "xi_max"}}};
     if (!gains.count(type))
       throw Error(at(n["type"]),
                   "unknown controller type '" + type + "'" + io::did_you_mean(type, types) +

@@ -106,8 +106,7 @@ inline ControllerOutput evaluate(const VelocityFreePiBounded& c, const AttitudeM
   out.rate.xi = m.q_RB.eps;
   const double r2 = s.xi.squaredNorm(), inner2 = std::pow(kBoundedIntegratorInner * c.xi_max, 2);
   const double outward = s.xi.dot(m.q_RB.eps);
-  if (r2 > inner2 && outward > 0)
-    out.rate.xi -= (r2 - inner2) / (c.xi_max * c.xi_max - inner2) * outward / r2 * s.xi;
+  if (r2 > inner2 && outward > 0) out.rate.xi -= (r2 - inner2) / (c.xi_max * c.xi_max - inner2) * outward / r2 * s.xi;
   return out;
 }
 
