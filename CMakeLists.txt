@@ -54,3 +54,17 @@ endif()
 if(KANEDYN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The Python package (python/, docs/python.md): Debian's interpreter, which has NumPy and pytest.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+include(CMakeDependentOption)
+# Not with KANEDYN_SANITIZE: an instrumented extension does not load into a plain interpreter.
+cmake_dependent_option(KANEDYN_BUILD_PYTHON "Build the Python package" ON
+                       "pybind11_FOUND;Python3_FOUND;NOT KANEDYN_SANITIZE" OFF)
+if(KANEDYN_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

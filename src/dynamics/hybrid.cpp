@@ -63,7 +63,7 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
   settings.rtol = spec.rtol;
   settings.atol = spec.atol;
   settings.step = spec.step > 0 ? spec.step : spec.output / 10;
-  const double t0 = initial.t, t_end = initial.t + spec.duration;
+  const double t0 = initial.t, t_end = initial.t + options.duration.value_or(spec.duration);
   settings.t_end = t_end;
   Eigen::VectorXd projected(static_cast<Index>(eq.state_size()));
   // CVODE's projection with bdf; rk4 and adams drift and are projected between outputs below.

@@ -8,6 +8,7 @@
 #include "kanedyn/dynamics/projection.hpp"
 
 #include <functional>
+#include <optional>
 
 namespace kanedyn::dynamics {
 
@@ -28,7 +29,8 @@ struct Result {
 };
 
 struct Options {
-  std::function<void(double t)> progress;  // called after each output sample
+  std::function<void(double t)> progress;  // called after each output sample; may throw to stop the run
+  std::optional<double> duration;          // instead of the spec's duration (the Python package)
 };
 
 // The state that starts the run: the model's prepared state with `simulate.active` in force (its

@@ -1,0 +1,48 @@
+# The Python package kanedyn: the extension kanedyn._kanedyn (pybind11) and the pure-Python layer,
+# assembled in build/python/kanedyn (PYTHONPATH=build/python) and installed into the interpreter's
+# dist-packages. Python3 and pybind11 are found by the top-level CMakeLists.txt.
+
+# The extension links the static library into a shared object.
+set_target_properties(kanedyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+file(GLOB KANEDYN_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+pybind11_add_module(kanedyn_python NO_EXTRAS ${KANEDYN_PYTHON_SOURCES})
+set(KANEDYN_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/kanedyn)
+set_target_properties(kanedyn_python PROPERTIES OUTPUT_NAME _kanedyn LIBRARY_OUTPUT_DIRECTORY ${KANEDYN_PYTHON_DIR})
+target_link_libraries(kanedyn_python PRIVATE kanedyn)
+
+# The pure-Python files next to the extension; configure_file re-copies them when they change.
+file(GLOB KANEDYN_PYTHON_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/kanedyn
+     ${CMAKE_CURRENT_SOURCE_DIR}/kanedyn/*.py ${CMAKE_CURRENT_SOURCE_DIR}/kanedyn/*.pyi
+     ${CMAKE_CURRENT_SOURCE_DIR}/kanedyn/py.typed)
+foreach(f ${KANEDYN_PYTHON_FILES})
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/kanedyn/${f} ${KANEDYN_PYTHON_DIR}/${f} COPYONLY)
+endforeach()
+
+# Installed where the interpreter looks: Python3_SITEARCH is /usr/lib/python3/dist-packages for
+# Debian's python3; under another prefix, the same path relative to it.
+if(NOT DEFINED KANEDYN_PYTHON_INSTALL_DIR)
+  cmake_path(RELATIVE_PATH Python3_SITEARCH BASE_DIRECTORY /usr OUTPUT_VARIABLE site)
+  if(IS_ABSOLUTE "${site}" OR site MATCHES "^\\.\\.")
+    set(site ${Python3_SITEARCH})
+  endif()
+  set(KANEDYN_PYTHON_INSTALL_DIR ${site})
+endif()
+install(TARGETS kanedyn_python LIBRARY DESTINATION ${KANEDYN_PYTHON_INSTALL_DIR}/kanedyn)
+foreach(f ${KANEDYN_PYTHON_FILES})
+  install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/kanedyn/${f} DESTINATION ${KANEDYN_PYTHON_INSTALL_DIR}/kanedyn)
+endforeach()
+
+# The pytest suite (tests/python), one ctest per file (ctest -R python), run by Debian's python3 on
+# the package in the build tree.
+if(KANEDYN_BUILD_TESTS)
+  file(GLOB KANEDYN_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/python/test_*.py)
+  foreach(t ${KANEDYN_PYTHON_TESTS})
+    get_filename_component(name ${t} NAME_WE)
+    string(REGEX REPLACE "^test_" "" name ${name})
+    add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/python)
+    set_tests_properties(python.${name} PROPERTIES TIMEOUT 300
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+  endforeach()
+endif()

@@ -1,0 +1,80 @@
+// kanedyn.attitude's core: a scenario's studies (run, metrics, linearization, J_max by formula and
+// bisection) or its Monte Carlo summary, as the JSON the `attitude` command writes, plus each
+// study's time history as arrays.
+#include "errors.hpp"
+
+#include "kanedyn/attitude/closed_loop.hpp"
+#include "kanedyn/attitude/study.hpp"
+#include "kanedyn/io/attitude_report.hpp"
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+
+namespace py = pybind11;
+using Eigen::Index;
+
+namespace kanedyn::python {
+
+namespace {
+attitude::Scenario scenario_of(const std::string& source, bool is_text, const std::string& name) {
+  return is_text ? attitude::load_scenario_from_string(source, name) : attitude::load_scenario(source);
+}
+
+// Each sample as a row [t, η, ε (3), ω_NB_B (3), x (3), ξ (3), u_B (3)].
+Eigen::MatrixXd history(const attitude::Trajectory& run) {
+  Eigen::MatrixXd h(static_cast<Index>(run.samples.size()), 17);
+  for (Index i = 0; i < h.rows(); ++i) {
+    const auto& s = run.samples[static_cast<std::size_t>(i)];
+    h(i, 0) = s.t;
+    h.row(i).segment<13>(1) = s.s.transpose();
+    h.row(i).segment<3>(14) = s.u_B.transpose();
+  }
+  return h;
+}
+}  // namespace
+
+void bind_attitude(py::module_& mod) {
+  mod.def(
+      "attitude_studies",
+      [](const std::string& source, bool is_text, const std::string& name) {
+        const attitude::Scenario sc = scenario_of(source, is_text, name);
+        std::vector<attitude::Study> studies;
+        for (const auto& c : sc.controllers) {
+          {
+            py::gil_scoped_release release;
+            studies.push_back(numeric([&] { return attitude::run_study(sc, c); }));
+          }
+          if (interrupted()) throw Interrupted{};  // between controllers
+        }
+        py::list histories;
+        for (const auto& s : studies) histories.append(history(s.run));
+        return py::make_tuple(io::studies_json(sc, studies).dump(), histories);
+      },
+      py::arg("source"), py::arg("is_text"), py::arg("name") = "<dict>");
+  mod.def(
+      "attitude_monte_carlo",
+      [](const std::string& source, bool is_text, const std::string& name, long runs, std::uint64_t seed) {
+        const attitude::Scenario sc = scenario_of(source, is_text, name);
+        attitude::MonteCarloSpec spec = sc.monte_carlo;
+        spec.runs = runs;
+        spec.seed = seed;
+        std::vector<io::MonteCarloReport> reports;
+        for (const auto& c : sc.controllers) {
+          attitude::IntegratorOptions io = sc.integrator;
+          io.output_step = std::max(io.output_step, sc.integrator.duration / 1000);  // as the attitude command
+          {
+            py::gil_scoped_release release;
+            auto samples =
+                numeric([&] { return attitude::monte_carlo(sc.plant, c.law, io, sc.settling, spec, nullptr); });
+            reports.push_back({c.name, c.law, samples, attitude::statistics(samples)});
+          }
+          if (interrupted()) throw Interrupted{};
+        }
+        return io::monte_carlo_json(spec, reports).dump();
+      },
+      py::arg("source"), py::arg("is_text"), py::arg("name"), py::arg("runs"), py::arg("seed") = 1);
+}
+
+}  // namespace kanedyn::python

@@ -1,0 +1,37 @@
+// How kanedyn's C++ failures reach Python: kanedyn.ModelError for a model that cannot be read or
+// compiled (with the file, line and column), kanedyn.SolveError for a numeric call that fails (a
+// singular matrix, Newton not converging), KeyboardInterrupt when Ctrl-C stops a long call.
+#pragma once
+
+#include "kanedyn/error.hpp"
+
+#include <pybind11/pybind11.h>
+
+namespace kanedyn::python {
+
+// A kanedyn::Error raised by a numeric call: translated to kanedyn.SolveError (unless it is
+// located in the model file, when it stays a ModelError).
+struct SolveFailure {
+  Error error;
+};
+
+// Thrown by a long call once PyErr_CheckSignals has set the Python error (KeyboardInterrupt).
+struct Interrupted {};
+
+// Runs f, turning kanedyn::Error into SolveFailure when it carries no line in the model file.
+template <typename F>
+auto numeric(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    if (e.where().line > 0) throw;
+    throw SolveFailure{e};
+  }
+}
+
+// With the GIL held: true (and the Python error set) when a signal handler raised, e.g. Ctrl-C.
+bool interrupted();
+
+void register_errors(pybind11::module_& m);
+
+}  // namespace kanedyn::python

@@ -1,0 +1,85 @@
+// The Python extension's model: a kanedyn::CompiledModel (immutable, shared) with its names, the
+// file's state and pools of per-thread workspaces, so that repeated calls from Python allocate
+// nothing and calls from several Python threads at once each get a workspace of their own.
+#pragma once
+
+#include "kanedyn/kanedyn.hpp"
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace kanedyn::python {
+
+// Workspaces handed out one per concurrent call; a call returns its workspace when done.
+template <typename W>
+class Pool {
+ public:
+  struct Deleter {
+    Pool* pool;
+    void operator()(W* w) const { pool->release(w); }
+  };
+  using Handle = std::unique_ptr<W, Deleter>;
+
+  template <typename Make>
+  Handle acquire(const Make& make) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!free_.empty()) {
+        W* w = free_.back().release();
+        free_.pop_back();
+        return Handle(w, Deleter{this});
+      }
+    }
+    return Handle(make().release(), Deleter{this});
+  }
+
+ private:
+  void release(W* w) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    free_.emplace_back(w);
+  }
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<W>> free_;
+};
+
+// Names shared by a model and every result it returns (for as_dict and repr).
+struct Names {
+  std::string model, file;
+  std::vector<std::string> coordinates, speeds, parameters, impacts;
+  std::vector<std::string> independent_speeds, dependent_speeds, solved_coordinates;
+  std::vector<std::string> points, bodies;
+};
+
+struct Model {
+  explicit Model(CompiledModel compiled);
+
+  CompiledModel compiled;
+  std::shared_ptr<const Names> names;
+  std::optional<kane::State> file_state;            // when the model has a `state:` section
+  std::vector<std::size_t> solve;                   // the state's `solve:` coordinates
+  std::optional<impulse::Problem> other_method;     // the impulse problem by the other method
+  Pool<impulse::ImpulseWorkspace> impulse_pool[2];  // by impulse::Method
+  Pool<kane::KinematicsWorkspace> kinematics_pool;
+
+  const kane::System& system() const { return compiled.system(); }
+  const impulse::Problem& problem(impulse::Method method) const;
+  Pool<impulse::ImpulseWorkspace>::Handle impulse_workspace(impulse::Method method);
+  Pool<kane::KinematicsWorkspace>::Handle kinematics_workspace();
+
+  // The file's state, or zeros with the default parameters when the model has no `state:`.
+  kane::State base_state() const;
+  // Solves the `solve:` coordinates from their values in st.q (when asked), then completes the
+  // dependent speeds. Throws SolveFailure when Newton does not converge or C_D is singular.
+  void prepare(kane::State& st, kane::KinematicsWorkspace& ws, bool solve_configuration) const;
+};
+
+// A State with the names of its entries.
+struct StateView {
+  kane::State state;
+  std::shared_ptr<const Names> names;
+};
+
+}  // namespace kanedyn::python

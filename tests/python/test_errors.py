@@ -1,0 +1,63 @@
+"""Every exception kanedyn raises, with its message and location."""
+
+import pytest
+
+import kanedyn
+
+FOURBAR_LINES = None
+
+
+def test_model_error_has_file_line_column(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("kanedyn: 1\nname: bad\ncoordinates: [q1]\nspeeds: {u1: q1'}\nframes: {N: inertial}\n"
+                    "points:\n  O: {fixed_in: N}\n  P: {from: O, position: [q1, 0, 0], frame: Q}\n")
+    with pytest.raises(kanedyn.ModelError) as info:
+        kanedyn.load(path)
+    e = info.value
+    assert e.file == str(path)
+    assert e.line == 8  # the point naming the unknown frame Q
+    assert e.column is not None and e.column > 0
+    assert "Q" in e.message
+    assert str(e).startswith(f"{path}:8:")
+    assert isinstance(e, kanedyn.KanedynError)
+
+
+def test_loads_names_the_text_in_messages():
+    with pytest.raises(kanedyn.ModelError) as info:
+        kanedyn.loads("kanedyn: 1\nname: x\ncoordinates: [q1]\nspeedz: {}\n", name="inline")
+    assert info.value.file == "inline"
+    assert info.value.line == 4
+
+
+def test_missing_file_is_a_model_error(tmp_path):
+    with pytest.raises(kanedyn.ModelError) as info:
+        kanedyn.load(tmp_path / "absent.yaml")
+    assert "absent.yaml" in str(info.value)
+
+
+def test_solve_error_for_non_converging_newton(fourbar):
+    # No assembly exists with q1 = 3 (the coupler L2 = 3 cannot reach): Newton fails.
+    with pytest.raises(kanedyn.SolveError) as info:
+        fourbar.state(q={"q1": 3.0})
+    assert info.value.message
+    assert info.value.line is None
+
+
+def test_solve_error_for_singular_impulse_problem():
+    # Two impacts on the same pair along the same normal: redundant, the k x k system is singular.
+    text = (__import__("conftest").EXAMPLES / "fourbar.yaml").read_text()
+    text = text.replace("      restitution: 0.8",
+                        "      restitution: 0.8\n    - {name: R2, points: [P1, P3], normal: [0, 1, 0], restitution: 0.8}")
+    m = kanedyn.loads(text)
+    with pytest.raises(kanedyn.SolveError) as info:
+        m.impulse()
+    assert "R" in info.value.message
+
+
+def test_bad_arguments_are_python_errors(fourbar):
+    with pytest.raises(ValueError, match="method"):
+        fourbar.impulse(method="fastest")
+    with pytest.raises(kanedyn.ModelError, match="simulate"):
+        fourbar.simulate()
+    with pytest.raises(kanedyn.ModelError):
+        fourbar.impulse_batch(q2=[0.1, 0.2])  # q2 is solved from the constraints
