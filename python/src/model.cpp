@@ -19,6 +19,7 @@ using Eigen::Index;
 namespace kanedyn::python {
 
 void bind_batch(py::class_<Model, std::shared_ptr<Model>>& cls);
+void bind_timing(py::class_<Model, std::shared_ptr<Model>>& cls);
 
 namespace {
 Names make_names(const CompiledModel& m) {
@@ -382,6 +383,7 @@ void bind_model(py::module_& mod) {
           },
           py::arg("latex") = false);
   bind_batch(cls);
+  bind_timing(cls);
 }
 
 }  // namespace kanedyn::python

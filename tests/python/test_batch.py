@@ -33,8 +33,9 @@ def test_batch_does_not_depend_on_thread_count(fourbar):
 
 def test_batch_error_names_the_point(fourbar):
     import kanedyn
-    with pytest.raises(kanedyn.SolveError, match="q1 = 3"):
-        fourbar.impulse_batch(q1=[0.2, 3.0])
+    # L3 = 100: no assembly (test_errors.py), found at the second point.
+    with pytest.raises(kanedyn.SolveError, match="point 1 .L3 = 100"):
+        fourbar.impulse_batch(L3=[2.5, 100.0])
 
 
 def test_threads_share_one_model(fourbar):

@@ -3,9 +3,7 @@
 import pytest
 
 import kanedyn
-
-FOURBAR_LINES = None
-
+from conftest import EXAMPLES
 
 def test_model_error_has_file_line_column(tmp_path):
     path = tmp_path / "bad.yaml"
@@ -36,16 +34,17 @@ def test_missing_file_is_a_model_error(tmp_path):
 
 
 def test_solve_error_for_non_converging_newton(fourbar):
-    # No assembly exists with q1 = 3 (the coupler L2 = 3 cannot reach): Newton fails.
+    # No assembly exists with L3 = 100: the second constraint keeps |q2| <= 4 and |q3| <= 3.5, so
+    # q2^2 + q3^2 = L3^2 cannot hold and Newton fails.
     with pytest.raises(kanedyn.SolveError) as info:
-        fourbar.state(q={"q1": 3.0})
+        fourbar.state(parameters={"L3": 100.0})
     assert info.value.message
     assert info.value.line is None
 
 
 def test_solve_error_for_singular_impulse_problem():
     # Two impacts on the same pair along the same normal: redundant, the k x k system is singular.
-    text = (__import__("conftest").EXAMPLES / "fourbar.yaml").read_text()
+    text = (EXAMPLES / "fourbar.yaml").read_text()
     text = text.replace("      restitution: 0.8",
                         "      restitution: 0.8\n    - {name: R2, points: [P1, P3], normal: [0, 1, 0], restitution: 0.8}")
     m = kanedyn.loads(text)

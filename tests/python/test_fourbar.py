@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import kanedyn
+from conftest import EXAMPLES
 
 # The paper prints 8 significant digits: u1 = 3.9289369, u2 = -1.3287821, u3 = 1.6205241 and the
 # impact impulse R = 5.1493803. 1e-6 is above that rounding (5e-8 relative to ~4) and far below
@@ -86,9 +87,9 @@ def test_state_solves_the_constraints(fourbar):
 
 def test_set_overrides_reach_the_solve():
     # Doubling the striking mass changes the answer; the override is the same as the file edit.
-    m = kanedyn.load(__import__("conftest").EXAMPLES / "fourbar.yaml", set={"m3": 2.0})
+    m = kanedyn.load(EXAMPLES / "fourbar.yaml", set={"m3": 2.0})
     assert m.parameters["m3"] == 2.0
-    text = (__import__("conftest").EXAMPLES / "fourbar.yaml").read_text().replace("m3: 1.0", "m3: 2.0")
+    text = (EXAMPLES / "fourbar.yaml").read_text().replace("m3: 1.0", "m3: 2.0")
     np.testing.assert_allclose(m.impulse().speeds_after, kanedyn.loads(text).impulse().speeds_after, atol=1e-14)
 
 
