@@ -9,8 +9,8 @@
 
 namespace kanedyn::python {
 
-// A kanedyn::Error raised by a numeric call: translated to kanedyn.SolveError (unless it is
-// located in the model file, when it stays a ModelError).
+// A kanedyn::Error raised by a numeric call: translated to kanedyn.SolveError, keeping its
+// location (e.g. the `state:` section whose `solve:` Newton could not meet).
 struct SolveFailure {
   Error error;
 };
@@ -18,13 +18,12 @@ struct SolveFailure {
 // Thrown by a long call once PyErr_CheckSignals has set the Python error (KeyboardInterrupt).
 struct Interrupted {};
 
-// Runs f, turning kanedyn::Error into SolveFailure when it carries no line in the model file.
+// Runs f, turning kanedyn::Error into SolveFailure.
 template <typename F>
 auto numeric(F&& f) -> decltype(f()) {
   try {
     return f();
   } catch (const Error& e) {
-    if (e.where().line > 0) throw;
     throw SolveFailure{e};
   }
 }

@@ -361,6 +361,7 @@ void bind_model(py::module_& mod) {
           "simulate",
           [](Model& m, std::optional<double> duration) {
             if (duration && !(*duration > 0)) throw py::value_error("duration must be positive");
+            if (!m.compiled.has_equations()) m.compiled.equations();  // throws the located "no simulate:" error
             dynamics::Options options;
             options.duration = duration;
             // Ctrl-C: look for a pending signal after each output sample and stop the run there.

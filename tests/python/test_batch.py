@@ -1,6 +1,8 @@
 """impulse_batch against a loop of single solves, and one model shared by Python threads."""
 
+import _thread
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -56,3 +58,15 @@ def test_threads_share_one_model(fourbar):
         t.join()
     for got, want in zip(results, serial):
         np.testing.assert_array_equal(got, want)
+
+
+def test_ctrl_c_stops_a_batch(fourbar):
+    # SIGINT as Ctrl-C sends it, 50 ms into a batch that takes about a second: the call must end
+    # with KeyboardInterrupt (the calling thread looks at Python's signals between blocks).
+    timer = threading.Timer(0.05, _thread.interrupt_main)
+    timer.start()
+    start = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        fourbar.impulse_batch(m3=np.linspace(0.5, 3.0, 10**6))
+    timer.join()
+    assert time.perf_counter() - start < 0.5

@@ -38,8 +38,12 @@ def test_solve_error_for_non_converging_newton(fourbar):
     # q2^2 + q3^2 = L3^2 cannot hold and Newton fails.
     with pytest.raises(kanedyn.SolveError) as info:
         fourbar.state(parameters={"L3": 100.0})
-    assert info.value.message
-    assert info.value.line is None
+    assert "could not be solved for [q2, q3]" in info.value.message
+    # Located in the file's state: section (its mapping, on the lines after the key), whose
+    # solve: list Newton could not meet.
+    assert info.value.file.endswith("fourbar.yaml")
+    state = next(i for i, line in enumerate(open(info.value.file), 1) if line.startswith("state:"))
+    assert state < info.value.line <= state + 3
 
 
 def test_solve_error_for_singular_impulse_problem():
