@@ -19,14 +19,15 @@ foreach(f ${KANEDYN_PYTHON_FILES})
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/kanedyn/${f} ${KANEDYN_PYTHON_DIR}/${f} COPYONLY)
 endforeach()
 
-# Installed where the interpreter looks: Python3_SITEARCH is /usr/lib/python3/dist-packages for
-# Debian's python3; under another prefix, the same path relative to it.
+# Installed where the interpreter looks: Python3_SITEARCH (/usr/lib/python3/dist-packages for
+# Debian's python3) under the prefix /usr; under any other prefix (/usr/local by default) Debian's
+# interpreter reads <prefix>/lib/python3.X/dist-packages.
 if(NOT DEFINED KANEDYN_PYTHON_INSTALL_DIR)
-  cmake_path(RELATIVE_PATH Python3_SITEARCH BASE_DIRECTORY /usr OUTPUT_VARIABLE site)
-  if(IS_ABSOLUTE "${site}" OR site MATCHES "^\\.\\.")
-    set(site ${Python3_SITEARCH})
+  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+    cmake_path(RELATIVE_PATH Python3_SITEARCH BASE_DIRECTORY /usr OUTPUT_VARIABLE KANEDYN_PYTHON_INSTALL_DIR)
+  else()
+    set(KANEDYN_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
   endif()
-  set(KANEDYN_PYTHON_INSTALL_DIR ${site})
 endif()
 install(TARGETS kanedyn_python LIBRARY DESTINATION ${KANEDYN_PYTHON_INSTALL_DIR}/kanedyn)
 foreach(f ${KANEDYN_PYTHON_FILES})

@@ -23,14 +23,16 @@ examples = pathlib.Path(os.environ.get("KANEDYN_EXAMPLES", pathlib.Path(__file__
 out = sys.argv[1] if len(sys.argv) > 1 else "fourbar_design.png"
 
 m = kanedyn.load(examples / "fourbar.yaml")
-q1 = np.linspace(0.0, 1.2, 2001)
+q1 = np.linspace(-0.8, 1.2, 2001)
 sweep = m.impulse_batch(q1=q1)  # C++ threads, one row per angle
 u1 = sweep["speeds_after"][:, m.speeds.index("u1")]
 R = sweep["impulses"][:, 0]
 
 # The optimum: the grid's best point, refined by Newton on d u1 / d q1 = 0 with the exact
 # derivative from jacobians() and a central difference of it for the second derivative.
-best = q1[np.argmax(u1)]
+i = int(np.argmax(u1))
+assert 0 < i < len(q1) - 1, "the best angle lies on the edge of the sweep: widen it"
+best = q1[i]
 for _ in range(8):
     h = 1e-4
     g = [m.jacobians(m.state(q={"q1": best + s}), ["q1"]).speeds_after[0, 0] for s in (-h, 0.0, h)]
