@@ -1,5 +1,7 @@
 #include "kanedyn/dynamics/generalized_forces.hpp"
 
+#include "kanedyn/kane/vec3.hpp"
+
 namespace kanedyn::dynamics {
 
 using GiNaC::ex;
@@ -7,25 +9,7 @@ using kane::Vec3;
 
 namespace {
 
-using Mat3 = std::array<ex, 9>;  // row-major
-
-ex dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 scale(const Vec3& a, const ex& s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-Vec3 zero3() { return {0, 0, 0}; }
-Vec3 mul(const Mat3& a, const Vec3& v) {
-  Vec3 r;
-  for (int i = 0; i < 3; ++i) r[i] = a[3 * i] * v[0] + a[3 * i + 1] * v[1] + a[3 * i + 2] * v[2];
-  return r;
-}
-Vec3 mul_transpose(const Mat3& a, const Vec3& v) {
-  Vec3 r;
-  for (int i = 0; i < 3; ++i) r[i] = a[i] * v[0] + a[3 + i] * v[1] + a[6 + i] * v[2];
-  return r;
-}
+using namespace kane::vec3;
 
 class ForceDeriver {
  public:

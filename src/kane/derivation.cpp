@@ -1,12 +1,20 @@
 #include "kanedyn/kane/derivation.hpp"
 
+#include "kanedyn/kane/vec3.hpp"
+
 #include <cmath>
 
 namespace kanedyn::kane {
 namespace {
 
 using GiNaC::ex;
-using Mat3 = std::array<ex, 9>;  // row-major
+using vec3::add;
+using vec3::cross;
+using vec3::Mat3;
+using vec3::mul;
+using vec3::mul_transpose;
+using vec3::scale;
+using vec3::zero3;
 
 Mat3 identity() { return {1, 0, 0, 0, 1, 0, 0, 0, 1}; }
 
@@ -17,25 +25,6 @@ Mat3 mul(const Mat3& a, const Mat3& b) {
   return r;
 }
 
-Vec3 mul(const Mat3& a, const Vec3& v) {
-  Vec3 r;
-  for (int i = 0; i < 3; ++i) r[i] = a[3 * i] * v[0] + a[3 * i + 1] * v[1] + a[3 * i + 2] * v[2];
-  return r;
-}
-
-Vec3 mul_transpose(const Mat3& a, const Vec3& v) {
-  Vec3 r;
-  for (int i = 0; i < 3; ++i) r[i] = a[i] * v[0] + a[3 + i] * v[1] + a[6 + i] * v[2];
-  return r;
-}
-
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 scale(const Vec3& a, const ex& s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-Vec3 zero3() { return {0, 0, 0}; }
 Vec3 unit(int axis) {
   Vec3 e = zero3();
   e[axis] = 1;
