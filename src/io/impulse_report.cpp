@@ -34,7 +34,7 @@ nlohmann::json impulse_json(const kane::System& s, const kane::State& st, const 
   nlohmann::json q = nlohmann::json::object(), ub = nlohmann::json::object(), ua = nlohmann::json::object();
   for (std::size_t i = 0; i < s.nq(); ++i) q[d.coordinate_names[i]] = st.q[static_cast<Index>(i)];
   for (std::size_t i = 0; i < s.nu(); ++i) {
-    ub[d.speed_names[i]] = r.u_before[static_cast<Index>(i)];
+    ub[d.speed_names[i]] = r.u_before[static_cast<Index>(i)] + 0.0;  // no -0
     ua[d.speed_names[i]] = r.u_after[static_cast<Index>(i)];
   }
   j["coordinates"] = q;
@@ -76,7 +76,7 @@ void print_impulse_table(std::ostream& os, const kane::System& s, const kane::St
   for (std::size_t i = 0; i < s.nu(); ++i) {
     const bool dep = std::find(p.after().dependent.begin(), p.after().dependent.end(), i) != p.after().dependent.end();
     os << "  " << std::left << std::setw(12) << d.speed_names[i] << std::right << std::setw(14)
-       << r.u_before[static_cast<Index>(i)] << std::setw(14) << r.u_after[static_cast<Index>(i)]
+       << r.u_before[static_cast<Index>(i)] + 0.0 << std::setw(14) << r.u_after[static_cast<Index>(i)] + 0.0  // no -0
        << (dep ? "   dependent" : "") << "\n";
   }
   if (!p.impacts().empty()) {

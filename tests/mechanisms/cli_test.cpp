@@ -98,5 +98,16 @@ TEST(CliSet, ViolatedLockFailsCleanly) {
   EXPECT_LT(r.status, 128);  // ... not a crash (the shell reports a signal as 128 + n)
 }
 
+// The four-bar's dependent speeds before the impact complete to an exact -0 (u_D = A u_I + B with
+// u_I = 0, B = -0): the table and the JSON print it as 0.
+TEST(CliOutput, NoNegativeZeroInTheImpulseTable) {
+  for (const std::string flags : {"", " --json"}) {
+    const CliRun r = run("impulse " + example("fourbar.yaml") + flags);
+    ASSERT_EQ(r.status, 0) << flags;
+    EXPECT_EQ(r.out.find("-0.0000000"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("-0.0,"), std::string::npos) << r.out;
+  }
+}
+
 }  // namespace
 }  // namespace kanedyn::mech
