@@ -48,10 +48,12 @@ double read_number(const YAML::Node& node, const std::string& what, const std::s
 std::string read_text_file(const std::string& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("cannot open " + what + " '" + path + "' (no such file, or not readable)");
-  // Read at most one byte past the limit: /dev/zero, /dev/urandom or a FIFO must not fill the memory.
-  std::string text(kMaxInputFileBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  // Read in chunks, at most one byte past the limit: /dev/zero, /dev/urandom or a FIFO must not fill
+  // the memory, and a small file must not pay for zeroing a buffer of the limit's size.
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= kMaxInputFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
   if (text.size() > kMaxInputFileBytes)
     throw Error(Location{path, 1, 1}, what + " is larger than the limit of " +
                                           std::to_string(kMaxInputFileBytes >> 20) +
