@@ -69,7 +69,11 @@ void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const do
   eq.tape().evaluate({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.slots,
                      {ws.out.data(), static_cast<std::size_t>(ws.out.size())});
 
-  Eigen::Map<Eigen::VectorXd>(ydot, nq).noalias() = kane::W(s, ws.kin) * u + kane::X(s, ws.kin);
+  // q' = X + W u in two statements: the sum of a product and a vector evaluates the product into a
+  // heap temporary.
+  Eigen::Map<Eigen::VectorXd> qdot(ydot, nq);
+  qdot = kane::X(s, ws.kin);
+  qdot.noalias() += kane::W(s, ws.kin) * u;
   ws.Fnet = ws.out.segment(idx(eq.F_offset()), nu) - ws.out.segment(idx(eq.L_offset()), nu);
 
   const auto& dep = ws.partition.dependent;

@@ -1,8 +1,10 @@
-// An impulse solve on a prepared System allocates no heap memory after warm-up (the issue: "no
-// symbolic work and no heap allocation per evaluation"). Global operator new/delete are replaced
+// An impulse solve and a right-hand side of the equations of motion allocate no heap memory after
+// warm-up (the issues: "no symbolic work and no heap allocation per evaluation"; "no allocation
+// per right-hand side or per solve"). Global operator new/delete are replaced
 // to count allocations; Eigen allocates with malloc, not new, so malloc and its relatives are
 // interposed too (forwarding to glibc's __libc_* entry points). This file is alone in its test
 // program so the replacement affects no other test.
+#include "kanedyn/dynamics/equations_of_motion.hpp"
 #include "kanedyn/impulse/solve.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
@@ -12,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -67,6 +70,43 @@ INSTANTIATE_TEST_SUITE_P(Examples, NoAllocSolve,
                                            std::pair{"joint_lock.yaml", impulse::Method::nonminimal},
                                            std::pair{"sled_knife_edge.yaml", impulse::Method::nonminimal},
                                            std::pair{"sled_knife_edge.yaml", impulse::Method::minimal}));
+
+// The right-hand side in the mode a run starts in (the model's rows and simulate: active:): a
+// closed loop (four-bar), a quaternion body (spinning body), switchable holonomic and
+// nonholonomic rows in force (the rimless wheel's stance foot), a locked joint (the arm).
+class NoAllocRhs : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(NoAllocRhs, AfterWarmUp) {
+  const CompiledModel m = load(std::string(KANEDYN_SOURCE_DIR) + "/examples/" + GetParam());
+  const dynamics::Equations& eq = m.equations();
+  const kane::State state = file_state(m);
+  dynamics::DynamicsWorkspace ws(eq);
+  dynamics::Mode mode;
+  for (std::size_t r = 0; r < eq.rows().size(); ++r)
+    if (std::find(eq.spec().active.begin(), eq.spec().active.end(), eq.rows()[r].name) != eq.spec().active.end()) {
+      mode.rows.push_back(r);
+      mode.dependent.push_back(static_cast<std::size_t>(eq.rows()[r].dependent));
+    }
+  dynamics::set_mode(eq, ws, std::move(mode));
+  ws.state.parameters = state.parameters;
+  Eigen::VectorXd y(state.q.size() + state.u.size()), ydot(y.size());
+  y << state.q, state.u;
+  dynamics::evaluate_rhs(eq, ws, 0.0, y.data(), ydot.data());  // warm-up
+  const Eigen::VectorXd first = ydot;
+  const Counts c = count([&] {
+    for (int i = 0; i < 20; ++i) {
+      y.array() += 1e-4;  // a different state each time
+      dynamics::evaluate_rhs(eq, ws, 0.01 * i, y.data(), ydot.data());
+    }
+  });
+  EXPECT_EQ(c.news, 0) << GetParam();
+  EXPECT_EQ(c.mallocs, 0) << GetParam();
+  EXPECT_NE(ydot, first);  // the evaluations did run
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, NoAllocRhs,
+                         ::testing::Values("fourbar_gravity.yaml", "spinning_body.yaml", "rimless_wheel.yaml",
+                                           "arm_lock.yaml", "pendulum.yaml"));
 
 }  // namespace
 }  // namespace kanedyn
