@@ -1,4 +1,6 @@
-// Fixed-step classical RK4; roots by bisection on the length of a re-taken partial step.
+// Fixed-step classical RK4; roots by bisection on the length of a re-taken partial step. The slope
+// at each accepted state is evaluated once, before the observer sees that state, and is the first
+// stage of every step (and trial step) taken from it: four right-hand sides per step.
 #include "stages.hpp"
 
 #include "kanedyn/error.hpp"
@@ -38,6 +40,7 @@ class Rk4 final : public Integrator {
   void reset(double t, const Eigen::VectorXd& y) override {
     t_ = t;
     y_ = y;
+    f_(t_, y_.data(), k1_.data());
     if (roots_.count) roots_.evaluate(t_, y_.data(), g0_.data());
   }
 
@@ -47,7 +50,7 @@ class Rk4 final : public Integrator {
       // Land exactly on t_stop; a remainder below 1e-9 steps would only add round-off steps.
       double h = std::min(s_.step, t_stop - t_);
       if (t_stop - (t_ + h) < 1e-9 * s_.step) h = t_stop - t_;
-      step(t_, y_, h, trial_);
+      step(h, trial_);
       ++steps;
       if (roots_.count) {
         roots_.evaluate(t_ + h, trial_.data(), g1_.data());
@@ -71,25 +74,28 @@ class Rk4 final : public Integrator {
   Function f_;
   RootFunctions roots_;
   double t_ = 0;
-  // y_ the state at t_; k1_..k4_ the stage slopes; tmp_ a stage's argument; trial_ the end of a
-  // (partial) step before it is accepted; g0_, g1_, gm_ the roots at the start, end and a
-  // bisection point of the step.
+  // y_ the state at t_; k1_ the slope there; k2_..k4_ the other stage slopes; tmp_ a stage's
+  // argument; trial_ the end of a (partial) step before it is accepted; g0_, g1_, gm_ the roots at
+  // the start, end and a bisection point of the step.
   Eigen::VectorXd y_, k1_, k2_, k3_, k4_, tmp_, trial_, g0_, g1_, gm_;
 
+  // (t_, y_) is a new accepted state: its slope, then the observer (which may reuse what the
+  // right-hand side just computed at that very state).
   void accepted() {
+    f_(t_, y_.data(), k1_.data());
     if (s_.observer) s_.observer(t_, y_.data());
   }
 
-  // One RK4 step from (t, y) of length h, then the post-step hook on the result.
-  void step(double t, const Eigen::VectorXd& y, double h, Eigen::VectorXd& out) {
-    f_(t, y.data(), k1_.data());
-    tmp_ = y + 0.5 * h * k1_;
+  // One RK4 step from (t_, y_) of length h (k1_ its slope), then the post-step hook on the result.
+  void step(double h, Eigen::VectorXd& out) {
+    const double t = t_;
+    tmp_ = y_ + 0.5 * h * k1_;
     f_(t + 0.5 * h, tmp_.data(), k2_.data());
-    tmp_ = y + 0.5 * h * k2_;
+    tmp_ = y_ + 0.5 * h * k2_;
     f_(t + 0.5 * h, tmp_.data(), k3_.data());
-    tmp_ = y + h * k3_;
+    tmp_ = y_ + h * k3_;
     f_(t + h, tmp_.data(), k4_.data());
-    out = y + (h / 6) * (k1_ + 2 * k2_ + 2 * k3_ + k4_);
+    out = y_ + (h / 6) * (k1_ + 2 * k2_ + 2 * k3_ + k4_);
     if (s_.post_step) s_.post_step(t + h, out.data(), nullptr);
   }
 
@@ -103,14 +109,14 @@ class Rk4 final : public Integrator {
     // 60 halvings take the bracket to round-off of t.
     for (int it = 0; it < 60 && hi - lo > 4e-16 * (std::abs(t_) + h); ++it) {
       const double mid = 0.5 * (lo + hi);
-      step(t_, y_, mid, trial_);
+      step(mid, trial_);
       roots_.evaluate(t_ + mid, trial_.data(), gm_.data());
       bool in_first = false;
       for (std::size_t i = 0; i < roots_.count; ++i)
         in_first = in_first || crossed(g0_[i], gm_[i], roots_.direction[i]);
       (in_first ? hi : lo) = mid;
     }
-    step(t_, y_, hi, trial_);
+    step(hi, trial_);
     roots_.evaluate(t_ + hi, trial_.data(), g1_.data());
     for (std::size_t i = 0; i < roots_.count; ++i)
       if (crossed(g0_[i], g1_[i], roots_.direction[i])) roots[i] = g1_[i] >= g0_[i] ? 1 : -1;

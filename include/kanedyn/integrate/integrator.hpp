@@ -24,6 +24,7 @@ using Function = std::function<void(double t, const double* y, double* out)>;
 // left as it is), and null otherwise. adams: not available (CVODE projects only with BDF).
 using PostStep = std::function<void(double t, double* y, double* err)>;
 // Sees every accepted internal step, (t, y) after the post-step hook: for metrics along the run.
+// rk4 calls it right after evaluating the right-hand side at that same (t, y).
 using Observer = std::function<void(double t, const double* y)>;
 
 struct Settings {
@@ -44,7 +45,9 @@ struct RootFunctions {
 class Integrator {
  public:
   virtual ~Integrator() = default;
-  // Starts (again) from (t, y): after a jump of the state or a change of the equations.
+  // Starts (again) from (t, y): after a jump of the state or any change of the right-hand side
+  // (a mode, a held input). Between resets the right-hand side must be the same function: rk4
+  // keeps the slope of its last accepted state for the next step.
   virtual void reset(double t, const Eigen::VectorXd& y) = 0;
   // Integrates towards t_stop and stops early at the first root crossing. Returns the time
   // reached, y the state there (just past the crossing); roots[i] = +1 / -1 for a root that rose
