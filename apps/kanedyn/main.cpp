@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   kanedyn::app::add_sweep_command(app);
   kanedyn::app::add_optimize_command(app);
   kanedyn::app::add_simulate_command(app);
+  kanedyn::app::add_linearize_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

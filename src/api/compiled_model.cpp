@@ -4,6 +4,7 @@
 #include "kanedyn/dynamics/compile_equations.hpp"
 #include "kanedyn/impulse/compile_problem.hpp"
 #include "kanedyn/kane/compile_system.hpp"
+#include "kanedyn/linearize/compile_linearization.hpp"
 #include "kanedyn/model/description.hpp"
 #include "kanedyn/sensitivity/compile_tangents.hpp"
 
@@ -45,6 +46,12 @@ const sensitivity::Tangents& CompiledModel::tangents() const {
   return *tangents_;
 }
 
+const linearize::Linearization& CompiledModel::linearization() const {
+  KANEDYN_THROW_UNLESS(linearization_ != nullptr,
+                       "the model was compiled without the linearization (CompileOptions::linearization)");
+  return *linearization_;
+}
+
 CompiledModel compile_model(model::Description description, const CompileOptions& options) {
   auto d = std::make_shared<const model::Description>(std::move(description));
   auto symbolic = std::make_shared<SymbolicModel>();
@@ -62,10 +69,13 @@ CompiledModel compile_model(model::Description description, const CompileOptions
   } else if (options.tangents) {
     m.impulse();  // throws the missing-section message
   }
-  if (d->simulate || options.equations) {
+  if (d->simulate || options.equations || options.linearization) {
     const model::SimulateSpec spec = d->simulate ? *d->simulate : model::SimulateSpec{};
     dynamics::CompiledEquations ce = dynamics::compile_equations(*m.system_, symbolic->derivation, spec);
     m.equations_ = std::make_shared<const dynamics::Equations>(std::move(ce.equations));
+    if (options.linearization)
+      m.linearization_ = std::make_shared<const linearize::Linearization>(
+          linearize::compile_linearization(*m.system_, ce.derivation, ce.forces));
     symbolic->dynamics = SymbolicModel::Dynamics{std::move(ce.derivation), std::move(ce.forces)};
   }
   m.symbolic_ = std::move(symbolic);

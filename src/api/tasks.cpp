@@ -77,4 +77,43 @@ sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& ra
                             threads, derivatives);
 }
 
+std::vector<std::size_t> solved_coordinates(const CompiledModel& model) {
+  const model::Description& d = model.description();
+  std::vector<std::size_t> out;
+  if (d.state)
+    for (const auto& name : d.state->solve) out.push_back(static_cast<std::size_t>(d.coordinate_index(name)));
+  if (out.size() != d.constraints.holonomic.size())
+    throw Error(d.state ? d.state->where : Location{d.file, 0, 0},
+                "linearize: list under state: solve: one coordinate per holonomic constraint (" +
+                    std::to_string(d.constraints.holonomic.size()) +
+                    "); those coordinates follow the others and are not states of the linearization");
+  return out;
+}
+
+linearize::Selection file_selection(const CompiledModel& model) {
+  const model::Description& d = model.description();
+  if (!d.linearize) return {};
+  return {d.linearize->keep, d.linearize->inputs};
+}
+
+linearize::LinearModel linearize_at(const CompiledModel& model, const kane::State& state,
+                                    const linearize::Selection& selection) {
+  linearize::LinearizeWorkspace ws(model.equations(), model.linearization());
+  return linearize::linearize(model.equations(), model.linearization(), ws, state, solved_coordinates(model),
+                              selection);
+}
+
+linearize::VaryResult linearize_along(const CompiledModel& model, const kane::State& state,
+                                      const linearize::Selection& selection, const std::string& range_text,
+                                      const std::string& option) {
+  const sensitivity::Range range = sensitivity::parse_range(range_text, option, true);
+  std::vector<double> values;
+  for (std::size_t i = 0; i < range.count; ++i)
+    values.push_back(range.count == 1 ? range.from
+                                      : range.from + (range.to - range.from) * static_cast<double>(i) /
+                                                         static_cast<double>(range.count - 1));
+  return linearize::vary(model.equations(), model.linearization(), state, solved_coordinates(model), selection,
+                         range.name, values, option);
+}
+
 }  // namespace kanedyn

@@ -52,7 +52,7 @@ CompiledEquations EquationsCompiler::run(const kane::System& system, const kane:
     row.name = spec.contacts[c].name;
     row.contact = static_cast<int>(c);
     eq.rows_.push_back(std::move(row));
-    constraints.push_back({spec.contacts[c].name, spec.contacts[c].gap});
+    constraints.push_back({spec.contacts[c].name, spec.contacts[c].gap, std::nullopt});
   }
 
   std::vector<GiNaC::symbol> inputs = kane::tape_inputs(d);
@@ -84,9 +84,10 @@ CompiledEquations EquationsCompiler::run(const kane::System& system, const kane:
     for (std::size_t r = 0; r < nu; ++r) jump.place(cr.C[0][r]);
     jump.place(cr.c[0]);
     if (row.holonomic) {
-      dyn.place(constraint.expr.value);
-      for (std::size_t j = 0; j < nq; ++j) dyn.place(der.graph.diff(constraint.expr.value, d.coordinates[j]));
-      jump.place(constraint.expr.value);
+      const ex f = kane::holonomic_function(d, der, constraint);
+      dyn.place(f);
+      for (std::size_t j = 0; j < nq; ++j) dyn.place(der.graph.diff(f, d.coordinates[j]));
+      jump.place(f);
     }
   }
   eq.tape_ = compile::TapeBuilder::from(inputs, &der.graph, dyn);

@@ -54,7 +54,7 @@ CompiledProblem compile_problem(const kane::System& system, const kane::Derivati
   result.c_offset = out.size();
   for (const auto& e : rows.c) out.place(e);
   result.f_offset = out.size();
-  for (const auto& h : spec.activate.holonomic) out.place(h.expr.value);
+  for (const auto& h : spec.activate.holonomic) out.place(kane::holonomic_function(d, der, h));
   for (std::size_t i = 0; i < ma; ++i) {
     ActivatedRow row;
     row.name = rows.names[i];

@@ -238,8 +238,15 @@ void ModelReader::points(const YAML::Node& node) {
     const YAML::Node& v = kv.second;
     if (!v.IsMap())
       throw Error(at(v), "point '" + p.name + "': expected {fixed_in: N} or {from: P, position: [x, y, z], frame: F}");
-    check_keys(v, {"fixed_in", "from", "position", "frame"}, "point '" + p.name + "'", file_);
-    if (v["fixed_in"]) {
+    check_keys(v, {"fixed_in", "from", "position", "frame", "disc_contact"}, "point '" + p.name + "'", file_);
+    if (v["disc_contact"]) {
+      if (v["fixed_in"] || v["from"] || v["position"] || v["frame"])
+        throw Error(at(v), "point '" + p.name + "': a disc_contact point takes no fixed_in/from/position/frame");
+      const YAML::Node dc = v["disc_contact"];
+      if (!dc.IsMap() || !dc["center"])
+        throw Error(at(dc), "point '" + p.name + "': disc_contact needs " + kDiscContactForm);
+      p.from = reference(dc["center"], "point '" + p.name + "' disc_contact center", "point");
+    } else if (v["fixed_in"]) {
       if (v["from"] || v["position"])
         throw Error(at(v), "point '" + p.name + "': use either 'fixed_in:' or 'from:'/'position:'");
       const std::string f = v["fixed_in"].as<std::string>();
@@ -263,8 +270,22 @@ void ModelReader::points(const YAML::Node& node) {
     const YAML::Node& v = nodes[i];
     if (v["position"]) p.position = vector(v["position"], v["frame"], kGeometry, "point '" + p.name + "' position");
     else p.position.components = {Expr{0, "0", p.where}, Expr{0, "0", p.where}, Expr{0, "0", p.where}};
+    if (v["disc_contact"]) p.disc_contact = disc_contact(v["disc_contact"], "point '" + p.name + "' disc_contact");
     d_.points.push_back(std::move(p));
   }
+}
+
+model::DiscContact ModelReader::disc_contact(const YAML::Node& node, const std::string& what) {
+  check_keys(node, {"center", "axis", "frame", "radius", "normal"}, what, file_);
+  for (const char* key : {"axis", "frame", "radius", "normal"}) required(node, key, what, kDiscContactForm);
+  model::DiscContact c;
+  c.axis = unit_axis(node["axis"], what + " axis");
+  c.frame = frame_name(node["frame"], what + " frame");
+  c.radius = expression(node["radius"], kConstant, what + " radius");
+  if (!(value_of(c.radius) > 0))
+    throw Error(c.radius.where, what + ": the radius must be positive, got \"" + c.radius.text + "\"");
+  c.normal = unit_axis(node["normal"], what + " normal");
+  return c;
 }
 
 void ModelReader::speed_definitions(const YAML::Node& root) {
@@ -349,6 +370,8 @@ void ModelReader::particles(const YAML::Node& node) {
     model::Particle p;
     p.point = point_name(kv.first, "particle");
     p.where = at(kv.first);
+    if (d_.points[static_cast<std::size_t>(d_.point_index(p.point))].disc_contact)
+      throw Error(p.where, "particle '" + p.point + "': a disc_contact point moves over the rim, it carries no mass");
     if (!kv.second.IsMap() || !kv.second["mass"])
       throw Error(at(kv.second), "particle '" + p.point + "' needs {mass: m}");
     check_keys(kv.second, {"mass"}, "particle '" + p.point + "'", file_);
@@ -374,6 +397,9 @@ void ModelReader::bodies(const YAML::Node& node) {
       if (!v[key]) throw Error(at(v), what + " needs '" + key + ":'");
     b.frame = frame_name(v["frame"], what);
     b.mass_center = point_name(v["mass_center"], what + " mass_center");
+    if (d_.points[static_cast<std::size_t>(d_.point_index(b.mass_center))].disc_contact)
+      throw Error(at(v["mass_center"]),
+                  what + ": the mass center may not be a disc_contact point (it is no material point)");
     b.mass = mass(v["mass"], "mass of " + what);
     inertia(v["inertia"], b, what);
     d_.bodies.push_back(std::move(b));
@@ -410,19 +436,83 @@ std::vector<model::Constraint> ModelReader::constraint_list(const YAML::Node& no
   std::vector<model::Constraint> out;
   if (!node) return out;
   if (!node.IsSequence()) throw Error(at(node), kind + " constraints must be a list of expressions or {name, expr}");
+  const bool holonomic = kind == "holonomic";
+  const char* statement_key = holonomic ? "position_zero" : "velocity_zero";
   for (std::size_t i = 0; i < node.size(); ++i) {
     model::Constraint c;
-    c.name = kind + "[" + std::to_string(first_number + i) + "]";
+    c.name = kind + "[" + std::to_string(first_number + out.size()) + "]";
     const YAML::Node item = node[i];
     if (item.IsMap()) {
-      check_keys(item, {"name", "expr"}, kind + " constraint", file_);
-      if (!item["expr"]) throw Error(at(item), kind + " constraint needs 'expr:'");
+      check_keys(item, {"name", "expr", statement_key}, kind + " constraint", file_);
+      if (!item["expr"] && !item[statement_key])
+        throw Error(at(item), kind + " constraint needs 'expr:' or '" + statement_key + ":'");
+      if (item["expr"] && item[statement_key])
+        throw Error(at(item), kind + " constraint: give either 'expr:' or '" + statement_key + ":', not both");
       if (item["name"]) c.name = item["name"].as<std::string>();
+      if (item[statement_key]) {
+        statement_constraints(item[statement_key], c.name, item["name"].IsDefined(), kind, first_number, out);
+        continue;
+      }
     }
     c.expr = expression(item.IsMap() ? item["expr"] : item, allowed, kind + " constraint '" + c.name + "'");
     out.push_back(std::move(c));
   }
   return out;
+}
+
+// {point: P, body: B, along: direction or list of directions, frame: F}: one constraint per
+// direction (the three axes of the inertial frame when `along:` is omitted), named `name` for one
+// direction and name.1, name.2, ... for several (unnamed ones continue kind[k]).
+void ModelReader::statement_constraints(const YAML::Node& node, const std::string& name, bool named,
+                                        const std::string& kind, std::size_t first_number,
+                                        std::vector<model::Constraint>& out) {
+  const bool holonomic = kind == "holonomic";
+  const std::string form = holonomic ? "{point: P, along: [x, y, z], frame: F}"
+                                     : "{point: P, body: B, along: [x, y, z] or a list of directions, frame: F}";
+  const std::string what = kind + " constraint '" + name + "'";
+  if (!node.IsMap()) throw Error(at(node), what + " must be " + form);
+  if (holonomic) check_keys(node, {"point", "along", "frame"}, what, file_);
+  else check_keys(node, {"point", "body", "along", "frame"}, what, file_);
+  required(node, "point", what, form);
+  model::KinematicStatement st;
+  st.where = at(node);
+  st.point = point_name(node["point"], what + " point");
+  if (node["body"]) st.body = body_name(node["body"], what + " body");
+  const int p = d_.point_index(st.point);
+  if (d_.points[static_cast<std::size_t>(p)].disc_contact && st.body.empty() && !holonomic)
+    throw Error(at(node["point"]), what + ": '" + st.point +
+                                       "' is a disc's contact point, which moves over the rim; name the disc's body "
+                                       "(body: B) to constrain its material point there");
+  std::vector<model::Vector> directions;
+  const YAML::Node along = node["along"];
+  if (!along) {
+    for (int k = 0; k < 3; ++k) {
+      model::Vector e;
+      for (int i = 0; i < 3; ++i) e.components[i] = Expr{i == k ? 1 : 0, i == k ? "1" : "0", st.where};
+      e.where = st.where;
+      directions.push_back(std::move(e));
+    }
+  } else if (along.IsSequence() && along.size() > 0 && along[0].IsSequence()) {
+    for (std::size_t k = 0; k < along.size(); ++k)
+      directions.push_back(vector(along[k], node["frame"], kGeometry, what + " along"));
+  } else {
+    directions.push_back(vector(along, node["frame"], kGeometry, what + " along"));
+  }
+  for (std::size_t k = 0; k < directions.size(); ++k) {
+    bool zero = true;
+    for (const auto& e : directions[k].components) zero = zero && e.value.is_zero();
+    if (zero) throw Error(directions[k].where, what + ": the direction 'along:' is zero; give one, e.g. [0, 1, 0]");
+    model::Constraint c;
+    if (directions.size() == 1) c.name = named ? name : kind + "[" + std::to_string(first_number + out.size()) + "]";
+    else
+      c.name =
+          named ? name + "." + std::to_string(k + 1) : kind + "[" + std::to_string(first_number + out.size()) + "]";
+    st.along = directions[k];
+    c.expr.where = st.where;
+    c.expr.text = (holonomic ? "position_zero of " : "velocity_zero of ") + st.point;
+    c.statement = st;
+    out.push_back(std::move(c));
+  }
 }
 
 model::ConstraintSet ModelReader::constraint_set(const YAML::Node& node, const std::string& what, bool is_base) {

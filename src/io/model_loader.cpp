@@ -42,10 +42,11 @@ Description ModelReader::load(const YAML::Node& root) {
   if (!root.IsMap())
     throw Error(Location{file_, 1, 1},
                 "a model file must be a YAML mapping of sections (kanedyn: 1, coordinates: ..., ...)");
-  check_keys(root,
-             {"kanedyn", "name", "description", "parameters", "definitions", "coordinates", "speeds", "kinematics",
-              "frames", "points", "particles", "bodies", "constraints", "state", "impulse", "loads", "simulate"},
-             "the model", file_);
+  check_keys(
+      root,
+      {"kanedyn", "name", "description", "parameters", "definitions", "coordinates", "speeds", "kinematics", "frames",
+       "points", "particles", "bodies", "constraints", "state", "impulse", "loads", "simulate", "linearize"},
+      "the model", file_);
   if (!root["kanedyn"])
     throw Error(Location{file_, 1, 1}, "missing 'kanedyn: 1' (the format version) at the top of the model");
   if (read_number(root["kanedyn"], "kanedyn (format version)", file_) != 1)
@@ -70,6 +71,7 @@ Description ModelReader::load(const YAML::Node& root) {
   if (root["impulse"]) impulse(root["impulse"]);
   if (root["loads"]) loads(root["loads"]);
   if (root["simulate"]) simulate(root["simulate"]);
+  if (root["linearize"]) linearize(root["linearize"]);
   for (const auto& [name, value, used] : overrides_)
     if (!used) {
       std::vector<std::string> names = d_.parameter_names;

@@ -26,6 +26,9 @@ using symbolic::mask;
 constexpr symbolic::KindMask kGeometry =
     mask(Kind::coordinate) | mask(Kind::time) | mask(Kind::parameter) | mask(Kind::definition) | mask(Kind::constant);
 constexpr symbolic::KindMask kConstant = mask(Kind::parameter) | mask(Kind::definition) | mask(Kind::constant);
+inline const std::string kDiscContactForm =
+    "{center: P, axis: [x, y, z], frame: F, radius: r, normal: [x, y, z]} (the disc's centre, its axis fixed in F, "
+    "the plane's normal in the inertial frame pointing away from the plane)";
 
 class ModelReader {
  public:
@@ -86,6 +89,7 @@ class ModelReader {
                                        const std::vector<std::string>& known_before);
   void frames(const YAML::Node& node);
   void points(const YAML::Node& node);
+  model::DiscContact disc_contact(const YAML::Node& node, const std::string& what);
   void speed_definitions(const YAML::Node& root);
   static bool has_body_node(const YAML::Node& root, const std::string& name);
   Expr mass(const YAML::Node& node, const std::string& what);
@@ -94,8 +98,13 @@ class ModelReader {
   void inertia(const YAML::Node& node, model::Body& b, const std::string& what);
   std::vector<model::Constraint> constraint_list(const YAML::Node& node, const std::string& kind,
                                                  symbolic::KindMask allowed, std::size_t first_number);
+  void statement_constraints(const YAML::Node& node, const std::string& name, bool named, const std::string& kind,
+                             std::size_t first_number, std::vector<model::Constraint>& out);
   model::ConstraintSet constraint_set(const YAML::Node& node, const std::string& what, bool is_base);
   void state(const YAML::Node& node);
+
+  // ---- linearize: (linearize_section.cpp) ----
+  void linearize(const YAML::Node& node);
 
   // ---- impulse: (impulse_section.cpp) ----
   void impulse(const YAML::Node& node);

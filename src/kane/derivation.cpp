@@ -10,6 +10,7 @@ namespace {
 using GiNaC::ex;
 using vec3::add;
 using vec3::cross;
+using vec3::dot;
 using vec3::Mat3;
 using vec3::mul;
 using vec3::mul_transpose;
@@ -178,6 +179,10 @@ class Deriver {
       const model::Point& pt = d_.points[k];
       PointKinematics& pk = out_.points[k];
       LinearInSpeeds& v = v_rate_[k];
+      if (pt.disc_contact) {
+        disc_contact_point(k);
+        continue;
+      }
       if (pt.from.empty() && pt.position.components[0].value.is_zero() && pt.position.components[1].value.is_zero() &&
           pt.position.components[2].value.is_zero()) {
         pk.p_NoP_N = zero3();
@@ -211,6 +216,34 @@ class Deriver {
       for (int i = 0; i < 3; ++i) dr_t[i] = g_.diff(r_F[i], d_.time);
       v.remainder = name(add(add(base_v.remainder, cross(w.remainder, r_N)), mul(R, dr_t)), "v" + pt.name);
     }
+  }
+
+  // A disc's contact point on a plane: from the centre O, r = -radius unit(n - (a.n) a), the
+  // plane's normal projected on the disc's plane (a the disc's axis in N). Its velocity is the
+  // geometric point's, v_O + dr/dt (it slides over the rim), by differentiating r.
+  void disc_contact_point(std::size_t k) {
+    const model::Point& pt = d_.points[k];
+    const model::DiscContact& dc = *pt.disc_contact;
+    const std::size_t o = static_cast<std::size_t>(d_.point_index(pt.from));
+    const Mat3& R = out_.frames[static_cast<std::size_t>(d_.frame_index(dc.frame))].R_NF;
+    const Vec3 a = name(mul(R, Vec3{dc.axis[0], dc.axis[1], dc.axis[2]}), "a" + pt.name);
+    const Vec3 n{dc.normal[0], dc.normal[1], dc.normal[2]};
+    const Vec3 t = name(add(n, scale(a, -dot(a, n))), "t" + pt.name);
+    const ex scale_t = name(-dc.radius.value / GiNaC::sqrt(dot(t, t)), "s" + pt.name);
+    const Vec3 r_N = name(scale(t, scale_t), "r" + pt.name);
+    PointKinematics& pk = out_.points[k];
+    pk.p_NoP_N = name(add(out_.points[o].p_NoP_N, r_N), "p" + pt.name);
+    const LinearInSpeeds& base_v = v_rate_[o];
+    LinearInSpeeds& v = v_rate_[k];
+    v.partial.resize(rates_.size());
+    for (std::size_t j = 0; j < rates_.size(); ++j) {
+      Vec3 dr;
+      for (int i = 0; i < 3; ++i) dr[i] = g_.diff(r_N[i], d_.coordinates[j]);
+      v.partial[j] = name(add(base_v.partial[j], dr), "v" + pt.name);
+    }
+    Vec3 dr_t;
+    for (int i = 0; i < 3; ++i) dr_t[i] = g_.diff(r_N[i], d_.time);
+    v.remainder = name(add(base_v.remainder, dr_t), "v" + pt.name);
   }
 
   // The rate form of a motion variable: coefficients of q' and the remainder.
@@ -357,9 +390,10 @@ class Deriver {
 
   void constraints() {
     for (const auto& h : d_.constraints.holonomic) {
-      out_.holonomic.push_back(h.expr.value);
+      const ex f = holonomic_function(d_, out_, h);
+      out_.holonomic.push_back(f);
       std::vector<ex> row(out_.nq);
-      for (std::size_t j = 0; j < out_.nq; ++j) row[j] = name(h.expr.value.diff(d_.coordinates[j]), "df");
+      for (std::size_t j = 0; j < out_.nq; ++j) row[j] = name(g_.diff(f, d_.coordinates[j]), "df");
       out_.holonomic_jacobian.push_back(row);
     }
     ConstraintRows rows = constraint_rows(d_, out_, d_.constraints);
@@ -369,7 +403,41 @@ class Deriver {
   }
 };
 
+// The statement's direction as a unit vector in N components.
+Vec3 unit_along(const model::Description& d, Derivation& der, const model::KinematicStatement& st) {
+  const Vec3 e = to_inertial(d, der, st.along);
+  return scale(e, 1 / GiNaC::sqrt(dot(e, e)));
+}
+
+// Row of velocity_zero: e . v, v the point's velocity or that of the body's material point there.
+void velocity_zero_row(const model::Description& d, Derivation& der, const model::KinematicStatement& st,
+                       ConstraintRows& rows) {
+  symbolic::Graph& g = der.graph;
+  const Vec3 e = unit_along(d, der, st);
+  const PointKinematics& P = der.points[static_cast<std::size_t>(d.point_index(st.point))];
+  LinearInSpeeds v = P.v_NP_N;
+  if (!st.body.empty()) {
+    const model::Body& b = d.bodies[static_cast<std::size_t>(d.body_index(st.body))];
+    const PointKinematics& G = der.points[static_cast<std::size_t>(d.point_index(b.mass_center))];
+    const LinearInSpeeds& w = der.frames[static_cast<std::size_t>(d.frame_index(b.frame))].w_NF_N;
+    Vec3 rel;
+    for (int i = 0; i < 3; ++i) rel[i] = g.name(P.p_NoP_N[i] - G.p_NoP_N[i], "rGP");
+    for (std::size_t r = 0; r < der.nu; ++r) v.partial[r] = add(G.v_NP_N.partial[r], cross(w.partial[r], rel));
+    v.remainder = add(G.v_NP_N.remainder, cross(w.remainder, rel));
+  }
+  std::vector<ex> row(der.nu);
+  for (std::size_t r = 0; r < der.nu; ++r) row[r] = g.name(dot(v.partial[r], e), "C");
+  rows.C.push_back(row);
+  rows.c.push_back(g.name(dot(v.remainder, e), "c"));
+}
+
 }  // namespace
+
+GiNaC::ex holonomic_function(const model::Description& d, Derivation& der, const model::Constraint& h) {
+  if (!h.statement) return h.expr.value;
+  const Vec3& p = der.points[static_cast<std::size_t>(d.point_index(h.statement->point))].p_NoP_N;
+  return der.graph.name(dot(unit_along(d, der, *h.statement), p), "f");
+}
 
 Derivation derive(const model::Description& d) {
   Derivation out;
@@ -383,9 +451,10 @@ ConstraintRows constraint_rows(const model::Description& d, Derivation& der, con
   for (const auto& h : set.holonomic) {
     // f' = df/dq (W u + X) + df/dt
     std::vector<ex> row(der.nu, 0);
-    ex c = h.expr.value.diff(d.time);
+    const ex f = holonomic_function(d, der, h);
+    ex c = g.diff(f, d.time);
     for (std::size_t j = 0; j < der.nq; ++j) {
-      const ex dfdq = h.expr.value.diff(d.coordinates[j]);
+      const ex dfdq = g.diff(f, d.coordinates[j]);
       if (dfdq.is_zero()) continue;
       for (std::size_t r = 0; r < der.nu; ++r) row[r] += dfdq * der.W[j][r];
       c += dfdq * der.X[j];
@@ -398,6 +467,11 @@ ConstraintRows constraint_rows(const model::Description& d, Derivation& der, con
   GiNaC::exmap zero_speeds;
   for (const auto& u : d.speeds) zero_speeds[u] = 0;
   for (const auto& n : set.nonholonomic) {
+    if (n.statement) {
+      velocity_zero_row(d, der, *n.statement, rows);
+      rows.names.push_back(n.name);
+      continue;
+    }
     std::vector<ex> row(der.nu);
     for (std::size_t r = 0; r < der.nu; ++r) {
       row[r] = n.expr.value.diff(d.speeds[r]);

@@ -9,6 +9,7 @@
 #include "kanedyn/dynamics/equations.hpp"
 #include "kanedyn/impulse/problem.hpp"
 #include "kanedyn/kane/system.hpp"
+#include "kanedyn/linearize/linearization.hpp"
 #include "kanedyn/sensitivity/tangents.hpp"
 
 #include <memory>
@@ -19,8 +20,9 @@ namespace kanedyn {
 struct SymbolicModel;  // api/symbolic_model.hpp: the derivation, for printing the equations
 
 struct CompileOptions {
-  bool tangents = false;   // compile the sensitivity tangents (needs impulse: and state: solve:)
-  bool equations = false;  // compile the equations of motion even without a `simulate:` section
+  bool tangents = false;       // compile the sensitivity tangents (needs impulse: and state: solve:)
+  bool equations = false;      // compile the equations of motion even without a `simulate:` section
+  bool linearization = false;  // compile the linearization tangents (and the equations of motion)
 };
 
 class CompiledModel {
@@ -39,6 +41,9 @@ class CompiledModel {
   // Throws kanedyn::Error when the model was compiled without CompileOptions::tangents.
   const sensitivity::Tangents& tangents() const;
 
+  // Throws kanedyn::Error when the model was compiled without CompileOptions::linearization.
+  const linearize::Linearization& linearization() const;
+
   const SymbolicModel& symbolic() const { return *symbolic_; }
 
  private:
@@ -47,6 +52,7 @@ class CompiledModel {
   std::shared_ptr<const impulse::Problem> problem_;
   std::shared_ptr<const dynamics::Equations> equations_;
   std::shared_ptr<const sensitivity::Tangents> tangents_;
+  std::shared_ptr<const linearize::Linearization> linearization_;
   std::shared_ptr<const SymbolicModel> symbolic_;
 };
 

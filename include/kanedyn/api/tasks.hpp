@@ -8,6 +8,7 @@
 #include "kanedyn/api/compiled_model.hpp"
 #include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/impulse/solve.hpp"
+#include "kanedyn/linearize/linearize.hpp"
 #include "kanedyn/sensitivity/jacobians.hpp"
 #include "kanedyn/sensitivity/sweep.hpp"
 
@@ -64,5 +65,16 @@ DesignStudy design_study(const std::string& path, const Overrides& overrides = {
 // messages), from the file's state.
 sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& range, const std::string& option,
                                std::size_t threads, bool derivatives);
+
+// Linearization (needs CompileOptions::linearization): the coordinates the state's `solve:`
+// determines, the selection of the file's `linearize:` section, the linear model at `state`, and
+// the linear models on a grid "NAME=FROM:TO:COUNT" of a parameter, coordinate or speed.
+std::vector<std::size_t> solved_coordinates(const CompiledModel& model);
+linearize::Selection file_selection(const CompiledModel& model);
+linearize::LinearModel linearize_at(const CompiledModel& model, const kane::State& state,
+                                    const linearize::Selection& selection);
+linearize::VaryResult linearize_along(const CompiledModel& model, const kane::State& state,
+                                      const linearize::Selection& selection, const std::string& range,
+                                      const std::string& option);
 
 }  // namespace kanedyn

@@ -68,6 +68,10 @@ struct ConstraintRows {
 };
 ConstraintRows constraint_rows(const model::Description& d, Derivation& derivation, const model::ConstraintSet& set);
 
+// f(q, t) of a holonomic constraint: its expression, or for a position_zero statement e . p_NoP
+// (e the unit direction), a named intermediate of the derivation's graph.
+GiNaC::ex holonomic_function(const model::Description& d, Derivation& derivation, const model::Constraint& h);
+
 // A vector given in frame `frame` (inertial when empty), as N components.
 Vec3 to_inertial(const model::Description& d, const Derivation& derivation, const model::Vector& v);
 

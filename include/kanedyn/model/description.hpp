@@ -49,10 +49,22 @@ struct Frame {
   Location where;
 };
 
+// The geometric contact point of a thin disc (a knife-edge wheel) on a plane: the disc's point
+// nearest the plane, r = -radius unit(n - (a.n) a) from the centre (a the disc's axis, n the
+// plane's normal pointing away from the plane). It moves over the disc's rim and is no material
+// point; the rolling constraint is on the disc's material point there (velocity_zero with body:).
+struct DiscContact {
+  std::array<double, 3> axis{};    // unit axis of the disc, components in `frame`
+  std::string frame;               // a frame in which the axis is fixed
+  Expr radius;                     // constant (parameters only)
+  std::array<double, 3> normal{};  // unit normal of the plane, inertial components
+};
+
 struct Point {
   std::string name;
-  std::string from;  // empty: the inertial origin
-  Vector position;   // from `from`, components in position.frame
+  std::string from;                         // empty: the inertial origin
+  Vector position;                          // from `from`, components in position.frame (zero for a disc contact)
+  std::optional<DiscContact> disc_contact;  // when set: the contact point of a disc centred at `from`
   Location where;
 };
 
@@ -71,9 +83,22 @@ struct Body {
   Location where;
 };
 
+// A constraint stated kinematically instead of as an expression. Nonholonomic (velocity_zero):
+// the velocity in N of `point` along `along` vanishes; with `body`, of the body's material point
+// that coincides with `point` (v_G + w_B x (p_P - p_G)), the rolling contact of a wheel.
+// Holonomic (position_zero): along . p_NoP = 0, the point stays on a plane through N's origin.
+// The loader makes one constraint per direction.
+struct KinematicStatement {
+  std::string point;
+  std::string body;  // velocity_zero only; empty: the point's own velocity
+  Vector along;      // direction (not normalized), components in along.frame
+  Location where;
+};
+
 struct Constraint {
   std::string name;  // user name, or "holonomic[k]" / "nonholonomic[k]" (1-based)
-  Expr expr;         // f(q, t) = 0 for holonomic; linear in speeds for nonholonomic
+  Expr expr;         // f(q, t) = 0 for holonomic; linear in speeds for nonholonomic (unset for a statement)
+  std::optional<KinematicStatement> statement;  // when set, the constraint is this statement
 };
 
 struct ConstraintSet {
@@ -198,6 +223,15 @@ struct SimulateSpec {
   Location where;
 };
 
+// What `kanedyn linearize` keeps and drives (`linearize:`): the parameters that are inputs w of
+// x' = A x + B w, and the coordinates and speeds kept (empty: the automatic rule of
+// docs/model-format.md drops cyclic coordinates and decoupled conserved speeds).
+struct LinearizeSpec {
+  std::vector<std::string> inputs;
+  std::vector<std::string> keep;
+  Location where;
+};
+
 struct Description {
   std::string file;
   std::string name;
@@ -229,6 +263,7 @@ struct Description {
   std::optional<ImpulseSpec> impulse;
   Loads loads;
   std::optional<SimulateSpec> simulate;
+  std::optional<LinearizeSpec> linearize;
 
   int frame_index(const std::string& name) const;  // -1 if unknown
   int point_index(const std::string& name) const;
