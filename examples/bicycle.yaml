@@ -1,9 +1,10 @@
 kanedyn: 1
-name: Whipple-Carvallo benchmark bicycle (Meijaard, Papadopoulos, Ruina & Schwab 2007)
+name: Benchmark bicycle (Meijaard et al. 2007)
 description: >
-  The benchmark bicycle of Meijaard et al., Proc. R. Soc. A 463:1955-1982 (2007), Table 1: rear
-  wheel R, rear frame with rider B, front frame (handlebar and fork) H, front wheel F; knife-edge
-  wheels rolling without slip on flat level ground. Axes as in the paper: x forward, y to the
+  The benchmark bicycle of Meijaard, Papadopoulos, Ruina and Schwab, "Linearized dynamics equations
+  for the balance and steer of a bicycle: a benchmark and review", Proc. R. Soc. A 463:1955-1982
+  (2007), Table 1: rear wheel R, rear frame with rider B, front frame (handlebar and fork) H,
+  front wheel F; knife-edge wheels rolling without slip on flat level ground. Axes as in the paper: x forward, y to the
   right, z down; the rear contact is at (x, y, 0). Coordinates: heading psi, lean phi (to the
   right positive), rear-frame pitch theta (fixed by the front wheel's ground contact: solved),
   steer delta (to the right positive, about the steer axis, tilted lam from the vertical), wheel

@@ -1,4 +1,6 @@
 #include "kanedyn/io/impulse_report.hpp"
+
+#include "json_matrix.hpp"
 #include "kanedyn/model/description.hpp"
 
 #include <iomanip>
@@ -12,16 +14,6 @@ double condition_number(const Eigen::MatrixXd& M) {
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(M);
   const auto& s = svd.singularValues();
   return s[s.size() - 1] > 0 ? s[0] / s[s.size() - 1] : INFINITY;
-}
-
-static nlohmann::json matrix_json(const Eigen::MatrixXd& M) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Index i = 0; i < M.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Index j = 0; j < M.cols(); ++j) row.push_back(M(i, j));
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 nlohmann::json impulse_json(const kane::System& s, const kane::State& st, const impulse::Problem& p,
@@ -50,7 +42,7 @@ nlohmann::json impulse_json(const kane::System& s, const kane::State& st, const 
   j["kinetic_energy"] = {{"before", r.kinetic_energy_before},
                          {"after", r.kinetic_energy_after},
                          {"lost", r.kinetic_energy_before - r.kinetic_energy_after}};
-  j["T"] = matrix_json(r.T);
+  j["T"] = detail::matrix_json(r.T);
   j["E"] = std::vector<double>(r.E.data(), r.E.data() + r.E.size());
   j["T_condition"] = condition_number(r.T);
   j["constraint_residual"] = r.constraint_residual;

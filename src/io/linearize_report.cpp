@@ -2,6 +2,8 @@
 
 #include "kanedyn/io/plot.hpp"
 
+#include "json_matrix.hpp"
+
 #include <cmath>
 #include <iomanip>
 #include <ostream>
@@ -10,17 +12,9 @@ namespace kanedyn::io {
 
 using Eigen::Index;
 
-namespace {
-nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Index i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
+using detail::matrix_json;
 
+namespace {
 nlohmann::json eigen_json(const Eigen::VectorXcd& ev) {
   nlohmann::json out = nlohmann::json::array();
   for (Index i = 0; i < ev.size(); ++i)
@@ -159,21 +153,20 @@ void write_vary_csv(std::ostream& os, const linearize::VaryResult& r) {
 }
 
 void plot_eigenvalues(const std::string& output, const std::string& model_name, const linearize::VaryResult& r) {
-  Panel re{"real parts", r.name, "Re(lambda), 1/s", {}, PlotStyle::points};
-  Panel im{"imaginary parts", r.name, "Im(lambda), rad/s", {}, PlotStyle::points};
-  const Index n = r.models.empty() ? 0 : r.models.front().eigenvalues.size();
-  for (Index k = 0; k < n; ++k) {
-    Series sr{"lambda " + std::to_string(k + 1), r.values, {}}, si = sr;
-    for (const auto& m : r.models) sr.y.push_back(m.eigenvalues[k].real()), si.y.push_back(m.eigenvalues[k].imag());
-    re.series.push_back(std::move(sr));
-    im.series.push_back(std::move(si));
-  }
-  Series zero{"crossings", {}, {}};
+  // Eigenvalues are not tracked from one value to the next, so each panel is one point cloud.
+  Series re{"eigenvalues", {}, {}}, im = re;
+  for (std::size_t i = 0; i < r.values.size(); ++i)
+    for (Index k = 0; k < r.models[i].eigenvalues.size(); ++k) {
+      re.x.push_back(r.values[i]), re.y.push_back(r.models[i].eigenvalues[k].real());
+      im.x.push_back(r.values[i]), im.y.push_back(r.models[i].eigenvalues[k].imag());
+    }
+  Series zero{"Re = 0 (bisection)", {}, {}};
   for (const auto& c : r.crossings) zero.x.push_back(c.value), zero.y.push_back(0);
-  if (!zero.x.empty()) re.series.push_back(std::move(zero));
+  Panel real{"real parts", r.name, "Re(lambda), 1/s", {re}, PlotStyle::points};
+  if (!zero.x.empty()) real.series.push_back(std::move(zero));
   Figure fig;
-  fig.title = model_name + ": eigenvalues against " + r.name;
-  fig.panels = {re, im};
+  fig.title = model_name;
+  fig.panels = {real, Panel{"imaginary parts", r.name, "Im(lambda), rad/s", {im}, PlotStyle::points}};
   fig.columns = 1;
   write_plot(fig, output);
 }

@@ -226,7 +226,8 @@ LinearModel linearize(const dynamics::Equations& eq, const Linearization& lin, L
   out.acceleration_residual = ws.ydot.tail(idx(nu)).cwiseAbs().maxCoeff();
   for (std::size_t z : keep) {
     const double rate = std::abs(ws.ydot[idx(part.z_to_y[z])]);
-    if (rate >= out.kept_rate_residual) out.kept_rate_residual = rate, out.kept_rate_worst = part.names[z];
+    if (rate > out.kept_rate_residual || out.kept_rate_worst.empty())
+      out.kept_rate_residual = rate, out.kept_rate_worst = part.names[z];
   }
 
   // Second-order form: the kept coordinates' rates are the kept speeds, one to one.

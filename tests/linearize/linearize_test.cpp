@@ -145,6 +145,11 @@ TEST(Linearize, BenchmarkBicycleMatricesAndSpeeds) {
   EXPECT_LT(relative(K2, K2_ref), 1e-10) << K2;
   // The torques are the generalized forces of lean and steer: F = I.
   EXPECT_LT((at5.F - Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff(), 1e-12) << at5.F;
+  // Table 2 of the paper at 5 m/s (capsize, weave, castering), taken to 9 decimals: 1e-9.
+  EXPECT_NEAR(at5.eigenvalues[0].real(), -0.322866429, 1e-9);
+  EXPECT_NEAR(at5.eigenvalues[1].real(), -0.775341882, 1e-9);
+  EXPECT_NEAR(at5.eigenvalues[1].imag(), 4.464867714, 1e-9);
+  EXPECT_NEAR(at5.eigenvalues[3].real(), -14.078389693, 1e-9);
   // Straight running is steady: nothing accelerates.
   EXPECT_LT(at5.acceleration_residual, 1e-12);
 
