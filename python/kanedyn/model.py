@@ -159,6 +159,16 @@ class Model:
         out["values"] = dict(zip(names, columns))
         return out
 
+    def linearize(self, state=None, keep: Optional[list[str]] = None, inputs: Optional[list[str]] = None) -> dict:
+        """x' = A x + B w about ``state`` (the file's when None), as ``kanedyn linearize``.
+
+        A dict: ``states``, ``inputs``, ``dropped``, ``A``, ``B``, ``eigenvalues`` (complex, by
+        decreasing real part), ``acceleration_residual``, and with the second-order form
+        ``coordinates``, ``M``, ``C``, ``K``, ``F`` (M q'' + C q' + K q = F w). ``keep`` and
+        ``inputs`` override the file's ``linearize:`` section (docs/linearize.md).
+        """
+        return self._core.linearize(state, list(keep or []), None if inputs is None else list(inputs))
+
     def simulate(self, duration: Optional[float] = None):
         """The model's ``simulate:`` run (``duration`` instead of the file's when given)."""
         return self._core.simulate(duration)

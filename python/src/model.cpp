@@ -358,6 +358,38 @@ void bind_model(py::module_& mod) {
                                return out;
                              })
       .def(
+          "linearize",
+          [](Model& m, const StateView* state, const std::vector<std::string>& keep,
+             const std::optional<std::vector<std::string>>& inputs) {
+            if (!state && !m.file_state)
+              throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
+            if (!m.linearizable)
+              m.linearizable = std::make_shared<const CompiledModel>(
+                  compile_model(m.compiled.description(), {.linearization = true}));
+            linearize::Selection sel = file_selection(*m.linearizable);
+            if (!keep.empty()) sel.keep = keep;
+            if (inputs) sel.inputs = *inputs;
+            const kane::State st = state ? state->state : *m.file_state;
+            const linearize::LinearModel lm = numeric([&] { return linearize_at(*m.linearizable, st, sel); });
+            py::dict out;
+            out["states"] = lm.states;
+            out["inputs"] = lm.inputs;
+            out["dropped"] = lm.dropped;
+            out["A"] = lm.A;
+            out["B"] = lm.B;
+            out["eigenvalues"] = Eigen::VectorXcd(lm.eigenvalues);
+            out["acceleration_residual"] = lm.acceleration_residual;
+            if (lm.second_order) {
+              out["coordinates"] = lm.coordinates;
+              out["M"] = lm.M;
+              out["C"] = lm.C;
+              out["K"] = lm.K;
+              out["F"] = lm.F;
+            }
+            return out;
+          },
+          py::arg("state") = nullptr, py::arg("keep") = std::vector<std::string>{}, py::arg("inputs") = std::nullopt)
+      .def(
           "simulate",
           [](Model& m, std::optional<double> duration) {
             if (duration && !(*duration > 0)) throw py::value_error("duration must be positive");

@@ -63,6 +63,9 @@ struct Model {
   std::optional<impulse::Problem> other_method;     // the impulse problem by the other method
   Pool<impulse::ImpulseWorkspace> impulse_pool[2];  // by impulse::Method
   Pool<kane::KinematicsWorkspace> kinematics_pool;
+  // The model compiled again with its linearization tangents, on the first linearize() (under the
+  // GIL: the symbolic compile is not thread-safe).
+  std::shared_ptr<const CompiledModel> linearizable;
 
   const kane::System& system() const { return compiled.system(); }
   const impulse::Problem& problem(impulse::Method method) const;
