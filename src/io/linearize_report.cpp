@@ -14,6 +14,10 @@ using Eigen::Index;
 
 using detail::matrix_json;
 
+// Above this |u'| or kept rate the state is reported as not steady: a steady motion prepared from
+// the file is steady to round-off of the accelerations (1e-12 and below in the examples).
+constexpr double kSteady = 1e-9;
+
 namespace {
 nlohmann::json eigen_json(const Eigen::VectorXcd& ev) {
   nlohmann::json out = nlohmann::json::array();
@@ -47,7 +51,12 @@ void print_linearization(std::ostream& os, const std::string& model_name, const 
     for (const auto& s : lm.dropped) os << s << " ";
   }
   os << "\n  steady: max |u'| = " << std::setprecision(3) << lm.acceleration_residual << ", largest kept rate "
-     << lm.kept_rate_residual << " (" << lm.kept_rate_worst << ")\n\n";
+     << lm.kept_rate_residual << " (" << lm.kept_rate_worst << ")"
+     << (std::max(lm.acceleration_residual, lm.kept_rate_residual) > kSteady
+             ? "\n  warning: the state is not steady; the linearization is the Jacobian there, its eigenvalues "
+               "describe no motion"
+             : "")
+     << "\n\n";
   print_matrix(os, "A (x' = A x + B w)", lm.A, lm.states, lm.states);
   if (lm.B.cols() > 0) print_matrix(os, "B", lm.B, lm.states, lm.inputs);
   if (lm.second_order) {

@@ -57,6 +57,31 @@ TEST(Linearize, InvertedPendulumHasThePositiveRoot) {
   EXPECT_NEAR(lm.eigenvalues[0].imag(), 0, 1e-14);
 }
 
+TEST(Linearize, ReportsAStateThatIsNotSteady) {
+  const CompiledModel m = loads(kPendulum, "pendulum.yaml", {{"th", 0.3}}, {.linearization = true});
+  const linearize::LinearModel lm = linearize_at(m, file_state(m), {});
+  EXPECT_NEAR(lm.acceleration_residual, 9.81 / 0.7 * std::sin(0.3), 1e-12);  // |th''| = g/L sin th
+  EXPECT_EQ(lm.kept_rate_worst, "u1");
+}
+
+TEST(Linearize, LocatedErrorsForTheSelection) {
+  auto message = [](const std::string& text, const linearize::Selection& sel) {
+    try {
+      const CompiledModel m = loads(text, "pendulum.yaml", {}, {.linearization = true});
+      linearize_at(m, file_state(m), sel);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string typo = message(kPendulum + "linearize: {inputs: [gg]}\n", {});
+  EXPECT_NE(typo.find("pendulum.yaml:15:"), std::string::npos) << typo;
+  EXPECT_NE(typo.find("did you mean 'g'"), std::string::npos) << typo;
+  const std::string keep = message(kPendulum, {{"u2"}, {}});
+  EXPECT_NE(keep.find("'u2' is not an independent coordinate or speed"), std::string::npos) << keep;
+  EXPECT_NE(keep.find("independent: th, u1"), std::string::npos) << keep;
+}
+
 // A against central differences of the right-hand side: each independent state moved by +-h on
 // the constraint manifold (solved coordinates by Newton, dependent speeds completed), the rates
 // of the independent states differenced.
