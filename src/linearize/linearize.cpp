@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace kanedyn::linearize {
 
@@ -334,7 +335,10 @@ VaryResult vary(const dynamics::Equations& eq, const Linearization& lin, const k
     const int before = unstable(out.models[i - 1]), after = unstable(out.models[i]);
     if (before == after) continue;
     double lo = values[i - 1], hi = values[i];
-    for (int it = 0; it < kBisections && hi - lo > 4 * std::numeric_limits<double>::epsilon() * std::abs(hi); ++it) {
+    // Until the bracket is a few ulps of the value wide.
+    for (int it = 0; it < kBisections && std::abs(hi - lo) > 4 * std::numeric_limits<double>::epsilon() *
+                                                                 std::max(std::abs(lo), std::abs(hi));
+         ++it) {
       const double mid = 0.5 * (lo + hi);
       (unstable(at(mid)) == before ? lo : hi) = mid;
     }
