@@ -19,9 +19,14 @@ void add_equations_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("equations", "Print the derived kinematics, partial velocities, Q and constraint matrices");
   cmd->add_option("model", o->model, "model file (YAML)")->required();
-  cmd->add_option("--set", o->sets, "override a parameter value: NAME=VALUE (repeatable)");
+  cmd->add_option("--set", o->sets, "not available: the equations are printed symbolically (rejected with a message)");
   cmd->add_flag("--latex", o->latex, "print LaTeX (align* blocks) instead of plain text");
   cmd->callback([o] {
+    // The equations are symbolic in every parameter and state name: a value would change nothing.
+    if (!o->sets.empty())
+      throw Error("--set " + o->sets.front() +
+                  ": equations prints the equations symbolically, in the names of the parameters and the state, so "
+                  "a value has no effect here; use --set with impulse, simulate, sensitivity, sweep or optimize");
     const CompiledModel compiled = kanedyn::load(o->model, io::parse_overrides(o->sets));
     io::print_equations(std::cout, compiled, o->latex ? io::EquationStyle::latex : io::EquationStyle::plain);
   });

@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "checks.hpp"
 
 #include "kanedyn/io/html_report.hpp"
 #include "kanedyn/io/impulse_report.hpp"
@@ -20,6 +21,7 @@ struct ImpulseOptions {
 
 void run_impulse(const ImpulseOptions& o) {
   const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets));
+  warn_missing_speeds(compiled.description());
   const impulse::Problem problem =
       o.method.empty() ? compiled.impulse()
                        : compiled.impulse().with_method(o.method == "minimal" ? impulse::Method::minimal
@@ -28,6 +30,7 @@ void run_impulse(const ImpulseOptions& o) {
   const kane::System& system = compiled.system();
   impulse::ImpulseWorkspace ws(system, problem);
   const impulse::Result result = impulse::solve(system, ws, state, problem);
+  require_finite(system, problem, result, "", o.sets);
   if (!o.html.empty()) io::write_view_page(o.html, io::impulse_view(compiled, state, problem, result, ws));
   if (o.json) {
     std::cout << io::impulse_json(system, state, problem, result).dump(2) << "\n";

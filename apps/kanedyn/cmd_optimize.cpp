@@ -1,3 +1,4 @@
+#include "checks.hpp"
 #include "commands.hpp"
 
 #include "kanedyn/io/model_loader.hpp"
@@ -31,6 +32,10 @@ void run_optimize(const OptimizeCliOptions& o) {
     const auto& var = sensitivity::state_variable(study.system, study.tangents, study.variables, range.name, "--over");
     for (const auto& b : bounds)
       if (b.variable.name == var.name) throw Error("--over " + text + ": '" + var.name + "' is given twice");
+    // The optimizer may evaluate anywhere between the bounds: a mass is checked on a grid of
+    // them (exact for masses and inertias linear in the parameter, as they usually are).
+    require_physical(study.system, study.state.parameters, var, Eigen::VectorXd::LinSpaced(65, range.from, range.to),
+                     "--over");
     bounds.push_back({var, range.from, range.to});
   }
   sensitivity::OptimizeOptions opt;

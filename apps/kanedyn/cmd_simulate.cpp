@@ -1,3 +1,4 @@
+#include "checks.hpp"
 #include "commands.hpp"
 
 #include "kanedyn/io/html_report.hpp"
@@ -23,6 +24,7 @@ struct SimulateOptions {
 
 void run_simulate(const SimulateOptions& o) {
   const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets));
+  warn_missing_speeds(compiled.description());
   const dynamics::Equations& eq = compiled.equations();
   const model::Description& d = compiled.description();
   dynamics::DynamicsWorkspace ws(eq);
@@ -48,6 +50,8 @@ void run_simulate(const SimulateOptions& o) {
     std::ofstream out(o.csv);
     if (!out) throw Error("--csv: cannot write '" + o.csv + "'");
     io::write_csv(out, eq, result);
+    out.close();  // a full device fails only once the buffer is written
+    if (!out) throw Error("--csv: writing '" + o.csv + "' failed (device full or not writable)");
   }
   if (!o.plot.empty()) io::plot_signals(eq, result, o.signals, o.plot);
   if (!o.html.empty()) io::write_view_page(o.html, io::simulate_view(compiled, result, o.signals));

@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "checks.hpp"
 
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/io/sweep_report.hpp"
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace kanedyn::app {
 
@@ -24,10 +26,22 @@ void run_sweep(const SweepOptions& o) {
   const sensitivity::Range range = sensitivity::parse_range(o.vary, "--vary", true);
   const sensitivity::Variable& var =
       sensitivity::state_variable(study.system, study.tangents, study.variables, range.name, "--vary");
+  require_physical(study.system, study.state.parameters, var,
+                   Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(range.count), range.from, range.to), "--vary");
   const auto start = std::chrono::steady_clock::now();
   const sensitivity::SweepResult r = sensitivity::sweep(study.system, study.problem, study.tangents, study.state, var,
                                                         range, o.threads, o.derivatives);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (Eigen::Index i = 0; i < r.values.size(); ++i) {
+    impulse::Result point;
+    point.u_after = r.u_after.row(i).transpose();
+    point.impulses = r.impulses.row(i).transpose();
+    point.kinetic_energy_before = r.energy(i, 0);
+    point.kinetic_energy_after = r.energy(i, 1);
+    std::ostringstream where;
+    where << "at --vary " << var.name << " = " << r.values[i];
+    require_finite(study.system, study.problem, point, where.str(), o.sets);
+  }
   std::cerr << "kanedyn: sweep of " << var.name << " over " << range.count << " points in " << seconds * 1e3
             << " ms on " << o.threads << " thread(s)\n";
   if (o.csv.empty()) {
@@ -36,6 +50,8 @@ void run_sweep(const SweepOptions& o) {
     std::ofstream f(o.csv);
     if (!f) throw Error("--csv: cannot write '" + o.csv + "'");
     io::write_csv(f, study.system, study.problem, r);
+    f.close();  // a full device fails only once the buffer is written
+    if (!f) throw Error("--csv: writing '" + o.csv + "' failed (device full or not writable)");
   }
   if (!o.plot.empty()) io::plot_sweep(o.plot, study.system, study.problem, r);
 }

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   kanedyn::app::add_simulate_command(app);
   try {
     app.parse(argc, argv);
+    std::cout.flush();  // a full device or a closed pipe fails only once the buffer is written
+    if (!std::cout) throw kanedyn::Error("writing the standard output failed (device full or closed)");
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const kanedyn::Error& e) {

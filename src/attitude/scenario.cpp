@@ -1,5 +1,7 @@
 #include "kanedyn/attitude/scenario.hpp"
 
+#include "kanedyn/attitude/linearization.hpp"
+
 #include "kanedyn/io/suggest.hpp"
 #include "kanedyn/io/yaml.hpp"
 #include "kanedyn/model/validate.hpp"
@@ -72,6 +74,7 @@ class Reader {
       s.controllers.push_back(controller(n));
       if (!names.insert(s.controllers.back().name).second)
         throw Error(at(n), "controller name '" + s.controllers.back().name + "' is used twice; names must be unique");
+      if (s.integrator.method == Method::rk4) check_rk4_step(a["step"] ? a["step"] : a, s, s.controllers.back());
     }
     return s;
   }
@@ -223,6 +226,23 @@ class Reader {
           throw Error(at(e[i]), "disturbance.expression " + std::to_string(i + 1) +
                                     " is not finite at t = " + format_number(t) + " s (" + format_number(d[i]) + ")");
     }
+  }
+
+  // RK4 is stable for h lambda inside its region, which reaches -2.785 on the negative real axis
+  // and +-2.828i on the imaginary one: a step beyond 2.785 / |lambda| of the fastest mode of the
+  // closed loop linearized at rest diverges exactly where the run should settle.
+  void check_rk4_step(const YAML::Node& step, const Scenario& s, const ControllerSpec& c) {
+    static constexpr double kRk4StabilityRadius = 2.785;
+    std::complex<double> fastest = 0;
+    for (const auto& m : linearize(s.plant.body, c.law).modes)
+      if (std::abs(m.eigenvalue) > std::abs(fastest)) fastest = m.eigenvalue;
+    const double bound = kRk4StabilityRadius / std::abs(fastest);
+    if (s.integrator.step > bound)
+      throw Error(at(step), "step " + format_number(s.integrator.step) + " s exceeds the RK4 stability bound " +
+                                format_number(bound) + " s = 2.785 / |lambda| of the fastest mode of controller '" +
+                                c.name + "' linearized at rest (lambda = " + format_number(fastest.real()) +
+                                (fastest.imag() != 0 ? " + " + format_number(fastest.imag()) + "i" : "") +
+                                " 1/s); use a step below it or 'tolerance:' (adaptive)");
   }
 
   void integrator(const YAML::Node& a, IntegratorOptions& o) {

@@ -3,7 +3,10 @@
 #include "kanedyn/kane/constraints.hpp"
 #include "kanedyn/model/description.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
+#include <sstream>
 
 namespace kanedyn::dynamics {
 
@@ -13,6 +16,34 @@ Index idx(std::size_t i) { return static_cast<Index>(i); }
 // C_D counts as singular when its LU pivots span more than this ratio: far below any usable choice
 // of dependent speeds, far above round-off of an exact dependence.
 constexpr double kSingularPivotRatio = 1e-13;
+
+// [A1; A2 Q] is singular when the mass matrix vanishes along a motion the constraints in force
+// allow: name the speeds of that motion (the null vector of N^T Q N, N = [I; A] on the independent
+// speeds) and the state.
+std::string singular_mass_matrix(const Equations& eq, const DynamicsWorkspace& ws, double t) {
+  const kane::System& s = eq.system();
+  const auto& ind = ws.partition.independent;
+  const auto& dep = ws.partition.dependent;
+  Eigen::MatrixXd N = Eigen::MatrixXd::Zero(idx(s.nu()), idx(ind.size()));
+  for (std::size_t k = 0; k < ind.size(); ++k) N(idx(ind[k]), idx(k)) = 1.0;
+  for (std::size_t i = 0; i < dep.size(); ++i) N.row(idx(dep[i])) = ws.constraints.A.row(idx(i));
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(N.transpose() * ws.kin.Q * N);
+  const model::Description& d = s.description();
+  std::ostringstream os;
+  os << "at t = " << t << " the mass matrix is singular";
+  if (eig.info() == Eigen::Success && eig.eigenvalues().size() > 0) {
+    const Eigen::VectorXd v = N * eig.eigenvectors().col(0);
+    os << ": speeds";
+    for (Index r = 0; r < v.size(); ++r)
+      if (std::abs(v[r]) > 1e-6 * v.cwiseAbs().maxCoeff()) os << " " << d.speed_names[static_cast<std::size_t>(r)];
+    os << " move no mass";
+  }
+  os << " (state";
+  for (std::size_t j = 0; j < s.nq(); ++j) os << " " << d.coordinate_names[j] << " = " << ws.state.q[idx(j)];
+  os << "); no motion follows from it: give every coordinate a particle or body it moves with nonzero mass and "
+        "length (a zero parameter?), or constrain it";
+  return os.str();
+}
 }  // namespace
 
 DynamicsWorkspace::DynamicsWorkspace(const Equations& eq)
@@ -120,6 +151,9 @@ void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const do
     ws.rhs[row] = f;
   }
   ws.T_lu.compute(ws.T);
+  const auto T_pivots = ws.T_lu.matrixLU().diagonal().cwiseAbs();
+  if (nu > 0 && !(T_pivots.minCoeff() > kSingularPivotRatio * T_pivots.maxCoeff()))
+    throw Error(singular_mass_matrix(eq, ws, t));
   ws.udot.noalias() = ws.T_lu.solve(ws.rhs);
   Eigen::Map<Eigen::VectorXd>(ydot + nq, nu) = ws.udot;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace kanedyn::dynamics {
 
@@ -34,6 +35,42 @@ std::size_t contact_row(const Equations& eq, std::size_t c) {
   throw Error("internal: no row for contact " + std::to_string(c));
 }
 
+// The gap of contact c with the contact open, after evaluate_rhs at the instant.
+struct GapMotion {
+  Eigen::VectorXd C;  // d gap' / d u (nu)
+  double gap = 0, rate = 0, acceleration = 0;
+  double resolution = 0;  // the integrator's tolerance carried to the gap: sum |d gap/d q_j| (atol + rtol |q_j|)
+};
+
+GapMotion gap_motion(const Equations& eq, const DynamicsWorkspace& ws, const Eigen::VectorXd& y, std::size_t c) {
+  const Index nq = idx(eq.nq()), nu = idx(eq.nu());
+  const Index at = idx(eq.rows()[contact_row(eq, c)].C);
+  GapMotion m;
+  m.C = ws.out.segment(at, nu);
+  m.rate = m.C.dot(y.tail(nu)) + ws.out[at + nu];
+  m.acceleration = m.C.dot(ws.udot) + ws.out[at + nu + 1];
+  m.gap = ws.out[at + nu + 2];
+  const model::SimulateSpec& spec = eq.spec();
+  for (Index j = 0; j < nq; ++j)
+    m.resolution += std::abs(ws.out[at + nu + 3 + j]) * (spec.atol + spec.rtol * std::abs(y[j]));
+  return m;
+}
+
+// A flight of the gap lower than this many resolutions is not resolved by the integrator: its
+// root finder sees the gap only at its steps (and gap extrema), each known to about one
+// resolution, so a lower rebound could end unseen below the floor. The factor is the margin.
+constexpr double kUnresolvedHeight = 10;
+// An open gap below -kPenetration resolutions was stepped through: far beyond the integration
+// error of an open gap, which stays within a few resolutions of its true value.
+constexpr double kPenetration = 100;
+
+// The height a gap rising at `rate` with constant `acceleration` < 0 reaches; infinite when it
+// does not come back.
+double flight_height(double rate, double acceleration) {
+  if (!(acceleration < 0)) return HUGE_VAL;
+  return rate > 0 ? rate * rate / (2 * -acceleration) : 0;
+}
+
 bool event_armed(const Equations& eq, const Mode& m, std::size_t e) {
   bool has_rows = false, all_active = true;
   for (std::size_t r = 0; r < eq.rows().size(); ++r)
@@ -42,7 +79,7 @@ bool event_armed(const Equations& eq, const Mode& m, std::size_t e) {
 }
 }  // namespace
 
-std::size_t num_roots(const Equations& eq) { return eq.spec().events.size() + 2 * eq.spec().contacts.size(); }
+std::size_t num_roots(const Equations& eq) { return eq.spec().events.size() + 3 * eq.spec().contacts.size(); }
 
 std::vector<int> root_directions(const Equations& eq) {
   std::vector<int> dir;
@@ -51,6 +88,7 @@ std::vector<int> root_directions(const Equations& eq) {
                   : e.direction == model::EventDirection::falling ? -1
                                                                   : 0);
   dir.insert(dir.end(), 2 * eq.spec().contacts.size(), -1);  // gaps close, forces turn to pulling
+  dir.insert(dir.end(), eq.spec().contacts.size(), 0);       // gap rates: apexes and lowest points
   return dir;
 }
 
@@ -66,6 +104,9 @@ void evaluate_roots(const Equations& eq, DynamicsWorkspace& ws, double t, const 
     resting = resting || rest;
     g[ne + c] = rest ? 1.0 : ws.event_out[idx(ne + c)];
     g[ne + nc + c] = 1.0;
+    const Index at = idx(eq.rows()[contact_row(eq, c)].C);
+    const Eigen::Map<const Eigen::VectorXd> u(y + eq.nq(), idx(eq.nu()));
+    g[ne + 2 * nc + c] = rest ? 1.0 : ws.out.segment(at, idx(eq.nu())).dot(u) + ws.out[at + idx(eq.nu())];
   }
   if (!resting) return;
   constraint_multipliers(eq, ws);
@@ -125,6 +166,16 @@ JumpProblems::Entry& JumpProblems::get(const Equations& eq, const Mode& after, i
 }
 
 namespace {
+
+[[noreturn]] void throw_penetration(const Equations& eq, std::size_t c, double t, double gap, double resolution) {
+  const model::Contact& contact = eq.spec().contacts[c];
+  std::ostringstream os;
+  os << "contact '" << contact.name << "' is open with gap = " << gap << " < 0 at t = " << t
+     << ": the integrator stepped past its closing (the gap is resolved to about " << resolution
+     << "); tighten the integrator's atol and rtol"
+     << (eq.spec().method == integrate::Method::rk4 ? ", or shorten its step" : "");
+  throw Error(contact.where, os.str());
+}
 
 // One instant's crossings: the state being changed, the log it writes, and what changed.
 struct Instant {
@@ -210,47 +261,78 @@ std::size_t resting_speed(const DynamicsWorkspace& ws, const Eigen::VectorXd& C_
   return best;
 }
 
-// Stage 2: contacts whose gap closes — an impact above the rest speed, else the contact comes to
-// rest (gap = 0 becomes a constraint) and releases at once if it would pull.
+// Contact c comes to rest: gap = 0 becomes a constraint, activated plastically; it releases at
+// once if it would pull (it is only ever compressive).
+void come_to_rest(Instant& in, std::size_t c, const Eigen::VectorXd& C_gap) {
+  const Equations& eq = in.eq;
+  DynamicsWorkspace& ws = in.ws;
+  const model::Contact& contact = eq.spec().contacts[c];
+  const std::size_t r = contact_row(eq, c);
+  const std::size_t best = resting_speed(ws, C_gap);
+  if (best == ws.partition.independent.size())
+    throw Error(contact.where,
+                "contact '" + contact.name + "' cannot come to rest at t = " + std::to_string(in.t) +
+                    ": its gap does not move with any independent speed (the constraints in force already fix it)");
+  Mode m = ws.mode;
+  insert(m, r, ws.partition.independent[best]);
+  EventRecord& rec = in.record(contact.name, "rest");
+  in.jump(std::move(m), -1, rec);
+  evaluate_rhs(eq, ws, in.t, in.y.data(), ws.ydot.data());
+  constraint_multipliers(eq, ws);
+  const int p = position(ws.mode, r);
+  if (ws.mu[idx(eq.system().num_constraints() + static_cast<std::size_t>(p))] < 0) {
+    Mode open = ws.mode;
+    erase(open, static_cast<std::size_t>(p));
+    in.switch_mode(std::move(open), in.record(contact.name, "release"));
+  }
+}
+
+// Stage 2: contacts whose gap closes — an impact, or the contact comes to rest when the rebound
+// would be no faster than the rest speed or too low for the integrator to resolve. The second
+// ends an accumulation of impacts (a Zeno sequence: flights shrinking geometrically by e) at the
+// impact whose rebound the integrator could not follow; the flights it cuts last
+// 2 v+ / (|a| (1 - e)) together, with v+ = sqrt(2 |a| kUnresolvedHeight resolution), and the
+// plastic rest dissipates what they would have (for one contact, all of the closing motion).
 void handle_closing_contacts(Instant& in, const std::vector<int>& roots) {
   const Equations& eq = in.eq;
   DynamicsWorkspace& ws = in.ws;
   const std::size_t ne = eq.spec().events.size(), nc = eq.spec().contacts.size();
   for (std::size_t c = 0; c < nc; ++c) {
-    if (!roots[ne + c]) continue;
+    if (!roots[ne + c] || position(ws.mode, contact_row(eq, c)) >= 0) continue;
     const model::Contact& contact = eq.spec().contacts[c];
-    const std::size_t r = contact_row(eq, c);
     evaluate_rhs(eq, ws, in.t, in.y.data(), ws.ydot.data());
-    const Index at = idx(eq.rows()[r].C);
-    const Eigen::VectorXd C_gap = ws.out.segment(at, in.nu());
-    const double closing_rate = C_gap.dot(in.y.tail(in.nu())) + ws.out[at + in.nu()];
-    if (closing_rate >= 0) continue;  // grazing: the gap touches zero without closing
-    if (contact.restitution * -closing_rate >= contact.rest_speed) {
+    const GapMotion g = gap_motion(eq, ws, in.y, c);
+    // The gap rate just after this instant: the rebound of an impact, or the rate as it is.
+    const double rebound = g.rate < 0 ? contact.restitution * -g.rate : g.rate;
+    const bool unresolved = flight_height(rebound, g.acceleration) <= kUnresolvedHeight * g.resolution;
+    if (g.rate >= 0 && !unresolved) continue;  // grazing, or leaving: the gap touches zero without closing
+    if (g.rate < 0 && rebound > contact.rest_speed && !unresolved) {
       in.jump(ws.mode, static_cast<int>(c), in.record(contact.name, "impact"));
       continue;
     }
-    const std::size_t best = resting_speed(ws, C_gap);
-    if (best == ws.partition.independent.size())
-      throw Error(contact.where,
-                  "contact '" + contact.name + "' cannot come to rest at t = " + std::to_string(in.t) +
-                      ": its gap does not move with any independent speed (the constraints in force already fix it)");
-    Mode m = ws.mode;
-    insert(m, r, ws.partition.independent[best]);
-    EventRecord& rec = in.record(contact.name, "rest");
-    in.jump(std::move(m), -1, rec);
-    // A contact that would pull at once releases at once (it is only ever compressive).
-    evaluate_rhs(eq, ws, in.t, in.y.data(), ws.ydot.data());
-    constraint_multipliers(eq, ws);
-    const int p = position(ws.mode, r);
-    if (ws.mu[idx(eq.system().num_constraints() + static_cast<std::size_t>(p))] < 0) {
-      Mode open = ws.mode;
-      erase(open, static_cast<std::size_t>(p));
-      in.switch_mode(std::move(open), in.record(contact.name, "release"));
-    }
+    come_to_rest(in, c, g.C);
   }
 }
 
-// Stage 3: resting contacts whose force turns to pulling — they open.
+// Stage 3: extrema of open gaps. An apex too low to resolve means the flight is ending in an
+// accumulation of impacts the integrator cannot follow: the contact comes to rest there. A
+// lowest point below the floor means a step passed through the contact between two checks of
+// its gap: an error, never a silent penetration.
+void handle_gap_extrema(Instant& in, const std::vector<int>& roots) {
+  const Equations& eq = in.eq;
+  DynamicsWorkspace& ws = in.ws;
+  const std::size_t ne = eq.spec().events.size(), nc = eq.spec().contacts.size();
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (!roots[ne + 2 * nc + c] || position(ws.mode, contact_row(eq, c)) >= 0) continue;
+    evaluate_rhs(eq, ws, in.t, in.y.data(), ws.ydot.data());
+    const GapMotion g = gap_motion(eq, ws, in.y, c);
+    if (g.gap < -kPenetration * g.resolution) throw_penetration(eq, c, in.t, g.gap, g.resolution);
+    if (roots[ne + 2 * nc + c] < 0 && g.acceleration < 0 && g.gap <= kUnresolvedHeight * g.resolution)
+      come_to_rest(in, c, g.C);
+  }
+}
+
+// Stage 4: resting contacts whose force turns to pulling — they open.
 void handle_releases(Instant& in, const std::vector<int>& roots) {
   const Equations& eq = in.eq;
   const std::size_t ne = eq.spec().events.size(), nc = eq.spec().contacts.size();
@@ -271,8 +353,19 @@ Crossings handle_roots(const Equations& eq, DynamicsWorkspace& ws, JumpProblems&
   Instant in{eq, ws, jumps, t, y, log, {}};
   handle_events(in, roots);
   handle_closing_contacts(in, roots);
+  handle_gap_extrema(in, roots);
   handle_releases(in, roots);
   return in.result;
+}
+
+void check_open_gaps(const Equations& eq, DynamicsWorkspace& ws, double t, const Eigen::VectorXd& y) {
+  if (eq.spec().contacts.empty()) return;
+  evaluate_rhs(eq, ws, t, y.data(), ws.ydot.data());
+  for (std::size_t c = 0; c < eq.spec().contacts.size(); ++c) {
+    if (position(ws.mode, contact_row(eq, c)) >= 0) continue;
+    const GapMotion g = gap_motion(eq, ws, y, c);
+    if (g.gap < -kPenetration * g.resolution) throw_penetration(eq, c, t, g.gap, g.resolution);
+  }
 }
 
 }  // namespace kanedyn::dynamics

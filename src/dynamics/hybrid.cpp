@@ -144,6 +144,7 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
       }
     }
     if (t >= t_out) {
+      check_open_gaps(eq, ws, t, y);
       restart = sample(true) || restart;
       ++k;
       if (options.progress) options.progress(t);

@@ -291,7 +291,10 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
       res.warnings.push_back(os.str());
     }
   const double scale = std::max(1.0, std::abs(res.kinetic_energy_before));
-  if (res.kinetic_energy_after - res.kinetic_energy_before > 1e-9 * scale && p.applied().empty()) {
+  // Only an impact is suspect: a constraint that does work (c != 0: a moving belt, a driven
+  // turntable) or an applied impulse may add energy.
+  const bool workless = ws.c_all.size() == 0 || ws.c_all.cwiseAbs().maxCoeff() == 0;
+  if (res.kinetic_energy_after - res.kinetic_energy_before > 1e-9 * scale && p.applied().empty() && k > 0 && workless) {
     std::ostringstream os;
     os << "the impulse gains kinetic energy (" << res.kinetic_energy_before << " -> " << res.kinetic_energy_after
        << "): a restitution or impact geometry that creates energy is not physical";

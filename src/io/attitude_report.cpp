@@ -156,6 +156,8 @@ void write_csv(const std::string& path, const std::vector<Study>& studies) {
       out << "\n";
     }
   }
+  out.close();  // a full device fails only once the buffer is written
+  if (!out) throw Error("--csv: writing '" + path + "' failed (device full or not writable)");
 }
 
 void plot_studies(const std::string& path, const Scenario& sc, const std::vector<Study>& studies) {

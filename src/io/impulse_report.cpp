@@ -50,6 +50,14 @@ nlohmann::json impulse_json(const kane::System& s, const kane::State& st, const 
   j["kinetic_energy"] = {{"before", r.kinetic_energy_before},
                          {"after", r.kinetic_energy_after},
                          {"lost", r.kinetic_energy_before - r.kinetic_energy_after}};
+  // JSON objects list their keys sorted; T's columns follow the model's speeds: order (minimal:
+  // the independent speeds after the instant).
+  std::vector<std::string> columns = d.speed_names;
+  if (r.method == impulse::Method::minimal) {
+    columns.clear();
+    for (std::size_t i : p.after().independent) columns.push_back(d.speed_names[i]);
+  }
+  j["T_columns"] = columns;
   j["T"] = matrix_json(r.T);
   j["E"] = std::vector<double>(r.E.data(), r.E.data() + r.E.size());
   j["T_condition"] = condition_number(r.T);

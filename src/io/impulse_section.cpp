@@ -40,9 +40,10 @@ void ModelReader::impulse(const YAML::Node& node) {
       im.normal = vector(v["normal"], v["frame"], kGeometry, what + " normal");
       check_nonzero_normal(v["normal"], im.normal, what);
       if (!v["restitution"]) throw Error(at(v), what + " needs 'restitution: e' (0 plastic ... 1 elastic)");
-      im.restitution = read_number(v["restitution"], what + " restitution", file_);
+      // An expression in the parameters (restitution: e), evaluated with their values and --set.
+      im.restitution = value_of(expression(v["restitution"], kConstant, what + " restitution"));
       if (const std::string problem = model::restitution_problem(im.restitution); !problem.empty())
-        throw Error(at(v["restitution"]), what + problem + ", got " + v["restitution"].Scalar());
+        throw Error(at(v["restitution"]), what + problem + ", got " + value_text(v["restitution"], im.restitution));
       spec.impacts.push_back(std::move(im));
     }
   }

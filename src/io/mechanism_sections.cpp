@@ -81,9 +81,23 @@ void ModelReader::check_expanded_size(const YAML::Node& node, const std::string&
 void ModelReader::definitions(const YAML::Node& node) {
   if (!node) return;
   if (!node.IsMap()) throw Error(at(node), "definitions must be a mapping name: expression");
-  for (const auto& kv : node) {
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const auto& kv = *it;
     const std::string name = kv.first.as<std::string>();
-    Expr e = expression(kv.second, symbolic::kAnyKind, "definition '" + name + "'");
+    Expr e;
+    try {
+      e = expression(kv.second, symbolic::kAnyKind, "definition '" + name + "'");
+    } catch (const Error& error) {
+      // A name defined further down reads as unknown here: say so, not "did you mean ...".
+      for (auto later = std::next(it); later != node.end(); ++later) {
+        const std::string other = later->first.as<std::string>();
+        if (error.message().rfind("unknown name '" + other + "'", 0) == 0)
+          throw Error(error.where(), "definition '" + name + "' uses '" + other + "', which is defined after it (" +
+                                         at(later->first).str() +
+                                         "); definitions are read in order: move '" + other + "' above '" + name + "'");
+      }
+      throw;
+    }
     check_expanded_size(kv.second, name, e.value);
     add_symbol(kv.first, name, e.value, Kind::definition);
   }
@@ -498,7 +512,18 @@ void ModelReader::state(const YAML::Node& node) {
     }
   }
   for (const auto& name : d_.speed_names)
-    if (const double* o = override_for(name)) s.speeds[name] = *o;
+    if (const double* o = override_for(name)) {
+      const auto& dep = d_.constraints.dependent;
+      if (std::find(dep.begin(), dep.end(), name) != dep.end()) {
+        std::string independent;
+        for (const auto& n : d_.speed_names)
+          if (std::find(dep.begin(), dep.end(), n) == dep.end()) independent += (independent.empty() ? "" : ", ") + n;
+        throw Error("--set " + name + ": '" + name +
+                    "' is a dependent speed (listed in constraints: dependent:); it is recomputed from the independent speeds (" +
+                    independent + "), so set those instead");
+      }
+      s.speeds[name] = *o;
+    }
   d_.state = std::move(s);
 }
 

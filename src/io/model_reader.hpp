@@ -69,6 +69,8 @@ class ModelReader {
   void add_symbol(const YAML::Node& where, const std::string& name, const GiNaC::ex& value, Kind kind, int index = -1);
   // The value of a constant expression at the parameter values.
   double value_of(const Expr& e);
+  // The text of a scalar, with its value when it is an expression ("e = 1.5"; "1.5" as it is).
+  static std::string value_text(const YAML::Node& node, double value);
   void required(const YAML::Node& map, const char* key, const std::string& what, const std::string& form);
 
   // ---- the mechanism (mechanism_sections.cpp) ----

@@ -30,7 +30,7 @@ std::vector<double> row(const dynamics::Sample& s) {
 
 nlohmann::json named(const std::vector<std::string>& names, const Eigen::VectorXd& v) {
   nlohmann::json j = nlohmann::json::object();
-  for (std::size_t i = 0; i < names.size(); ++i) j[names[i]] = v[static_cast<Eigen::Index>(i)];
+  for (std::size_t i = 0; i < names.size(); ++i) j[names[i]] = v[static_cast<Eigen::Index>(i)] + 0.0;  // no -0
   return j;
 }
 }  // namespace

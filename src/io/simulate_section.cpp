@@ -135,9 +135,10 @@ model::Contact ModelReader::contact(const YAML::Node& v, std::size_t i) {
   c.gap = expression(v["gap"], kGeometry, what + " gap");
   c.normal = vector(v["normal"], v["frame"], kGeometry, what + " normal");
   check_nonzero_normal(v["normal"], c.normal, what);
-  c.restitution = read_number(v["restitution"], what + " restitution", file_);
+  // An expression in the parameters (restitution: e), evaluated with their values and --set.
+  c.restitution = value_of(expression(v["restitution"], kConstant, what + " restitution"));
   if (const std::string problem = model::restitution_problem(c.restitution); !problem.empty())
-    throw Error(at(v["restitution"]), what + problem + ", got " + v["restitution"].Scalar());
+    throw Error(at(v["restitution"]), what + problem + ", got " + value_text(v["restitution"], c.restitution));
   if (v["rest_speed"]) {
     c.rest_speed = read_number(v["rest_speed"], what + " rest_speed", file_);
     if (c.rest_speed < 0)

@@ -26,8 +26,11 @@ void check_keys(const YAML::Node& node, const std::vector<std::string>& allowed,
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw Error(location_of(kv.first, file), "unknown key '" + key + "' in " + what + did_you_mean(key, allowed) +
-                                                   " (expected one of: " + list + ")");
+      // "{angle: atan2(q2, 1)}" unquoted: YAML split the expression at its comma into a key "1)".
+      const bool split = std::count(key.begin(), key.end(), ')') > std::count(key.begin(), key.end(), '(');
+      throw Error(location_of(kv.first, file), "unknown key '" + key + "' in " + what +
+                                                   (split ? comma_hint(key) : did_you_mean(key, allowed) +
+                                                                                  " (expected one of: " + list + ")"));
     }
     if (std::find(seen.begin(), seen.end(), key) != seen.end())
       throw Error(location_of(kv.first, file), "key '" + key + "' is given twice in " + what);
@@ -61,10 +64,26 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   return text;
 }
 
+std::string comma_hint(const std::string& piece) {
+  return "; '" + piece +
+         "' looks like part of an expression that YAML split at a comma (inside [...] or {...} an unquoted comma "
+         "separates items): quote the whole expression, e.g. \"atan2(q2, 1)\"";
+}
+
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
+    // yaml-cpp reports a tab in the indentation as "illegal map value" or similar: name the cause.
+    for (std::size_t first = 0, line = 1; first < text.size() && line <= static_cast<std::size_t>(e.mark.line + 1);
+         ++line) {
+      const std::size_t end = std::min(text.find('\n', first), text.size());
+      const std::size_t indent_end = text.find_first_not_of(" \t", first);
+      if (text.find('\t', first) < std::min(indent_end, end))
+        throw Error(Location{file, static_cast<int>(line), static_cast<int>(text.find('\t', first) - first) + 1},
+                    "YAML syntax: a tab in the indentation (YAML indents with spaces only): replace it with spaces");
+      first = end + 1;
+    }
     throw Error(Location{file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
   }
 }

@@ -4,8 +4,12 @@
 #include "model_reader.hpp"
 
 #include "kanedyn/io/suggest.hpp"
+#include "kanedyn/io/yaml.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <sstream>
 
 namespace kanedyn::io::detail {
 
@@ -23,7 +27,17 @@ Expr ModelReader::expression(const YAML::Node& node, symbolic::KindMask allowed,
   symbolic::ParseContext ctx{&d_.symbols, at(node), allowed, what};
   // A quoted scalar's mark is at the quote; the expression starts one column later.
   if (node.Tag() == "!") ctx.where.column += 1;
-  Expr e{symbolic::parse(node.Scalar(), ctx), node.Scalar(), at(node)};
+  GiNaC::ex value;
+  try {
+    value = symbolic::parse(node.Scalar(), ctx);
+  } catch (const Error& error) {
+    // "atan2(q2, 1)" unquoted inside [...] or {...}: YAML split it at the comma.
+    const std::string& s = node.Scalar();
+    if (std::count(s.begin(), s.end(), '(') > std::count(s.begin(), s.end(), ')'))
+      throw Error(error.where(), error.message() + comma_hint(s));
+    throw;
+  }
+  Expr e{value, node.Scalar(), at(node)};
   // Definitions are inlined, so check what they brought in too.
   auto forbid = [&](const std::vector<GiNaC::symbol>& syms, Kind kind, const std::vector<std::string>& names) {
     if (allowed & mask(kind)) return;
@@ -44,8 +58,14 @@ Expr ModelReader::expression(const YAML::Node& node, symbolic::KindMask allowed,
 
 model::Vector ModelReader::vector(const YAML::Node& node, const YAML::Node& frame, symbolic::KindMask allowed,
                                   const std::string& what) {
-  if (!node || !node.IsSequence() || node.size() != 3)
+  if (!node || !node.IsSequence() || node.size() != 3) {
+    if (node && node.IsSequence())  // more than 3 items: maybe an expression split at its comma
+      for (const auto& item : node)
+        if (item.IsScalar() && std::count(item.Scalar().begin(), item.Scalar().end(), '(') >
+                                   std::count(item.Scalar().begin(), item.Scalar().end(), ')'))
+          throw Error(at(item), what + " has " + std::to_string(node.size()) + " components" + comma_hint(item.Scalar()));
     throw Error(at(node), what + " must be a list of 3 components [x, y, z]");
+  }
   model::Vector v;
   for (std::size_t i = 0; i < 3; ++i)
     v.components[i] = expression(node[i], allowed, what + " component " + std::to_string(i + 1));
@@ -85,6 +105,16 @@ double ModelReader::value_of(const Expr& e) {
   GiNaC::ex v = e.value.subs(values).evalf();
   if (!GiNaC::is_a<GiNaC::numeric>(v)) throw Error(e.where, "\"" + e.text + "\" must evaluate to a number");
   return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+std::string ModelReader::value_text(const YAML::Node& node, double value) {
+  const std::string& text = node.Scalar();
+  char* end = nullptr;
+  std::strtod(text.c_str(), &end);
+  if (!text.empty() && *end == '\0') return text;
+  std::ostringstream os;
+  os << text << " = " << value;
+  return os.str();
 }
 
 void ModelReader::required(const YAML::Node& map, const char* key, const std::string& what, const std::string& form) {

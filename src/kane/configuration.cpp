@@ -5,6 +5,7 @@
 #include "kanedyn/linalg.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace kanedyn::kane {
@@ -178,8 +179,10 @@ State prepare_state(const System& s, KinematicsWorkspace& ws) {
     }
     if (std::abs(std::sqrt(n2) - 1) > 1e-9) {
       std::ostringstream os;
-      os << "frame '" << f.name << "': the quaternion has norm " << std::sqrt(n2)
-         << " at the state; it must be of unit norm (within 1e-9)";
+      // Enough digits that a norm of 1 - 2e-9 does not print as "1".
+      os << "frame '" << f.name << "': the quaternion has norm " << std::setprecision(17) << std::sqrt(n2)
+         << " (|q| - 1 = " << std::setprecision(3) << std::sqrt(n2) - 1
+         << ") at the state; it must be of unit norm (within 1e-9): divide its components by the norm";
       throw Error(f.rotation.where, os.str());
     }
   }

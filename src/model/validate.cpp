@@ -1,5 +1,7 @@
 #include "kanedyn/model/validate.hpp"
 
+#include "kanedyn/model/description.hpp"
+
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
@@ -22,6 +24,18 @@ std::string inertia_problem(const Eigen::Matrix3d& I) {
   if (!(l[0] > 0)) {
     os << " is not positive definite (principal moments " << l[0] << ", " << l[1] << ", " << l[2]
        << "); a central inertia matrix has positive principal moments";
+    // The textbook planar body [0, 0, I]: planar motion uses only I_zz, but the 3-D body needs all three.
+    const Eigen::Vector3d diag = I.diagonal();
+    const bool off_diagonal_zero = I(0, 1) == 0 && I(1, 2) == 0 && I(0, 2) == 0;
+    for (int k = 0; k < 3 && off_diagonal_zero; ++k)
+      if (diag[k] > 0 && diag[(k + 1) % 3] == 0 && diag[(k + 2) % 3] == 0) {
+        const char* axes[3] = {"xx", "yy", "zz"};
+        os << ". For a planar body that turns about " << "xyz"[k] << " only I" << axes[k]
+           << " matters, but all three moments must be positive: write those of a lamina, e.g. I"
+           << axes[(k + 1) % 3] << " = I" << axes[(k + 2) % 3] << " = I" << axes[k] << "/2 (" << "[";
+        for (int i = 0; i < 3; ++i) os << (i ? ", " : "") << (i == k ? diag[k] : diag[k] / 2);
+        os << "]): planar motion about " << "xyz"[k] << " does not depend on them";
+      }
     return os.str();
   }
   // Round-off of the eigen-solver (~1e-16 relative) must not reject a lamina (I3 = I1 + I2).
@@ -36,5 +50,30 @@ std::string inertia_problem(const Eigen::Matrix3d& I) {
 std::string mass_problem(double m) { return m > 0 ? "" : " must be positive"; }
 
 std::string restitution_problem(double e) { return e >= 0 && e <= 1 ? "" : ": restitution must lie in [0, 1]"; }
+
+std::string mass_properties_problem(const Description& d, const std::vector<double>& parameter_values) {
+  GiNaC::exmap values;
+  for (std::size_t i = 0; i < d.parameters.size(); ++i) values[d.parameters[i]] = parameter_values[i];
+  auto number = [&](const Expr& e) {
+    const GiNaC::ex v = e.value.subs(values).evalf();
+    return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : NAN;
+  };
+  auto mass = [&](const Expr& e, const std::string& what) {
+    const double m = number(e);
+    const std::string problem = mass_problem(m);
+    return problem.empty() ? "" : what + problem + ", got " + std::to_string(m) + " (\"" + e.text + "\")";
+  };
+  for (const auto& p : d.particles)
+    if (std::string s = mass(p.mass, "mass of particle '" + p.point + "'"); !s.empty()) return s;
+  for (const auto& b : d.bodies) {
+    if (std::string s = mass(b.mass, "mass of body '" + b.name + "'"); !s.empty()) return s;
+    double I[6];
+    for (std::size_t i = 0; i < 6; ++i) I[i] = number(b.inertia[i]);
+    Eigen::Matrix3d M;
+    M << I[0], I[3], I[5], I[3], I[1], I[4], I[5], I[4], I[2];
+    if (std::string s = inertia_problem(M); !s.empty()) return "inertia of body '" + b.name + "'" + s;
+  }
+  return "";
+}
 
 }  // namespace kanedyn::model

@@ -110,6 +110,19 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"impulse {D}imp_normal_tiny.yaml", "imp_normal_tiny" + kAt + "smallest normal double"},
         // Silently ignored input.
         Case{"simulate {D}dup_toplevel.yaml", "dup_toplevel" + kAt + "key 'coordinates' is given twice"},
-        Case{"impulse {D}imp_dupkey.yaml", "imp_dupkey" + kAt + "key 'restitution' is given twice"}));
+        Case{"impulse {D}imp_dupkey.yaml", "imp_dupkey" + kAt + "key 'restitution' is given twice"},
+        Case{"simulate {E}pendulum.yaml --csv /dev/full", "--csv: writing '/dev/full' failed \\(device full"},
+        Case{"impulse {E}fourbar.yaml --set u2=1", "--set u2: 'u2' is a dependent speed .*set those instead"},
+        Case{"equations {E}pendulum.yaml --set q1=1", "--set q1=1: equations prints the equations symbolically"},
+        // Non-finite or unphysical values reached from the command line, after the loader's checks.
+        Case{"impulse {E}fourbar.yaml --set u4=1e308 --json",
+             "the result is not finite: speed u1 after = inf \\(inputs given: --set u4=1e308\\)"},
+        Case{"sensitivity {E}fourbar.yaml --set u4=1e308", "the result is not finite: .*--set u4=1e308"},
+        Case{"sweep {E}fourbar.yaml --vary u4=0:1e308:3", "the result is not finite: .* at --vary u4 = 5e\\+307"},
+        Case{"sweep {E}fourbar.yaml --vary m1=-1:1:3", "--vary m1 = -1: mass of particle 'P1' must be positive, got -1"},
+        Case{"optimize {E}fourbar.yaml --minimize energy_lost --over m1=-5:1",
+             "--over m1 = -5: mass of particle 'P1' must be positive, got -5"},
+        Case{"simulate {D}l0_force.yaml", "at t = 0 the mass matrix is singular: speeds u1 move no mass"},
+        Case{"attitude {D}att_step_big.yaml", "att_step_big" + kAt + "step 50 s exceeds the RK4 stability bound"}));
 
 }  // namespace

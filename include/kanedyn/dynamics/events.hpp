@@ -1,8 +1,10 @@
 // Stage: events. The root functions the integrator watches (each event's `when`, each open
-// contact's gap, each resting contact's normal force) and what happens at a crossing: a record,
-// the activation of constraints (with the impulse of their sudden activation, Eq. 29-32),
-// deactivation, an impact through the impulse solver, a contact coming to rest (activated
-// plastically as the constraint gap = 0) or releasing (its force would pull).
+// contact's gap and gap rate, each resting contact's normal force) and what happens at a
+// crossing: a record, the activation of constraints (with the impulse of their sudden
+// activation, Eq. 29-32), deactivation, an impact through the impulse solver, a contact coming to
+// rest (activated plastically as the constraint gap = 0: when the rebound is slower than the rest
+// speed, or too low for the integrator to resolve, which ends an accumulation of impacts) or
+// releasing (its force would pull).
 #pragma once
 
 #include "kanedyn/dynamics/equations_of_motion.hpp"
@@ -24,7 +26,9 @@ struct EventRecord {
   double energy_before = 0, energy_after = 0;
 };
 
-// Root functions: events [0, ne), contact gaps [ne, ne + nc), resting-contact forces [ne + nc, ne + 2 nc).
+// Root functions: events [0, ne), contact gaps [ne, ne + nc), resting-contact forces [ne + nc, ne + 2 nc),
+// open-contact gap rates [ne + 2 nc, ne + 3 nc) (their zeros are the apexes and lowest points of
+// the gaps: a flight shorter than a step is still seen, and so is a step through a contact).
 std::size_t num_roots(const Equations& eq);
 std::vector<int> root_directions(const Equations& eq);
 // Disarmed roots (an event whose constraints are all in force, a gap of a resting contact, the
@@ -58,5 +62,9 @@ struct Crossings {
 // order: events, contacts that close (impact or rest), resting contacts that release.
 Crossings handle_roots(const Equations& eq, DynamicsWorkspace& ws, JumpProblems& jumps, double t, Eigen::VectorXd& y,
                        const std::vector<int>& roots, std::vector<EventRecord>& log);
+
+// Throws kanedyn::Error (located at the contact) when an open contact's gap at (t, y) is negative
+// beyond its integration error: the integrator stepped past its closing.
+void check_open_gaps(const Equations& eq, DynamicsWorkspace& ws, double t, const Eigen::VectorXd& y);
 
 }  // namespace kanedyn::dynamics

@@ -21,8 +21,11 @@ inline constexpr std::size_t kMaxInputFileBytes = std::size_t{16} << 20;
 // The whole text of an input file, at most kMaxInputFileBytes; `what` names it in errors.
 std::string read_text_file(const std::string& path, const std::string& what);
 
-// Parses YAML text; a syntax error becomes a kanedyn::Error at its line and column.
+// Parses YAML text; a syntax error becomes a kanedyn::Error at its line and column (a tab in the
+// indentation, yaml-cpp's "illegal map value", is named as such).
 YAML::Node parse_yaml(const std::string& text, const std::string& file);
+// The advice for a piece of an expression that YAML split at an unquoted comma ("atan2(q2", "1)").
+std::string comma_hint(const std::string& piece);
 Location location_of(const YAML::Node& node, const std::string& file);
 // Keys of `node` not in `allowed` are errors naming the nearest allowed key; so is a key given
 // twice (yaml-cpp keeps both and lookups would silently see only the first).

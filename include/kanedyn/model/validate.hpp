@@ -7,8 +7,11 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <vector>
 
 namespace kanedyn::model {
+
+struct Description;
 
 // A central inertia matrix: symmetric (to 1e-9 of its largest entry), positive definite, and its
 // principal moments obey the triangle inequality I3 <= I1 + I2 (equality for a lamina).
@@ -19,5 +22,10 @@ std::string mass_problem(double m);
 
 // ": restitution must lie in [0, 1]" unless 0 <= e <= 1 (0 plastic ... 1 elastic).
 std::string restitution_problem(double e);
+
+// Every particle's and body's mass and inertia of d evaluated at other parameter values (one per
+// d.parameters, as from sweep --vary or optimize --over, which bypass the reader's checks): ""
+// or the first problem, e.g. "mass of body 'B1' must be positive, got -1".
+std::string mass_properties_problem(const Description& d, const std::vector<double>& parameter_values);
 
 }  // namespace kanedyn::model

@@ -1,0 +1,131 @@
+// The newcomer's friction list of issue 12: messages that misled a user writing mechanisms from the
+// docs alone. Each must say where the problem is and what to write instead.
+#include "../support/run_cli.hpp"
+#include "kanedyn/kanedyn.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <string>
+
+namespace {
+
+using namespace kanedyn;
+
+const std::string kExamples = std::string(KANEDYN_SOURCE_DIR) + "/examples/";
+
+// The error message of loading (and compiling) yaml, or "" if it loads.
+std::string load_error(const std::string& yaml) {
+  try {
+    (void)loads(yaml, "model.yaml");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A pendulum of length l; `extra` is appended (definitions, bodies, ...), `position` is P's.
+std::string pendulum(const std::string& extra, const std::string& position = "[l*sin(q1), -l*cos(q1), 0]") {
+  return "kanedyn: 1\nparameters: {l: 1.0, m: 1.0}\ncoordinates: [q1]\nspeeds: {u1: q1'}\nframes: {N: inertial}\n"
+         "points:\n  O: {fixed_in: N}\n  P: {from: O, position: " +
+         position + ", frame: N}\nparticles:\n  P: {mass: m}\n" + extra;
+}
+
+TEST(Messages, DefinitionUsedBeforeItIsDefinedSaysSo) {
+  const std::string err = load_error(pendulum("definitions:\n  a: 2*b\n  b: l/2\n"));
+  EXPECT_NE(err.find("model.yaml:12:8: error: definition 'a' uses 'b', which is defined after it (model.yaml:13:3); "
+                     "definitions are read in order: move 'b' above 'a'"),
+            std::string::npos)
+      << err;
+}
+
+TEST(Messages, ATabInTheIndentationIsNamed) {
+  std::string yaml = pendulum("");
+  yaml.replace(yaml.find("  P: {from"), 2, "\t");
+  const std::string err = load_error(yaml);
+  EXPECT_NE(err.find("model.yaml:8:1: error: YAML syntax: a tab in the indentation (YAML indents with spaces only)"),
+            std::string::npos)
+      << err;
+}
+
+TEST(Messages, AnUnquotedCommaInAFlowSequenceSaysQuoteIt) {
+  const std::string err = load_error(pendulum("", "[atan2(q1, 1), 0, 0]"));
+  EXPECT_NE(err.find("model.yaml:8:27: error: point 'P' position has 4 components; 'atan2(q1' looks like"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("'atan2(q1' looks like part of an expression that YAML split at a comma"), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("quote the whole expression"), std::string::npos) << err;
+}
+
+TEST(Messages, AnUnquotedCommaInAFlowMappingIsNotAnUnknownKey) {
+  std::string yaml = pendulum("");
+  yaml.replace(yaml.find("frames: {N: inertial}"), 21,
+               "frames: {N: inertial, A: {parent: N, rotation: {axis: [0, 0, 1], angle: atan2(q1, 1)}}}");
+  const std::string err = load_error(yaml);
+  EXPECT_NE(err.find("unknown key '1)'"), std::string::npos) << err;
+  EXPECT_NE(err.find("looks like part of an expression that YAML split at a comma"), std::string::npos) << err;
+  EXPECT_EQ(err.find("did you mean"), std::string::npos) << err;
+}
+
+TEST(Messages, PlanarInertiaGetsTheLaminaHint) {
+  const std::string err = load_error(
+      pendulum("bodies:\n  rod: {frame: N, mass_center: P, mass: m, inertia: [0, 0, 0.5, 0, 0, 0]}\n"));
+  EXPECT_NE(err.find("is not positive definite"), std::string::npos) << err;
+  EXPECT_NE(err.find("For a planar body that turns about z only Izz matters"), std::string::npos) << err;
+  EXPECT_NE(err.find("[0.25, 0.25, 0.5]"), std::string::npos) << err;
+  // The suggestion is itself accepted (a lamina: Izz = Ixx + Iyy).
+  EXPECT_EQ(load_error(pendulum("bodies:\n  rod: {frame: N, mass_center: P, mass: m, inertia: [0.25, 0.25, 0.5, 0, "
+                                "0, 0]}\n")),
+            "");
+}
+
+TEST(Messages, QuaternionNormPrintsEnoughDigits) {
+  const auto r = testing_support::run_cli("impulse " + kExamples + "spinning_body.yaml --set e0=0.999999998");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("the quaternion has norm 0.99999999800000001 (|q| - 1 = -2e-09)"), std::string::npos) << r.out;
+}
+
+TEST(Messages, JsonNamesTheColumnsOfT) {
+  const auto r = testing_support::run_cli("impulse " + kExamples + "fourbar.yaml --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["T_columns"], nlohmann::json({"u1", "u2", "u3", "u4"}));  // the order of speeds:
+  EXPECT_EQ(j["T"][0].size(), 4u);
+}
+
+TEST(Messages, AStateWithoutSpeedsIsAWarning) {
+  const std::string path = ::testing::TempDir() + "no_speeds.yaml";
+  std::ofstream(path) << pendulum("state:\n  coordinates: {q1: 0.5}\nsimulate: {duration: 0.1}\n");
+  const auto r = testing_support::run_cli("simulate " + path);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("kanedyn: warning: " + path +
+                       ":12:3: the state gives no speeds, so every speed starts at 0 (write state: speeds: {u1: ...}"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("-0.0"), std::string::npos) << r.out;  // never a negative zero
+  std::ofstream(path) << pendulum("state:\n  coordinates: {q1: 0.5}\n  speeds: {u1: 0}\nsimulate: {duration: 0.1}\n");
+  EXPECT_EQ(testing_support::run_cli("simulate " + path).out.find("warning"), std::string::npos);
+}
+
+TEST(Messages, RestitutionMayBeAParameterSoSetReachesIt) {
+  const std::string yaml =
+      pendulum("impulse:\n  impacts: [{name: R, points: [P, O], normal: [0, 1, 0], restitution: e}]\n"
+               "simulate:\n  duration: 1\n  contacts: [{name: floor, point: P, gap: q1, normal: [1, 0, 0], "
+               "restitution: e/2}]\n");
+  std::string with_e = yaml;
+  with_e.replace(with_e.find("m: 1.0}"), 7, "m: 1.0, e: 0.6}");
+  const CompiledModel m = loads(with_e, "model.yaml", {{"e", 0.5}});
+  EXPECT_EQ(m.description().impulse->impacts[0].restitution, 0.5);
+  EXPECT_EQ(m.description().simulate->contacts[0].restitution, 0.25);
+  // Out of range through the parameter: the message shows the expression and its value.
+  try {
+    (void)loads(with_e, "model.yaml", {{"e", 4}});
+    ADD_FAILURE() << "restitution 4 accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("restitution must lie in [0, 1], got e = 4"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
