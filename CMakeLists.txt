@@ -65,6 +65,10 @@ endif()
 if(KANEDYN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+option(KANEDYN_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz-smoke)" OFF)
+if(KANEDYN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # The Python package (python/, docs/python.md): Debian's interpreter, which has NumPy and pytest.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

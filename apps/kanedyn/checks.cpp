@@ -59,8 +59,8 @@ void require_physical(const kane::System& system, const Eigen::VectorXd& paramet
     p[variable.index] = v;
     if (const std::string problem = model::mass_properties_problem(system.description(), p); !problem.empty()) {
       std::ostringstream os;
-      os << option << " " << variable.name << " = " << v << ": " << problem
-         << "; keep the range of '" << variable.name << "' where the masses and inertias are physical";
+      os << option << " " << variable.name << " = " << v << ": " << problem << "; keep the range of '" << variable.name
+         << "' where the masses and inertias are physical";
       throw Error(os.str());
     }
   }
@@ -70,8 +70,7 @@ void warn_missing_speeds(const model::Description& d) {
   if (!d.state || !d.state->speeds.empty() || d.speed_names.empty()) return;
   std::cerr << "kanedyn: warning: " << d.state->where.str()
             << ": the state gives no speeds, so every speed starts at 0 (write state: speeds: {"
-            << d.speed_names.front() << ": ...} to set them, or {" << d.speed_names.front()
-            << ": 0} to say so)\n";
+            << d.speed_names.front() << ": ...} to set them, or {" << d.speed_names.front() << ": 0} to say so)\n";
 }
 
 }  // namespace kanedyn::app

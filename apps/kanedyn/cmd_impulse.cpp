@@ -1,5 +1,5 @@
-#include "commands.hpp"
 #include "checks.hpp"
+#include "commands.hpp"
 
 #include "kanedyn/io/html_report.hpp"
 #include "kanedyn/io/impulse_report.hpp"

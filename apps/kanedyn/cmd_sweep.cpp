@@ -1,5 +1,5 @@
-#include "commands.hpp"
 #include "checks.hpp"
+#include "commands.hpp"
 
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/io/sweep_report.hpp"

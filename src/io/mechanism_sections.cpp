@@ -93,8 +93,8 @@ void ModelReader::definitions(const YAML::Node& node) {
         const std::string other = later->first.as<std::string>();
         if (error.message().rfind("unknown name '" + other + "'", 0) == 0)
           throw Error(error.where(), "definition '" + name + "' uses '" + other + "', which is defined after it (" +
-                                         at(later->first).str() +
-                                         "); definitions are read in order: move '" + other + "' above '" + name + "'");
+                                         at(later->first).str() + "); definitions are read in order: move '" + other +
+                                         "' above '" + name + "'");
       }
       throw;
     }
@@ -413,6 +413,12 @@ void ModelReader::inertia(const YAML::Node& node, model::Body& b, const std::str
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) M(i, j) = value_of(m[i][j]);
     b.inertia = {m[0][0], m[1][1], m[2][2], m[0][1], m[1][2], m[2][0]};
+  } else if (node.IsSequence() && node.size() == 3 && node[0].IsScalar()) {
+    // [Ixx, Iyy, Izz] (or the textbook planar [0, 0, I]): say how to write it.
+    throw Error(at(node), w + " has 3 entries; give the products of inertia too: [" + node[0].Scalar() + ", " +
+                              node[1].Scalar() + ", " + node[2].Scalar() +
+                              ", 0, 0, 0] (Ixx, Iyy, Izz, Ixy, Iyz, Izx; all three moments positive: a planar body "
+                              "turning about z may take a lamina's Ixx = Iyy = Izz/2)");
   } else {
     throw Error(at(node), w + " must be [Ixx, Iyy, Izz, Ixy, Iyz, Izx] or a 3x3 matrix");
   }
@@ -518,9 +524,10 @@ void ModelReader::state(const YAML::Node& node) {
         std::string independent;
         for (const auto& n : d_.speed_names)
           if (std::find(dep.begin(), dep.end(), n) == dep.end()) independent += (independent.empty() ? "" : ", ") + n;
-        throw Error("--set " + name + ": '" + name +
-                    "' is a dependent speed (listed in constraints: dependent:); it is recomputed from the independent speeds (" +
-                    independent + "), so set those instead");
+        throw Error(
+            "--set " + name + ": '" + name +
+            "' is a dependent speed (listed in constraints: dependent:); it is recomputed from the independent speeds (" +
+            independent + "), so set those instead");
       }
       s.speeds[name] = *o;
     }

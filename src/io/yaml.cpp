@@ -28,9 +28,9 @@ void check_keys(const YAML::Node& node, const std::vector<std::string>& allowed,
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
       // "{angle: atan2(q2, 1)}" unquoted: YAML split the expression at its comma into a key "1)".
       const bool split = std::count(key.begin(), key.end(), ')') > std::count(key.begin(), key.end(), '(');
-      throw Error(location_of(kv.first, file), "unknown key '" + key + "' in " + what +
-                                                   (split ? comma_hint(key) : did_you_mean(key, allowed) +
-                                                                                  " (expected one of: " + list + ")"));
+      throw Error(location_of(kv.first, file),
+                  "unknown key '" + key + "' in " + what +
+                      (split ? comma_hint(key) : did_you_mean(key, allowed) + " (expected one of: " + list + ")"));
     }
     if (std::find(seen.begin(), seen.end(), key) != seen.end())
       throw Error(location_of(kv.first, file), "key '" + key + "' is given twice in " + what);

@@ -63,7 +63,8 @@ model::Vector ModelReader::vector(const YAML::Node& node, const YAML::Node& fram
       for (const auto& item : node)
         if (item.IsScalar() && std::count(item.Scalar().begin(), item.Scalar().end(), '(') >
                                    std::count(item.Scalar().begin(), item.Scalar().end(), ')'))
-          throw Error(at(item), what + " has " + std::to_string(node.size()) + " components" + comma_hint(item.Scalar()));
+          throw Error(at(item),
+                      what + " has " + std::to_string(node.size()) + " components" + comma_hint(item.Scalar()));
     throw Error(at(node), what + " must be a list of 3 components [x, y, z]");
   }
   model::Vector v;

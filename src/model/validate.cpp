@@ -30,11 +30,14 @@ std::string inertia_problem(const Eigen::Matrix3d& I) {
     for (int k = 0; k < 3 && off_diagonal_zero; ++k)
       if (diag[k] > 0 && diag[(k + 1) % 3] == 0 && diag[(k + 2) % 3] == 0) {
         const char* axes[3] = {"xx", "yy", "zz"};
-        os << ". For a planar body that turns about " << "xyz"[k] << " only I" << axes[k]
-           << " matters, but all three moments must be positive: write those of a lamina, e.g. I"
-           << axes[(k + 1) % 3] << " = I" << axes[(k + 2) % 3] << " = I" << axes[k] << "/2 (" << "[";
+        os << ". For a planar body that turns about "
+           << "xyz"[k] << " only I" << axes[k]
+           << " matters, but all three moments must be positive: write those of a lamina, e.g. I" << axes[(k + 1) % 3]
+           << " = I" << axes[(k + 2) % 3] << " = I" << axes[k] << "/2 ("
+           << "[";
         for (int i = 0; i < 3; ++i) os << (i ? ", " : "") << (i == k ? diag[k] : diag[k] / 2);
-        os << "]): planar motion about " << "xyz"[k] << " does not depend on them";
+        os << "]): planar motion about "
+           << "xyz"[k] << " does not depend on them";
       }
     return os.str();
   }

@@ -2,6 +2,7 @@
 // docs alone. Each must say where the problem is and what to write instead.
 #include "../support/run_cli.hpp"
 #include "kanedyn/kanedyn.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -70,11 +71,16 @@ TEST(Messages, AnUnquotedCommaInAFlowMappingIsNotAnUnknownKey) {
 }
 
 TEST(Messages, PlanarInertiaGetsTheLaminaHint) {
-  const std::string err = load_error(
-      pendulum("bodies:\n  rod: {frame: N, mass_center: P, mass: m, inertia: [0, 0, 0.5, 0, 0, 0]}\n"));
+  const std::string err =
+      load_error(pendulum("bodies:\n  rod: {frame: N, mass_center: P, mass: m, inertia: [0, 0, 0.5, 0, 0, 0]}\n"));
   EXPECT_NE(err.find("is not positive definite"), std::string::npos) << err;
   EXPECT_NE(err.find("For a planar body that turns about z only Izz matters"), std::string::npos) << err;
   EXPECT_NE(err.find("[0.25, 0.25, 0.5]"), std::string::npos) << err;
+  const std::string three =
+      load_error(pendulum("bodies:\n  rod: {frame: N, mass_center: P, mass: m, inertia: [0, 0, 0.5]}\n"));
+  EXPECT_NE(three.find("inertia of body 'rod' has 3 entries; give the products of inertia too: [0, 0, 0.5, 0, 0, 0]"),
+            std::string::npos)
+      << three;
   // The suggestion is itself accepted (a lamina: Izz = Ixx + Iyy).
   EXPECT_EQ(load_error(pendulum("bodies:\n  rod: {frame: N, mass_center: P, mass: m, inertia: [0.25, 0.25, 0.5, 0, "
                                 "0, 0]}\n")),
@@ -82,9 +88,13 @@ TEST(Messages, PlanarInertiaGetsTheLaminaHint) {
 }
 
 TEST(Messages, QuaternionNormPrintsEnoughDigits) {
-  const auto r = testing_support::run_cli("impulse " + kExamples + "spinning_body.yaml --set e0=0.999999998");
+  const auto r = testing_support::run_cli("simulate " + kExamples + "spinning_body.yaml --set e0=0.999999998");
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("the quaternion has norm 0.99999999800000001 (|q| - 1 = -2e-09)"), std::string::npos) << r.out;
+  // 17 digits (the double nearest 1 - 2e-9, as sqrt rounds it) and the deviation itself.
+  EXPECT_NE(r.out.find("spinning_body.yaml:16:28: error: frame 'B': the quaternion has norm 0.999999997999999"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("(|q| - 1 = -2e-09)"), std::string::npos) << r.out;
 }
 
 TEST(Messages, JsonNamesTheColumnsOfT) {
@@ -110,10 +120,10 @@ TEST(Messages, AStateWithoutSpeedsIsAWarning) {
 }
 
 TEST(Messages, RestitutionMayBeAParameterSoSetReachesIt) {
-  const std::string yaml =
-      pendulum("impulse:\n  impacts: [{name: R, points: [P, O], normal: [0, 1, 0], restitution: e}]\n"
-               "simulate:\n  duration: 1\n  contacts: [{name: floor, point: P, gap: q1, normal: [1, 0, 0], "
-               "restitution: e/2}]\n");
+  const std::string yaml = pendulum(
+      "impulse:\n  impacts: [{name: R, points: [P, O], normal: [0, 1, 0], restitution: e}]\n"
+      "simulate:\n  duration: 1\n  contacts: [{name: floor, point: P, gap: q1, normal: [1, 0, 0], "
+      "restitution: e/2}]\n");
   std::string with_e = yaml;
   with_e.replace(with_e.find("m: 1.0}"), 7, "m: 1.0, e: 0.6}");
   const CompiledModel m = loads(with_e, "model.yaml", {{"e", 0.5}});

@@ -34,7 +34,8 @@ simulate:
   duration: 6
   output: 0.005
   integrator: )" +
-         (method == "rk4" ? std::string("{method: rk4, step: 1e-4}") : "{method: " + method + ", rtol: 1e-10, atol: 1e-12}") +
+         (method == "rk4" ? std::string("{method: rk4, step: 1e-4}")
+                          : "{method: " + method + ", rtol: 1e-10, atol: 1e-12}") +
          R"(
   contacts:
     - {name: floor, point: P, gap: y, normal: [0, 1, 0], restitution: 0.8, rest_speed: )" +
