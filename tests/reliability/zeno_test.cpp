@@ -1,9 +1,11 @@
 // Accumulation of impacts (issue 12): a bouncing ball with restitution e < 1 meets infinitely many
 // impacts in finite time. Whatever the rest speed, even 0, the run must end with the ball resting
 // on the floor at the accumulation time, never falling through it.
+#include "../support/run_cli.hpp"
 #include "kanedyn/kanedyn.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <string>
@@ -97,6 +99,17 @@ TEST_P(Accumulation, EndsRestingOnTheFloorAtTheZenoTime) {
 }
 
 INSTANTIATE_TEST_SUITE_P(RestSpeeds, Accumulation, ::testing::Values(0.0, 1e-6, 1e-3));
+
+TEST(Accumulation, TheReproducerNoLongerFallsThroughTheFloor) {
+  // tests/data/regression/sim_ball_rs_1e-6.yaml: it used to end at y = -18.4 with exit status 0.
+  const auto r = testing_support::run_cli("simulate " + std::string(KANEDYN_SOURCE_DIR) +
+                                          "/tests/data/regression/sim_ball_rs_1e-6.yaml --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["final"]["coordinates"]["y"].get<double>(), 0.0, 1e-11);  // 10 atol
+  EXPECT_EQ(j["final"]["speeds"]["v"].get<double>(), 0.0);
+  EXPECT_EQ(j["events"].back()["kind"], "rest");
+}
 
 TEST(Accumulation, ASlidingBallKeepsSlidingAfterItsBouncesEnd) {
   // The ball also moves along the floor at 1 m/s (frictionless): the accumulation ends the vertical
