@@ -177,7 +177,7 @@ bodies:
 state:
   coordinates: {e0: 1, e1: 0.1, e2: 0, e3: 0}
 )";
-  expect_error(text, {"frame 'B': the quaternion has norm 1.00499", 12});
+  expect_error(text, {"frame 'B': the quaternion has norm 1.004987562112089 (|q| - 1 = 0.00499)", 12});  // sqrt(1.01)
 }
 
 TEST(LoaderErrors, DependentSpeedCountMustMatch) {
