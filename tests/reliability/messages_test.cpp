@@ -105,6 +105,32 @@ TEST(Messages, JsonNamesTheColumnsOfT) {
   EXPECT_EQ(j["T"][0].size(), 4u);
 }
 
+TEST(Messages, AConstraintThatDoesWorkIsNotCalledUnphysical) {
+  // A particle at rest caught by a belt moving at v = 2 m/s (u1 - v = 0 activates): it gains
+  // 1/2 m v^2 = 2 J from the belt's work, which is physical; only an impact that gains energy is
+  // suspect.
+  const std::string yaml = R"(kanedyn: 1
+parameters: {m: 1.0, v: 2.0}
+coordinates: [x]
+speeds: {u1: x'}
+frames: {N: inertial}
+points:
+  O: {fixed_in: N}
+  P: {from: O, position: [x, 0, 0], frame: N}
+particles:
+  P: {mass: m}
+state:
+  coordinates: {x: 0}
+  speeds: {u1: 0}
+impulse:
+  activate: {nonholonomic: ["u1 - v"], dependent: [u1]}
+)";
+  const CompiledModel m = loads(yaml, "belt.yaml");
+  const impulse::Result r = solve_impulse(m, file_state(m));
+  EXPECT_NEAR(r.kinetic_energy_after, 2.0, 1e-12);  // the belt's speed, to round-off
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+}
+
 TEST(Messages, AStateWithoutSpeedsIsAWarning) {
   const std::string path = ::testing::TempDir() + "no_speeds.yaml";
   std::ofstream(path) << pendulum("state:\n  coordinates: {q1: 0.5}\nsimulate: {duration: 0.1}\n");
