@@ -1,13 +1,17 @@
 #include "commands.hpp"
 
+#include "kanedyn/attitude/design.hpp"
 #include "kanedyn/attitude/scenario.hpp"
 #include "kanedyn/attitude/study.hpp"
+#include "kanedyn/io/attitude_design_report.hpp"
 #include "kanedyn/io/attitude_report.hpp"
 #include "kanedyn/io/html_report.hpp"
 #include "kanedyn/io/plot.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace kanedyn::app {
 
@@ -28,10 +32,24 @@ void warn_inertia_bound(const attitude::Scenario& sc, const attitude::Controller
             << " kg m^2; the linearized closed loop is unstable (integral action bounds the admissible inertia)\n";
 }
 
+// Law 5 cancels a constant disturbance only while ξ* = d / ki stays in its exact-PI ball
+// |ξ| ≤ ξ₀ = xi_max / 2; beyond it the projection bounds ki |ξ| below |d| and an error remains.
+void warn_bounded_integrator(const attitude::ControllerSpec& c, double disturbance_norm, const char* which) {
+  const auto* g = std::get_if<attitude::VelocityFreePiBounded>(&c.law);
+  if (!g) return;
+  const double cancellable = g->ki * attitude::kBoundedIntegratorInner * g->xi_max;
+  if (disturbance_norm < cancellable) return;
+  std::cerr << "kanedyn: warning: controller '" << c.name << "' (velocity-free-pi-bounded): " << which
+            << " |d| = " << disturbance_norm << " N m is not below ki xi_max / 2 = " << cancellable
+            << " N m; the bounded integrator cannot cancel it (raise xi_max, keeping ki xi_max < kp - |d|)\n";
+}
+
 std::vector<attitude::Study> run_studies(const attitude::Scenario& sc) {
   std::vector<attitude::Study> studies;
   for (const auto& c : sc.controllers) {
     warn_inertia_bound(sc, c);
+    if (sc.plant.disturbance.is_constant())
+      warn_bounded_integrator(c, sc.plant.disturbance.constant.norm(), "the constant disturbance");
     studies.push_back(attitude::run_study(sc, c));
   }
   return studies;
@@ -57,13 +75,14 @@ void run_attitude(const AttitudeOptions& o) {
                   << "): the sampled principal moments reach " << spec.principal_moments[1]
                   << " kg m^2, beyond its inertia bound J_max = " << *bound
                   << " kg m^2; those cases are expected to diverge\n";
+      warn_bounded_integrator(c, std::sqrt(3.0) * spec.max_disturbance, "the largest sampled disturbance");
       attitude::IntegratorOptions io = sc.integrator;
       io.output_step = std::max(io.output_step, sc.integrator.duration / 1000);  // settling resolution
       auto samples = attitude::monte_carlo(sc.plant, c.law, io, sc.settling, spec, &std::cerr);
       reports.push_back({c.name, c.law, samples, attitude::statistics(samples)});
     }
-    if (o.json) std::cout << io::monte_carlo_json(spec, reports).dump(2) << "\n";
-    else io::print_monte_carlo(std::cout, spec, reports);
+    if (o.json) std::cout << io::monte_carlo_json(spec, reports, sc.integrator.sampling).dump(2) << "\n";
+    else io::print_monte_carlo(std::cout, spec, reports, sc.integrator.sampling);
     if (!o.plot.empty()) io::plot_monte_carlo(o.plot, reports);
     // The page shows the scenario's own runs beside the scatter of the cases.
     if (!o.html.empty()) io::write_view_page(o.html, io::attitude_view(sc, run_studies(sc), &spec, &reports));
@@ -76,13 +95,42 @@ void run_attitude(const AttitudeOptions& o) {
   if (!o.plot.empty()) io::plot_studies(o.plot, sc, studies);
   if (!o.html.empty()) io::write_view_page(o.html, io::attitude_view(sc, studies));
 }
+struct DesignOptions {
+  std::string spec;
+  bool json = false;
+  long monte_carlo = 0;
+  std::uint64_t seed = 1;
+};
+
+void run_design(const DesignOptions& o) {
+  const attitude::DesignSpec spec = attitude::load_design_spec(o.spec);
+  const attitude::Design design = attitude::design_gains(spec);
+  for (const auto& w : design.warnings) std::cerr << "kanedyn: warning: " << w << "\n";
+  std::optional<attitude::DesignCheck> check;
+  if (o.monte_carlo > 0) check = attitude::check_design(design, spec, o.monte_carlo, o.seed, &std::cerr);
+  if (o.json) std::cout << io::design_json(spec, design, check).dump(2) << "\n";
+  else io::print_design(std::cout, spec, design, check);
+}
+
+void add_design_command(CLI::App& attitude) {
+  auto o = std::make_shared<DesignOptions>();
+  CLI::App* cmd = attitude.add_subcommand(
+      "design", "Choose the gains of the anti-windup velocity-free PI from a specification (docs/attitude.md)");
+  cmd->add_option("spec", o->spec, "design file (YAML, docs/attitude.md \"Gain design\")")->required();
+  cmd->add_flag("--json", o->json, "print the design as JSON (stable keys, docs/attitude.md)");
+  cmd->add_option("--monte-carlo", o->monte_carlo, "check the design on N random cases at its own margin")
+      ->check(CLI::Range(1L, 100000L));
+  cmd->add_option("--seed", o->seed, "seed of the Monte Carlo cases (default 1)");
+  cmd->callback([o] { run_design(*o); });
+}
 }  // namespace
 
 void add_attitude_command(CLI::App& app) {
   auto o = std::make_shared<AttitudeOptions>();
   CLI::App* cmd = app.add_subcommand(
       "attitude", "Attitude stabilization without rate measurement: run and analyse the scenario's controllers");
-  cmd->add_option("scenario", o->scenario, "scenario file (YAML, docs/attitude.md)")->required();
+  // Not required(): `kanedyn attitude design SPEC` has none; checked in the callback instead.
+  cmd->add_option("scenario", o->scenario, "scenario file (YAML, docs/attitude.md)");
   cmd->add_flag("--json", o->json, "print the results as JSON (stable keys, docs/attitude.md)");
   cmd->add_option("--csv", o->csv, "write the time histories to this CSV file");
   cmd->add_option("--plot", o->plot, "plot to this file (.svg or .png, needs gnuplot)");
@@ -90,7 +138,12 @@ void add_attitude_command(CLI::App& app) {
   cmd->add_option("--monte-carlo", o->monte_carlo, "run N random cases per controller instead of the scenario's one")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "seed of the Monte Carlo cases (default 1)");
-  cmd->callback([o] { run_attitude(*o); });
+  add_design_command(*cmd);
+  cmd->callback([o, cmd] {
+    if (cmd->get_subcommand("design")->parsed()) return;
+    if (o->scenario.empty()) throw CLI::RequiredError("scenario");
+    run_attitude(*o);
+  });
 }
 
 }  // namespace kanedyn::app

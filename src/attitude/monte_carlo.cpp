@@ -1,5 +1,7 @@
 #include "kanedyn/attitude/monte_carlo.hpp"
 
+#include "kanedyn/attitude/random.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -10,33 +12,8 @@
 
 namespace kanedyn::attitude {
 
-namespace {
-// SplitMix64: a fixed, portable generator (std distributions differ between standard libraries).
-struct Random {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  double gaussian() {  // Box–Muller
-    const double u1 = 1 - uniform(), u2 = uniform();
-    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * std::numbers::pi * u2);
-  }
-  Quaternion rotation() {
-    Eigen::Vector4d g(gaussian(), gaussian(), gaussian(), gaussian());
-    g.normalize();
-    return {g[0], g.tail<3>()};
-  }
-};
-}  // namespace
-
 MonteCarloCase random_case(const MonteCarloSpec& spec, long index) {
-  Random r{spec.seed * 0x2545f4914f6cdd1dULL + static_cast<std::uint64_t>(index)};
-  r.next();
+  Random r = random_stream(spec.seed, static_cast<std::uint64_t>(index));
   Eigen::Vector3d l;
   do {  // a rigid body's principal moments satisfy the triangle inequality
     for (int i = 0; i < 3; ++i) l[i] = r.uniform(spec.principal_moments[0], spec.principal_moments[1]);
@@ -66,7 +43,10 @@ std::vector<MonteCarloSample> monte_carlo(const Plant& base, const Controller& l
         Plant plant{make_rigid_body(c.J_B), {}, base.torque_limit_B};
         plant.disturbance.constant = c.d_B;
         PlantWorkspace ws(plant);
-        const Trajectory run = simulate(plant, law, initial_state(law, c.q0_NB, c.w0_NB_B), o, ws);
+        IntegratorOptions ok = o;  // each case its own noise sequence, a function of (seeds, k)
+        ok.sampling.seed =
+            o.sampling.seed * 0x9e3779b97f4a7c15ULL + spec.seed * 0xbf58476d1ce4e5b9ULL + static_cast<std::uint64_t>(k);
+        const Trajectory run = simulate(plant, law, initial_state(law, c.q0_NB, c.w0_NB_B), ok, ws);
         out[static_cast<std::size_t>(k)] = {plant.body.lambda_max, bound && plant.body.lambda_max >= *bound,
                                             compute_metrics(run, th)};
         const long d = ++done;
@@ -99,6 +79,11 @@ MonteCarloStats statistics(const std::vector<MonteCarloSample>& samples) {
     s.peak_torque_max = std::max(s.peak_torque_max, m.metrics.peak_torque);
     if (!m.metrics.converged()) continue;
     ++s.converged;
+    if (m.metrics.started_negative) {
+      ++s.started_negative;
+      s.unwound += m.metrics.angle_travelled_deg > 180;
+      s.travelled_max_deg = std::max(s.travelled_max_deg, m.metrics.angle_travelled_deg);
+    }
     s.converged_despite_violation += m.violates_bound;
     errors.push_back(m.metrics.steady_state_error_deg);
     settle.push_back(*m.metrics.settling_time);

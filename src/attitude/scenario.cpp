@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -46,7 +47,7 @@ class Reader {
       throw Error(Location{file_, 1, 1}, "missing 'attitude:' section (a map with inertia, initial, controllers, ...)");
     check_keys(a,
                {"inertia", "initial", "disturbance", "saturation", "duration", "step", "tolerance", "output_step",
-                "settling", "controllers", "monte_carlo"},
+                "settling", "controllers", "monte_carlo", "sampling"},
                "the attitude section", file_);
     Scenario s;
     s.file = file_;
@@ -57,6 +58,7 @@ class Reader {
     if (const YAML::Node& n = a["saturation"])
       s.plant.torque_limit_B = positive_vector(n, "saturation (torque limit per axis, N m)");
     integrator(a, s.integrator);
+    if (const YAML::Node& n = a["sampling"]) sampling(n, s.integrator.sampling);
     if (s.plant.disturbance.expression) check_disturbance(a["disturbance"]["expression"], s);
     if (const YAML::Node& n = a["settling"]) {
       check_keys(n, {"angle_deg", "rate"}, "settling", file_);
@@ -243,6 +245,26 @@ class Reader {
     }
     if (a["output_step"]) o.output_step = positive(a["output_step"], "output_step (s)");
     else o.output_step = std::max(o.method == Method::rk4 ? o.step : 0.0, o.duration / 3000);
+  }
+
+  // The digital controller: rate (Hz) and the star tracker's noise (arcseconds, 1σ per axis).
+  void sampling(const YAML::Node& n, Sampling& out) {
+    check_keys(n, {"rate", "noise_arcsec", "seed"}, "sampling", file_);
+    if (!n["rate"]) throw Error(at(n), "sampling needs 'rate' (Hz, the controller's sample rate)");
+    out.rate = positive(n["rate"], "sampling.rate (Hz)");
+    if (n["noise_arcsec"]) {
+      const double v = read_number(n["noise_arcsec"], "sampling.noise_arcsec (1 sigma per axis)", file_);
+      if (!(v >= 0))
+        throw Error(at(n["noise_arcsec"]),
+                    "sampling.noise_arcsec must not be negative, got " + n["noise_arcsec"].Scalar());
+      out.noise = v * std::numbers::pi / (180 * 3600);
+    }
+    if (n["seed"]) {
+      const double v = read_number(n["seed"], "sampling.seed", file_);
+      if (!(v >= 0) || v != std::floor(v) || v > 9e15)
+        throw Error(at(n["seed"]), "sampling.seed must be a non-negative integer, got " + n["seed"].Scalar());
+      out.seed = static_cast<std::uint64_t>(v);
+    }
   }
 
   void monte_carlo(const YAML::Node& a, Scenario& s) {

@@ -50,12 +50,34 @@ std::string complex_text(std::complex<double> l) {
   if (l.imag() != 0) os << (l.imag() > 0 ? " + " : " - ") << std::abs(l.imag()) << "i";
   return os.str();
 }
+constexpr double kArcsec = 180 * 3600 / std::numbers::pi;
+std::string sampling_text(const attitude::Sampling& s) {
+  if (!s.sampled()) return "continuous controller";
+  std::ostringstream os;
+  os << "controller sampled at " << s.rate << " Hz (zero-order hold), attitude noise " << s.noise * kArcsec
+     << " arcsec (1 sigma per axis)";
+  return os.str();
+}
+json sampling_json(const attitude::Sampling& s) {
+  if (!s.sampled()) return nullptr;
+  return {{"rate", s.rate}, {"noise_arcsec", s.noise * kArcsec}, {"seed", s.seed}};
+}
 std::string method_text(const IntegratorOptions& o) {
   std::ostringstream os;
   if (o.method == Method::rk4) os << "RK4, step " << o.step << " s";
   else os << "CVODE BDF, tolerance " << o.tolerance;
-  os << ", " << o.duration << " s";
+  os << ", " << o.duration << " s; " << sampling_text(o.sampling);
   return os.str();
+}
+// The sampled loop's analysis (null for continuous scenarios).
+json sampled_json(const Study& st) {
+  if (!st.sampled) return nullptr;
+  const auto& iv = st.sampled_inertia_interval;
+  return {{"spectral_radius", st.sampled->spectral_radius},
+          {"stable", st.sampled->stable()},
+          {"inertia_interval",
+           iv ? json{{"lower", optional_number(iv->lower)}, {"upper", optional_number(iv->upper)}} : json(nullptr)},
+          {"noise_rms_deg", optional_number(st.noise_rms_deg)}};
 }
 }  // namespace
 
@@ -83,6 +105,7 @@ json studies_json(const Scenario& sc, const std::vector<Study>& studies) {
         {"settling_threshold", {{"angle_deg", sc.settling.angle_deg}, {"rate", sc.settling.rate}}},
         {"peak_torque", st.metrics.peak_torque},
         {"control_effort", st.metrics.effort},
+        {"angle_travelled_deg", st.metrics.angle_travelled_deg},
         {"inertia_bound", optional_number(bound)},
         {"inertia_bound_bisection", optional_number(st.inertia_bound_bisection)},
         {"lambda_max", sc.plant.body.lambda_max},
@@ -94,9 +117,10 @@ json studies_json(const Scenario& sc, const std::vector<Study>& studies) {
         {"norm_drift", st.run.max_norm_drift},
         {"steps", st.run.steps},
         {"rhs_evaluations", st.run.rhs_evaluations},
+        {"sampled", sampled_json(st)},
     });
   }
-  return {{"scenario", sc.name}, {"runs", runs}};
+  return {{"scenario", sc.name}, {"sampling", sampling_json(sc.integrator.sampling)}, {"runs", runs}};
 }
 
 void print_studies(std::ostream& os, const Scenario& sc, const std::vector<Study>& studies) {
@@ -130,6 +154,16 @@ void print_studies(std::ostream& os, const Scenario& sc, const std::vector<Study
       os << "; J_max = " << fixed(*st.inertia_bound, 8) << " kg m^2 (formula), "
          << (st.inertia_bound_bisection ? fixed(*st.inertia_bound_bisection, 8) : "none") << " (eigenvalue bisection)";
     else os << "; stable for every inertia";
+    if (st.sampled) {
+      const auto& iv = st.sampled_inertia_interval;
+      os << "\n  sampled loop (ZOH): spectral radius " << fixed(st.sampled->spectral_radius, 8) << " ("
+         << (st.sampled->stable() ? "stable" : "UNSTABLE") << ")";
+      if (iv)
+        os << ", stable for lambda_max in (" << (iv->lower ? fixed(*iv->lower, 8) : "0") << ", "
+           << (iv->upper ? fixed(*iv->upper, 8) : "inf") << ") kg m^2";
+      if (st.noise_rms_deg)
+        os << "; sensor noise leaves " << fixed(*st.noise_rms_deg * 3600, 4) << " arcsec RMS of attitude error";
+    }
     os << "\n  " << std::left << std::setw(30) << "eigenvalue [1/s]" << std::right << std::setw(10) << "damping"
        << std::setw(20) << "time constant [s]"
        << "\n";
@@ -197,7 +231,8 @@ void plot_studies(const std::string& path, const Scenario& sc, const std::vector
   io::write_plot(fig, path);
 }
 
-json monte_carlo_json(const MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports) {
+json monte_carlo_json(const MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports,
+                      const attitude::Sampling& sampling) {
   json laws = json::array();
   for (const auto& r : reports) {
     const MonteCarloStats& s = r.stats;
@@ -216,7 +251,11 @@ json monte_carlo_json(const MonteCarloSpec& spec, const std::vector<MonteCarloRe
            {"p95", s.error_p95_deg},
            {"max", s.error_max_deg}}},
          {"settling_time", {{"mean", optional_number(s.settling_mean)}, {"max", optional_number(s.settling_max)}}},
-         {"peak_torque_max", s.peak_torque_max}});
+         {"peak_torque_max", s.peak_torque_max},
+         {"unwinding",
+          {{"started_negative", s.started_negative},
+           {"unwound", s.unwound},
+           {"travelled_max_deg", s.travelled_max_deg}}}});
   }
   return {{"monte_carlo",
            {{"runs", spec.runs},
@@ -224,19 +263,22 @@ json monte_carlo_json(const MonteCarloSpec& spec, const std::vector<MonteCarloRe
             {"principal_moments", {spec.principal_moments[0], spec.principal_moments[1]}},
             {"max_rate", spec.max_rate},
             {"max_disturbance", spec.max_disturbance},
+            {"sampling", sampling_json(sampling)},
             {"controllers", laws}}}};
 }
 
-void print_monte_carlo(std::ostream& os, const MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports) {
+void print_monte_carlo(std::ostream& os, const MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports,
+                       const attitude::Sampling& sampling) {
   os << "Monte Carlo: " << spec.runs << " runs, seed " << spec.seed << "; principal moments uniform in ["
      << spec.principal_moments[0] << ", " << spec.principal_moments[1]
      << "] kg m^2 with random axes; attitude uniform on SO(3); "
      << "rates uniform in +-" << spec.max_rate << " rad/s; constant disturbance uniform in +-" << spec.max_disturbance
-     << " N m per axis\n\n";
+     << " N m per axis; " << sampling_text(sampling) << "\n\n";
   os << std::left << std::setw(12) << "controller" << std::right << std::setw(11) << "converged" << std::setw(12)
      << "J_max" << std::setw(12) << "violations" << std::setw(16) << "err mean [deg]" << std::setw(15)
      << "err p95 [deg]" << std::setw(15) << "err max [deg]" << std::setw(15) << "settle mean" << std::setw(14)
-     << "settle max" << std::setw(14) << "peak |u_i|"
+     << "settle max" << std::setw(14) << "peak |u_i|" << std::setw(16) << "unwound/eta0<0" << std::setw(16)
+     << "max turn [deg]"
      << "\n";
   for (const auto& r : reports) {
     const MonteCarloStats& s = r.stats;
@@ -247,9 +289,12 @@ void print_monte_carlo(std::ostream& os, const MonteCarloSpec& spec, const std::
        << fixed(s.error_mean_deg, 4) << std::setw(15) << fixed(s.error_p95_deg, 4) << std::setw(15)
        << fixed(s.error_max_deg, 4) << std::setw(15) << (s.settling_mean ? fixed(*s.settling_mean, 5) : "-")
        << std::setw(14) << (s.settling_max ? fixed(*s.settling_max, 5) : "-") << std::setw(14)
-       << fixed(s.peak_torque_max, 4) << "\n";
+       << fixed(s.peak_torque_max, 4) << std::setw(16)
+       << (std::to_string(s.unwound) + "/" + std::to_string(s.started_negative)) << std::setw(16)
+       << fixed(s.travelled_max_deg, 4) << "\n";
   }
-  os << "(error statistics over converged runs; 'violations' counts cases with lambda_max(J) >= J_max)\n";
+  os << "(error statistics over converged runs; 'violations' counts cases with lambda_max(J) >= J_max; "
+        "'unwound': converged runs from eta(0) < 0 that turned more than 180 deg, 'max turn' the largest such turn)\n";
 }
 
 void plot_monte_carlo(const std::string& path, const std::vector<MonteCarloReport>& reports) {

@@ -140,3 +140,62 @@ TEST(AttitudeCli, MonteCarlo) {
   const Result again = run("attitude " + kExample + " --monte-carlo 8 --seed 3 --json");
   EXPECT_EQ(nlohmann::json::parse(again.out)["monte_carlo"], j);
 }
+
+TEST(AttitudeCli, DesignTextJsonAndCheck) {
+  const std::string spec = std::string(KANEDYN_SOURCE_DIR) + "/examples/attitude/design.yaml";
+  const Result text = run("attitude design " + spec);
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("type: velocity-free-pi-bounded"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("slowest time constant"), std::string::npos) << text.out;
+  const Result r = run("attitude design " + spec + " --json --monte-carlo 6 --seed 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["type"], "velocity-free-pi-bounded");
+  for (const char* key : {"kp", "kd", "ki", "a", "b", "xi_max"}) EXPECT_GT(j["gains"][key].get<double>(), 0) << key;
+  // The stated margin is the design's: largest moment / J_max = 0.9 (the spec's).
+  EXPECT_NEAR(j["margin"].get<double>(), 0.9, 1e-9);
+  EXPECT_NEAR(j["ki_max"].get<double>(), j["ki_max_bisection"].get<double>(), 1e-9 * j["ki_max"].get<double>());
+  EXPECT_EQ(j["check"]["runs"], 6);
+  EXPECT_EQ(j["check"]["passed"], true);
+  EXPECT_NE(r.err.find("6/6"), std::string::npos) << r.err;  // progress on stderr
+}
+
+TEST(AttitudeCli, DesignErrors) {
+  const std::string f = write("spec.yaml",
+                              "kanedyn: 1\ndesign:\n  principal_moments: [10, 46.8]\n  disturbance: 0.005\n"
+                              "  torque_limit: 1\n  settling_time: [1500]\n");
+  const Result r = run("attitude design " + f);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("spec.yaml:6:18:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("settling_time"), std::string::npos) << r.err;
+  const Result missing = run("attitude design /nonexistent/spec.yaml");
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_NE(missing.err.find("cannot open design file"), std::string::npos) << missing.err;
+  const Result none = run("attitude");
+  EXPECT_NE(none.code, 0);
+  EXPECT_NE(none.err.find("scenario"), std::string::npos) << none.err;
+}
+
+TEST(AttitudeCli, SampledScenarioAndTheBoundedIntegratorWarning) {
+  // 10 Hz, 5 arcsec; law 5 with ki xi_max / 2 = 0.005 N m below |d| = 7.07 mN m: warned.
+  const std::string f =
+      write("sampled.yaml",
+            "kanedyn: 1\nattitude:\n  inertia: [20, 17, 15]\n  initial: {axis: [1, 0, 0], angle: 0.1}\n"
+            "  disturbance: {constant: [0.005, -0.003, 0.004]}\n"
+            "  duration: 50\n  step: 0.05\n  sampling: {rate: 10, noise_arcsec: 5, seed: 3}\n  controllers:\n"
+            "    - {name: aw, type: velocity-free-pi-bounded, kp: 1, kd: 10, ki: 0.05, a: 1, b: 1, xi_max: 0.2}\n");
+  const Result r = run("attitude " + f + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("cannot cancel"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["sampling"]["rate"], 10);
+  EXPECT_NEAR(j["sampling"]["noise_arcsec"].get<double>(), 5, 1e-12);
+  const auto& s = j["runs"][0]["sampled"];
+  EXPECT_EQ(s["stable"], true);
+  // The sampled bound at 10 Hz: 53.99 kg m², above the continuous 51.975 (tests/attitude/test_sampled.cpp).
+  EXPECT_NEAR(s["inertia_interval"]["upper"].get<double>(), 53.99, 0.01);
+  EXPECT_GT(s["noise_rms_deg"].get<double>(), 0);
+  const Result table = run("attitude " + f);
+  EXPECT_NE(table.out.find("sampled at 10 Hz"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("sampled loop (ZOH)"), std::string::npos) << table.out;
+}

@@ -108,3 +108,16 @@ TEST(Scenario, ErrorsNameLineKeyAndExpectation) {
     EXPECT_NE(std::string(err.what()).find("/nonexistent/x.yaml"), std::string::npos);
   }
 }
+
+TEST(Scenario, SamplingKeys) {
+  const Scenario s =
+      load_scenario_from_string(kHeader + kGood + "  sampling: {rate: 10, noise_arcsec: 5, seed: 4}\n", "case.yaml");
+  EXPECT_EQ(s.integrator.sampling.rate, 10);
+  EXPECT_NEAR(s.integrator.sampling.noise, 5 * M_PI / (180 * 3600), 1e-18);
+  EXPECT_EQ(s.integrator.sampling.seed, 4u);
+  expect_error(kGood + "  sampling: {noise_arcsec: 5}\n", "case.yaml:12:13:", {"sampling needs 'rate'"});
+  expect_error(kGood + "  sampling: {rate: -1}\n", "case.yaml:12:20:", {"sampling.rate", "positive"});
+  expect_error(kGood + "  sampling: {rate: 10, noise_arcsec: -2}\n", "case.yaml:12:38:", {"noise_arcsec", "negative"});
+  expect_error(kGood + "  sampling: {rate: 10, seed: 1.5}\n", "case.yaml:12:30:", {"sampling.seed", "integer"});
+  expect_error(kGood + "  sampling: {rate: 10, jitter: 1}\n", "case.yaml:12:", {"jitter"});
+}

@@ -20,6 +20,11 @@ struct Metrics {
   double peak_torque;                   // max over steps of max_i |u_i|, N m
   double effort;                        // ∫ |u| dt, N m s
   double final_rate;                    // |ω(T)|, rad/s
+  // Rotation angle of q(0)* ⊗ q(T) in [0°, 360°], q integrated continuously (its sign kept): the
+  // angle the body turned through net of full turns. From η(0) < 0 a law that ends at η = +1 went
+  // the long way round (unwinding: more than 180°).
+  double angle_travelled_deg;
+  bool started_negative;  // η(0) < 0
   bool converged() const { return settling_time.has_value(); }
 };
 

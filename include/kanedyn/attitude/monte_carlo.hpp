@@ -47,6 +47,10 @@ struct MonteCarloStats {
   double error_mean_deg = 0, error_median_deg = 0, error_p95_deg = 0, error_max_deg = 0;  // over converged runs
   std::optional<double> settling_mean, settling_max;                                      // over converged runs
   double peak_torque_max = 0;
+  // Unwinding, over converged runs that start with η(0) < 0: how many went the long way round
+  // (rotation angle travelled > 180°, Metrics::angle_travelled_deg) and the largest angle travelled.
+  long started_negative = 0, unwound = 0;
+  double travelled_max_deg = 0;
 };
 MonteCarloStats statistics(const std::vector<MonteCarloSample>& samples);
 

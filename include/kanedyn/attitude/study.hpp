@@ -4,6 +4,7 @@
 
 #include "kanedyn/attitude/linearization.hpp"
 #include "kanedyn/attitude/lyapunov.hpp"
+#include "kanedyn/attitude/sampled.hpp"
 #include "kanedyn/attitude/scenario.hpp"
 
 #include <optional>
@@ -20,6 +21,12 @@ struct Study {
   std::optional<double> inertia_bound;            // J_max, formula (null: stable for every J)
   std::optional<double> inertia_bound_bisection;  // J_max, eigenvalue bisection
   std::optional<LyapunovCheck> lyapunov;          // law 3 only
+  // Sampled scenarios only (nullopt otherwise): the ZOH-discretized linearization at the
+  // scenario's inertia, the stable interval of λ_max for its shape (nullopt: unstable at J), and
+  // the RMS principal angle the sensor noise leaves in steady state (deg; stable loops only).
+  std::optional<SampledLinearization> sampled = std::nullopt;
+  std::optional<InertiaInterval> sampled_inertia_interval = std::nullopt;
+  std::optional<double> noise_rms_deg = std::nullopt;
 };
 
 // V may rise by at most this fraction of V(0) between samples and still count as nonincreasing

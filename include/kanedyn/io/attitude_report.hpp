@@ -28,9 +28,11 @@ void write_csv(const std::string& path, const std::vector<attitude::Study>& stud
 void plot_studies(const std::string& path, const attitude::Scenario& scenario,
                   const std::vector<attitude::Study>& studies);
 
-nlohmann::json monte_carlo_json(const attitude::MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports);
+// `sampling`: how the cases' controllers were sampled (reported beside the ranges).
+nlohmann::json monte_carlo_json(const attitude::MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports,
+                                const attitude::Sampling& sampling = {});
 void print_monte_carlo(std::ostream& os, const attitude::MonteCarloSpec& spec,
-                       const std::vector<MonteCarloReport>& reports);
+                       const std::vector<MonteCarloReport>& reports, const attitude::Sampling& sampling = {});
 // Histogram of the final error, and final error against λ_max(J) with J_max marked.
 void plot_monte_carlo(const std::string& path, const std::vector<MonteCarloReport>& reports);
 

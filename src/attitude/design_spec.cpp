@@ -1,0 +1,107 @@
+// Stage: reading a gain-design file (docs/attitude.md, "Gain design"). Every error names the
+// file, line and column, the key and what was expected.
+#include "kanedyn/attitude/design.hpp"
+
+#include "kanedyn/io/yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+namespace kanedyn::attitude {
+namespace {
+
+class DesignReader {
+ public:
+  explicit DesignReader(std::string file) : file_(std::move(file)) {}
+
+  DesignSpec load(const YAML::Node& root) {
+    if (!root.IsMap())
+      throw Error(Location{file_, 1, 1}, "a design file is a YAML map with 'kanedyn: 1' and 'design:'");
+    io::check_keys(root, {"kanedyn", "name", "description", "design"}, "the design file", file_);
+    if (!root["kanedyn"] || io::read_number(root["kanedyn"], "kanedyn (format version)", file_) != 1)
+      throw Error(root["kanedyn"] ? at(root["kanedyn"]) : Location{file_, 1, 1},
+                  "expected 'kanedyn: 1' (the format version) at the top of the design file");
+    const YAML::Node& n = root["design"];
+    if (!n || !n.IsMap())
+      throw Error(Location{file_, 1, 1},
+                  "missing 'design:' section (a map with principal_moments or largest_moment, disturbance, "
+                  "torque_limit, settling_time)");
+    io::check_keys(n,
+                   {"principal_moments", "largest_moment", "disturbance", "torque_limit", "settling_time", "margin",
+                    "damping", "filter_ratio", "rates", "settling"},
+                   "the design section", file_);
+    DesignSpec s;
+    s.file = file_;
+    if (root["name"]) s.name = root["name"].as<std::string>();
+    if (n["principal_moments"] && n["largest_moment"])
+      throw Error(at(n["largest_moment"]), "give either principal_moments [lo, hi] or largest_moment, not both");
+    if (const YAML::Node& p = n["principal_moments"]) {
+      if (!p.IsSequence() || p.size() != 2)
+        throw Error(at(p), "principal_moments must be [lo, hi] (kg m^2, the range of the principal moments)");
+      s.principal_moments = {positive(p[0], "principal_moments lo (kg m^2)"),
+                             positive(p[1], "principal_moments hi (kg m^2)")};
+      if (s.principal_moments[1] < s.principal_moments[0])
+        throw Error(at(p), "principal_moments: lo must not exceed hi");
+    } else if (const YAML::Node& l = n["largest_moment"]) {
+      // A body's other moments may be far smaller (a rod): a decade below is the range looked at.
+      const double hi = positive(l, "largest_moment (kg m^2)");
+      s.principal_moments = {0.1 * hi, hi};
+    } else {
+      throw Error(at(n), "missing 'principal_moments: [lo, hi]' or 'largest_moment' (kg m^2) in the design section");
+    }
+    s.where["principal_moments"] = at(n["principal_moments"] ? n["principal_moments"] : n["largest_moment"]);
+    s.disturbance = nonnegative(required(n, "disturbance"), "disturbance (N m, bound per axis)");
+    s.torque_limit = positive(required(n, "torque_limit"), "torque_limit (N m per axis)");
+    s.settling_time = positive(required(n, "settling_time"), "settling_time (s)");
+    if (n["margin"]) {
+      s.margin = positive(n["margin"], "margin (largest moment / J_max)");
+      if (!(s.margin < 1))
+        throw Error(at(n["margin"]), "margin must be below 1 (largest moment / J_max), got " + n["margin"].Scalar());
+    }
+    if (n["damping"]) s.damping = positive(n["damping"], "damping (zeta of the PD part)");
+    if (n["filter_ratio"]) s.filter_ratio = positive(n["filter_ratio"], "filter_ratio (a / omega_n)");
+    if (n["rates"]) s.max_rate = nonnegative(n["rates"], "rates (rad/s, bound per axis of the initial rate)");
+    if (const YAML::Node& st = n["settling"]) {
+      io::check_keys(st, {"angle_deg", "rate"}, "settling", file_);
+      if (st["angle_deg"]) s.settling.angle_deg = positive(st["angle_deg"], "settling.angle_deg");
+      if (st["rate"]) s.settling.rate = positive(st["rate"], "settling.rate (rad/s)");
+    }
+    for (const char* key : {"disturbance", "torque_limit", "settling_time"}) s.where[key] = at(n[key]);
+    return s;
+  }
+
+ private:
+  std::string file_;
+
+  Location at(const YAML::Node& n) const { return io::location_of(n, file_); }
+  YAML::Node required(const YAML::Node& map, const char* key) {
+    if (!map[key]) throw Error(at(map), "missing '" + std::string(key) + "' in the design section");
+    return map[key];
+  }
+  double positive(const YAML::Node& n, const std::string& what) {
+    const double v = io::read_number(n, what, file_);
+    if (!(v > 0)) throw Error(at(n), what + " must be positive, got " + n.Scalar());
+    return v;
+  }
+  double nonnegative(const YAML::Node& n, const std::string& what) {
+    const double v = io::read_number(n, what, file_);
+    if (!(v >= 0)) throw Error(at(n), what + " must not be negative, got " + n.Scalar());
+    return v;
+  }
+};
+
+}  // namespace
+
+DesignSpec load_design_spec_from_string(const std::string& yaml, const std::string& name_for_errors) {
+  const YAML::Node root = io::parse_yaml(yaml, name_for_errors);
+  try {
+    return DesignReader(name_for_errors).load(root);
+  } catch (const YAML::Exception& e) {
+    throw Error(Location{name_for_errors, e.mark.line + 1, e.mark.column + 1}, "unexpected YAML structure: " + e.msg);
+  }
+}
+
+DesignSpec load_design_spec(const std::string& path) {
+  return load_design_spec_from_string(io::read_text_file(path, "design file"), path);
+}
+
+}  // namespace kanedyn::attitude
