@@ -105,7 +105,8 @@ struct DesignOptions {
 void run_design(const DesignOptions& o) {
   const attitude::DesignSpec spec = attitude::load_design_spec(o.spec);
   const attitude::Design design = attitude::design_gains(spec);
-  for (const auto& w : design.warnings) std::cerr << "kanedyn: warning: " << w << "\n";
+  if (o.json)  // the text report lists them itself
+    for (const auto& w : design.warnings) std::cerr << "kanedyn: warning: " << w << "\n";
   std::optional<attitude::DesignCheck> check;
   if (o.monte_carlo > 0) check = attitude::check_design(design, spec, o.monte_carlo, o.seed, &std::cerr);
   if (o.json) std::cout << io::design_json(spec, design, check).dump(2) << "\n";

@@ -30,16 +30,21 @@ namespace {
 // Principal moments at which the recipe looks at the spectrum: log-spaced over [lo, hi], ends included.
 constexpr int kSpectrumPoints = 64;
 
+// A PD part completed by the recipe: ki from the margin, and an integral torque ki xi_max twice
+// what holds the largest disturbance inside the exact-PI ball (|d| < ki xi_max / 2), at least a
+// tenth of kp.
+VelocityFreePiBounded with_pd(const DesignSpec& s, const VelocityFreePd& pd, double disturbance_norm) {
+  const double ki = ki_max_closed_form(pd.kp, pd.kd, pd.a, pd.b, s.principal_moments[1] / s.margin);
+  const double integral = std::max(4 * disturbance_norm, 0.1 * pd.kp);
+  return {pd.kp, pd.kd, ki, pd.a, pd.b, integral / ki};
+}
+
 // The recipe at natural frequency wn: the PD part 2λ s² + (kd b / 2a) s + kp of the loop at λ = hi
 // (filter taken as fast) has ω_n and ζ; b = a makes y the filtered dε/dt; ki from the margin.
 VelocityFreePiBounded recipe(const DesignSpec& s, double wn, double disturbance_norm) {
   const double l = s.principal_moments[1];
   const double kp = 2 * l * wn * wn, kd = 8 * l * s.damping * wn, a = s.filter_ratio * wn, b = a;
-  const double ki = ki_max_closed_form(kp, kd, a, b, l / s.margin);
-  // Integral torque ki xi_max: twice what holds the largest disturbance inside the exact-PI ball
-  // (|d| < ki xi_max / 2), at least a tenth of kp.
-  const double integral = std::max(4 * disturbance_norm, 0.1 * kp);
-  return {kp, kd, ki, a, b, integral / ki};
+  return with_pd(s, {kp, kd, a, b}, disturbance_norm);
 }
 
 struct Spectrum {
@@ -91,20 +96,23 @@ Design design_gains(const DesignSpec& s) {
   const double tau = s.settling_time / std::log(std::numbers::pi / band);
   // Every root scales with ω_n at fixed ζ, a / ω_n and margin (the per-axis polynomial is
   // homogeneous in s and ω_n): one spectrum at ω_n = 1 fixes ω_n.
-  const Spectrum unit = spectrum(s, recipe(s, 1, 0));
-  const double wn = unit.slowest_tau / tau;
+  const double wn =
+      s.pd ? std::sqrt(s.pd->kp / (2 * s.principal_moments[1])) : spectrum(s, recipe(s, 1, 0)).slowest_tau / tau;
   Design out;
   out.omega_n = wn;
   out.disturbance_norm = d;
-  out.law = recipe(s, wn, d);
+  out.law = s.pd ? with_pd(s, *s.pd, d) : recipe(s, wn, d);
   const VelocityFreePiBounded& g = out.law;
-  if (!(g.kp > 5 * d))
-    fail("settling_time",
-         "the disturbance bound |d|max = " + number(d) + " N m needs kp > 5 |d|max = " + number(5 * d) +
-             " N m (room for 2 |d|max < ki xi_max < kp - |d|max), but the settling time " + number(s.settling_time) +
-             " s gives kp = " + number(g.kp) + " N m; ask for a settling time below " +
-             number(s.settling_time * std::sqrt(g.kp / (5 * d))) + " s");
-  if (const auto p = gain_problem(g)) fail("settling_time", "no valid design: " + p->message);
+  if (!(g.kp > 5 * d)) {
+    const std::string need = "the disturbance bound |d|max = " + number(d) +
+                             " N m needs kp > 5 |d|max = " + number(5 * d) +
+                             " N m (room for 2 |d|max < ki xi_max < kp - |d|max)";
+    if (s.pd) fail("pd", need + ", but pd.kp = " + number(g.kp) + " N m");
+    fail("settling_time", need + ", but the settling time " + number(s.settling_time) +
+                              " s gives kp = " + number(g.kp) + " N m; ask for a settling time below " +
+                              number(s.settling_time * std::sqrt(g.kp / (5 * d))) + " s");
+  }
+  if (const auto p = gain_problem(g)) fail(s.pd ? "pd" : "settling_time", "no valid design: " + p->message);
   out.inertia_bound = *inertia_bound_formula(g);
   out.ki_max = ki_max_closed_form(g.kp, g.kd, g.a, g.b, s.principal_moments[1]);
   out.ki_max_bisection = ki_max_bisection(g.kp, g.kd, g.a, g.b, s.principal_moments[1]);
@@ -114,6 +122,14 @@ Design design_gains(const DesignSpec& s) {
   out.fastest_rate = sp.fastest;
   out.integral_torque = g.ki * g.xi_max;
   out.peak_torque_bound = peak_torque_bound(s, g);
+  out.settling_time = s.settling_time > 0 ? s.settling_time : sp.slowest_tau * std::log(std::numbers::pi / band);
+  if (s.pd) {  // the PD part is fixed: no settling time to trade
+    out.torque_limited_settling = std::numeric_limits<double>::quiet_NaN();
+    if (out.peak_torque_bound > s.torque_limit)
+      out.warnings.push_back("the peak torque bound " + number(out.peak_torque_bound) + " N m exceeds the limit " +
+                             number(s.torque_limit) + " N m: the torque saturates at large errors");
+    return out;
+  }
   // The bound grows with ω_n: bisect for the ω_n at which it meets the limit.
   double lo = 0, hi = wn;
   while (peak_torque_bound(s, recipe(s, hi, d)) < s.torque_limit && hi < 1e6 * wn) hi *= 2;

@@ -18,7 +18,7 @@ DesignCheck check_design(const Design& design, const DesignSpec& spec, long runs
   c.cases.max_disturbance = spec.disturbance;
   IntegratorOptions& o = c.integrator;
   o.method = Method::rk4;
-  o.duration = kCheckSettlingTimes * spec.settling_time;
+  o.duration = kCheckSettlingTimes * design.settling_time;
   o.output_step = o.duration / 1000;  // the settling time's resolution
   // RK4 at h |λ|max = 0.1 (its stability limit is 2.8; error ~ (h|λ|)⁴ / 120 per step).
   o.step = std::min(0.1 / design.fastest_rate, o.output_step);
@@ -29,7 +29,7 @@ DesignCheck check_design(const Design& design, const DesignSpec& spec, long runs
   const std::vector<MonteCarloSample> samples = monte_carlo(base, design.law, o, spec.settling, c.cases, progress);
   c.stats = statistics(samples);
   c.settled_in_time = std::count_if(samples.begin(), samples.end(), [&](const MonteCarloSample& m) {
-    return m.metrics.converged() && *m.metrics.settling_time <= spec.settling_time;
+    return m.metrics.converged() && *m.metrics.settling_time <= design.settling_time;
   });
   c.passed = double(c.stats.converged) >= 0.99 * double(runs) && c.stats.error_max_deg < spec.settling.angle_deg / 100;
   return c;

@@ -6,6 +6,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
+
 namespace kanedyn::attitude {
 namespace {
 
@@ -27,7 +29,7 @@ class DesignReader {
                   "torque_limit, settling_time)");
     io::check_keys(n,
                    {"principal_moments", "largest_moment", "disturbance", "torque_limit", "settling_time", "margin",
-                    "damping", "filter_ratio", "rates", "settling"},
+                    "damping", "filter_ratio", "rates", "settling", "pd"},
                    "the design section", file_);
     DesignSpec s;
     s.file = file_;
@@ -51,7 +53,24 @@ class DesignReader {
     s.where["principal_moments"] = at(n["principal_moments"] ? n["principal_moments"] : n["largest_moment"]);
     s.disturbance = nonnegative(required(n, "disturbance"), "disturbance (N m, bound per axis)");
     s.torque_limit = positive(required(n, "torque_limit"), "torque_limit (N m per axis)");
-    s.settling_time = positive(required(n, "settling_time"), "settling_time (s)");
+    if (const YAML::Node& pd = n["pd"]) {
+      io::check_keys(pd, {"kp", "kd", "a", "b"}, "pd (the PD part to keep)", file_);
+      std::array<double, 4> v{};
+      const char* names[] = {"kp", "kd", "a", "b"};
+      for (int i = 0; i < 4; ++i) {
+        if (!pd[names[i]])
+          throw Error(at(pd), std::string("pd is missing gain '") + names[i] + "' (needs kp, kd, a, b)");
+        v[static_cast<std::size_t>(i)] = positive(pd[names[i]], std::string("pd.") + names[i]);
+      }
+      s.pd = VelocityFreePd{v[0], v[1], v[2], v[3]};
+      s.where["pd"] = at(pd);
+      for (const char* key : {"damping", "filter_ratio"})
+        if (n[key])
+          throw Error(at(n[key]), std::string(key) + " shapes the recipe's PD part; it has no effect with 'pd'");
+      if (n["settling_time"]) s.settling_time = positive(n["settling_time"], "settling_time (s)");
+    } else {
+      s.settling_time = positive(required(n, "settling_time"), "settling_time (s)");
+    }
     if (n["margin"]) {
       s.margin = positive(n["margin"], "margin (largest moment / J_max)");
       if (!(s.margin < 1))
@@ -65,7 +84,8 @@ class DesignReader {
       if (st["angle_deg"]) s.settling.angle_deg = positive(st["angle_deg"], "settling.angle_deg");
       if (st["rate"]) s.settling.rate = positive(st["rate"], "settling.rate (rad/s)");
     }
-    for (const char* key : {"disturbance", "torque_limit", "settling_time"}) s.where[key] = at(n[key]);
+    for (const char* key : {"disturbance", "torque_limit", "settling_time"})
+      if (n[key]) s.where[key] = at(n[key]);
     return s;
   }
 

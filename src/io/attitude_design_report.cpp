@@ -1,5 +1,6 @@
 #include "kanedyn/io/attitude_design_report.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -27,7 +28,8 @@ json design_json(const attitude::DesignSpec& s, const attitude::Design& d,
        {{"principal_moments", {s.principal_moments[0], s.principal_moments[1]}},
         {"disturbance", s.disturbance},
         {"torque_limit", s.torque_limit},
-        {"settling_time", s.settling_time},
+        {"settling_time", s.settling_time > 0 ? json(s.settling_time) : json(nullptr)},
+        {"pd", s.pd ? json{{"kp", s.pd->kp}, {"kd", s.pd->kd}, {"a", s.pd->a}, {"b", s.pd->b}} : json(nullptr)},
         {"margin", s.margin},
         {"damping", s.damping},
         {"filter_ratio", s.filter_ratio},
@@ -45,7 +47,9 @@ json design_json(const attitude::DesignSpec& s, const attitude::Design& d,
       {"integral_torque", d.integral_torque},
       {"proportional_room", d.law.kp - d.disturbance_norm},
       {"peak_torque_bound", d.peak_torque_bound},
-      {"torque_limited_settling_time", d.torque_limited_settling},
+      {"torque_limited_settling_time",
+       std::isfinite(d.torque_limited_settling) ? json(d.torque_limited_settling) : json(nullptr)},
+      {"settling_time", d.settling_time},
       {"warnings", d.warnings},
       {"check", nullptr},
   };
@@ -73,13 +77,15 @@ void print_design(std::ostream& os, const attitude::DesignSpec& s, const attitud
   os << "Design: " << (s.name.empty() ? s.file : s.name) << "\n"
      << "  spec: principal moments in [" << g6(s.principal_moments[0]) << ", " << g6(s.principal_moments[1])
      << "] kg m^2, |d_i| <= " << g6(s.disturbance) << " N m, |u_i| <= " << g6(s.torque_limit) << " N m, settling "
-     << g6(s.settling_time) << " s to " << s.settling.angle_deg << " deg, margin " << g6(s.margin)
-     << " (largest moment / J_max)\n\n"
+     << g6(d.settling_time) << " s to " << s.settling.angle_deg << " deg"
+     << (s.settling_time > 0 ? "" : " (estimated: ln(pi / band) slowest time constants)") << ", margin " << g6(s.margin)
+     << " (largest moment / J_max)" << (s.pd ? "; PD part given" : "") << "\n\n"
      << "  - {name: design, type: velocity-free-pi-bounded, kp: " << g6(g.kp) << ", kd: " << g6(g.kd)
-     << ", ki: " << g6(g.ki) << ", a: " << g6(g.a) << ", b: " << g6(g.b) << ", xi_max: " << g6(g.xi_max) << "}\n\n"
-     << "  natural frequency omega_n        " << g6(d.omega_n) << " rad/s (damping " << s.damping
-     << ", filter a = " << s.filter_ratio << " omega_n, b = a)\n"
-     << "  inertia bound J_max              " << g6(d.inertia_bound)
+     << ", ki: " << g6(g.ki) << ", a: " << g6(g.a) << ", b: " << g6(g.b) << ", xi_max: " << g6(g.xi_max) << "}\n\n";
+  if (!s.pd)
+    os << "  natural frequency omega_n        " << g6(d.omega_n) << " rad/s (damping " << s.damping
+       << ", filter a = " << s.filter_ratio << " omega_n, b = a)\n";
+  os << "  inertia bound J_max              " << g6(d.inertia_bound)
      << " kg m^2; largest moment / J_max = " << g6(s.principal_moments[1] / d.inertia_bound) << "\n"
      << "  ki_max at the largest moment     " << g6(d.ki_max) << " (closed form), " << g6(d.ki_max_bisection)
      << " (eigenvalue bisection); ki = " << g6(g.ki) << "\n"
@@ -87,8 +93,10 @@ void print_design(std::ostream& os, const attitude::DesignSpec& s, const attitud
      << g6(d.slowest_at) << " kg m^2)\n"
      << "  integral torque ki xi_max        " << g6(d.integral_torque) << " N m, within (2|d|max, kp - |d|max) = ("
      << g6(2 * d.disturbance_norm) << ", " << g6(g.kp - d.disturbance_norm) << ")\n"
-     << "  peak torque bound                " << g6(d.peak_torque_bound) << " N m (limit " << g6(s.torque_limit)
-     << "); within the limit from settling time " << g6(d.torque_limited_settling) << " s\n";
+     << "  peak torque bound                " << g6(d.peak_torque_bound) << " N m (limit " << g6(s.torque_limit) << ")";
+  if (std::isfinite(d.torque_limited_settling))
+    os << "; within the limit from settling time " << g6(d.torque_limited_settling) << " s";
+  os << "\n";
   for (const auto& w : d.warnings) os << "  warning: " << w << "\n";
   if (!check) return;
   const attitude::MonteCarloStats& st = check->stats;
@@ -96,7 +104,7 @@ void print_design(std::ostream& os, const attitude::DesignSpec& s, const attitud
      << g6(check->integrator.duration) << " s of RK4 at " << g6(check->integrator.step)
      << " s, saturation at the torque limit\n"
      << "  settled                          " << st.converged << "/" << st.runs << " (" << check->settled_in_time
-     << " within " << g6(s.settling_time) << " s)\n"
+     << " within " << g6(d.settling_time) << " s)\n"
      << "  settling mean / max              " << (st.settling_mean ? g6(*st.settling_mean) : "-") << " / "
      << (st.settling_max ? g6(*st.settling_max) : "-") << " s\n"
      << "  steady error max (settled)       " << g6(st.error_max_deg) << " deg\n"

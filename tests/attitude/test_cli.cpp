@@ -199,3 +199,19 @@ TEST(AttitudeCli, SampledScenarioAndTheBoundedIntegratorWarning) {
   EXPECT_NE(table.out.find("sampled at 10 Hz"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("sampled loop (ZOH)"), std::string::npos) << table.out;
 }
+
+TEST(AttitudeCli, DesignKeepingThePdPartReproducesTheExamplesKiMax) {
+  // kp = 1, kd = 10, a = b = 1 at λ = 20.7: ki_max = 0.133215 (closed form by hand in
+  // test_design.cpp), and the command's bisection agrees; the check passes at margin 0.9.
+  const Result r = run("attitude design " + std::string(KANEDYN_SOURCE_DIR) +
+                       "/examples/attitude/design_pd.yaml --json --monte-carlo 4");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["ki_max"].get<double>(), 0.133215, 1e-6);
+  EXPECT_NEAR(j["ki_max_bisection"].get<double>(), j["ki_max"].get<double>(), 1e-9);
+  EXPECT_EQ(j["gains"]["kp"], 1);
+  EXPECT_EQ(j["gains"]["kd"], 10);
+  EXPECT_NEAR(j["margin"].get<double>(), 0.9, 1e-9);
+  EXPECT_LT(j["gains"]["ki"].get<double>(), j["ki_max"].get<double>());
+  EXPECT_EQ(j["check"]["passed"], true);
+}

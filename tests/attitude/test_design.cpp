@@ -113,4 +113,9 @@ TEST(Design, SpecificationErrorsAreLocated) {
          "spec.yaml:6:18:", "ask for a settling time below");
   expect("  principal_moments: [10, 46.8]\n  disturbance: 0.005\n  torque_limit: 0.004\n  settling_time: 1500\n",
          "spec.yaml:5:17:", "must exceed the disturbance bound");
+  // A PD part given: its kp must leave room for the disturbance; recipe-only keys are refused.
+  const std::string pd = "  principal_moments: [10, 20.7]\n  disturbance: 0.05\n  torque_limit: 1\n";
+  expect(pd + "  pd: {kp: 0.2, kd: 10, a: 1, b: 1}\n", "spec.yaml:6:7:", "pd.kp = 0.2");
+  expect(pd + "  pd: {kp: 1, kd: 10, a: 1}\n", "spec.yaml:6:7:", "missing gain 'b'");
+  expect(pd + "  pd: {kp: 1, kd: 10, a: 1, b: 1}\n  damping: 0.5\n", "spec.yaml:7:12:", "no effect with 'pd'");
 }

@@ -13,6 +13,7 @@
 #include <array>
 #include <iosfwd>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,14 @@ struct DesignSpec {
   std::array<double, 2> principal_moments{0, 0};  // [lo, hi], kg m²: hi is the largest principal moment
   double disturbance = 0;                         // bound per axis of a constant disturbance, N m
   double torque_limit = 0;                        // per axis, N m
-  double settling_time = 0;                       // s, wanted (to the settling band)
-  double margin = 0.9;                            // hi = margin × J_max
-  double damping = 0.7;                           // ζ of the PD part at hi
-  double filter_ratio = 5;                        // a / ω_n: the filter's bandwidth over the loop's
-  double max_rate = 0.05;                         // bound per axis of the initial rate, rad/s
+  double settling_time = 0;                       // s, wanted (to the settling band); 0 with `pd`: estimated
+  // A PD part the engineer keeps (kp, kd, a, b): then only ki and xi_max are chosen, and
+  // settling_time, damping and filter_ratio do not enter the gains.
+  std::optional<VelocityFreePd> pd;
+  double margin = 0.9;      // hi = margin × J_max
+  double damping = 0.7;     // ζ of the PD part at hi
+  double filter_ratio = 5;  // a / ω_n: the filter's bandwidth over the loop's
+  double max_rate = 0.05;   // bound per axis of the initial rate, rad/s
   SettlingThreshold settling;
   std::map<std::string, Location> where;  // key → where the design file gave it (empty: no file)
 };
@@ -52,6 +56,7 @@ struct Design {
   double integral_torque;          // ki xi_max, N m
   double peak_torque_bound;        // N m (docs: Lyapunov bound of the PD part plus ki xi_max)
   double torque_limited_settling;  // s, the shortest settling time whose peak torque bound is the limit
+  double settling_time;            // s, the spec's, or with `pd` and none given ln(π / band) × the slowest τ
   std::vector<std::string> warnings;
 };
 // Throws kanedyn::Error when no design meets the spec, located at the key that decides it when the
