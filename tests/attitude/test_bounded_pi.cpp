@@ -7,6 +7,8 @@
 #include "kanedyn/attitude/monte_carlo.hpp"
 #include "kanedyn/attitude/simulate.hpp"
 
+#include "example_laws.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,10 +17,11 @@ using namespace kanedyn::attitude;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
+using example::kBounded;
+using example::kPi;
+using example::kShape;
+
 namespace {
-const VelocityFreePi kPi{1, 10, 0.05, 1, 1};
-const VelocityFreePiBounded kBounded{1, 10, 0.05, 1, 1, 2};
-const Matrix3d kShape = (Matrix3d() << 20, 1.2, 0.9, 1.2, 17, 1.4, 0.9, 1.4, 15).finished();
 
 double max_xi_norm(const Trajectory& run) {
   double m = 0;
