@@ -81,8 +81,9 @@ void run_attitude(const AttitudeOptions& o) {
       auto samples = attitude::monte_carlo(sc.plant, c.law, io, sc.settling, spec, &std::cerr);
       reports.push_back({c.name, c.law, samples, attitude::statistics(samples)});
     }
-    if (o.json) std::cout << io::monte_carlo_json(spec, reports, sc.integrator.sampling).dump(2) << "\n";
-    else io::print_monte_carlo(std::cout, spec, reports, sc.integrator.sampling);
+    const io::MonteCarloConditions conditions{sc.integrator.sampling, sc.plant.torque_limit_B};
+    if (o.json) std::cout << io::monte_carlo_json(spec, reports, conditions).dump(2) << "\n";
+    else io::print_monte_carlo(std::cout, spec, reports, conditions);
     if (!o.plot.empty()) io::plot_monte_carlo(o.plot, reports);
     // The page shows the scenario's own runs beside the scatter of the cases.
     if (!o.html.empty()) io::write_view_page(o.html, io::attitude_view(sc, run_studies(sc), &spec, &reports));

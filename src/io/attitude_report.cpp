@@ -62,6 +62,10 @@ json sampling_json(const attitude::Sampling& s) {
   if (!s.sampled()) return nullptr;
   return {{"rate", s.rate}, {"noise_arcsec", s.noise * kArcsec}, {"seed", s.seed}};
 }
+std::string limit_text(const Eigen::Vector3d& l) {  // one number when the axes agree
+  if (l.minCoeff() == l.maxCoeff()) return fixed(l[0], 6);
+  return "(" + fixed(l[0], 6) + ", " + fixed(l[1], 6) + ", " + fixed(l[2], 6) + ")";
+}
 std::string method_text(const IntegratorOptions& o) {
   std::ostringstream os;
   if (o.method == Method::rk4) os << "RK4, step " << o.step << " s";
@@ -232,7 +236,7 @@ void plot_studies(const std::string& path, const Scenario& sc, const std::vector
 }
 
 json monte_carlo_json(const MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports,
-                      const attitude::Sampling& sampling) {
+                      const MonteCarloConditions& conditions) {
   json laws = json::array();
   for (const auto& r : reports) {
     const MonteCarloStats& s = r.stats;
@@ -263,17 +267,24 @@ json monte_carlo_json(const MonteCarloSpec& spec, const std::vector<MonteCarloRe
             {"principal_moments", {spec.principal_moments[0], spec.principal_moments[1]}},
             {"max_rate", spec.max_rate},
             {"max_disturbance", spec.max_disturbance},
-            {"sampling", sampling_json(sampling)},
+            {"sampling", sampling_json(conditions.sampling)},
+            {"torque_limit", conditions.torque_limit_B
+                                 ? json{(*conditions.torque_limit_B)[0], (*conditions.torque_limit_B)[1],
+                                        (*conditions.torque_limit_B)[2]}
+                                 : json(nullptr)},
             {"controllers", laws}}}};
 }
 
 void print_monte_carlo(std::ostream& os, const MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports,
-                       const attitude::Sampling& sampling) {
+                       const MonteCarloConditions& conditions) {
   os << "Monte Carlo: " << spec.runs << " runs, seed " << spec.seed << "; principal moments uniform in ["
      << spec.principal_moments[0] << ", " << spec.principal_moments[1]
      << "] kg m^2 with random axes; attitude uniform on SO(3); "
      << "rates uniform in +-" << spec.max_rate << " rad/s; constant disturbance uniform in +-" << spec.max_disturbance
-     << " N m per axis; " << sampling_text(sampling) << "\n\n";
+     << " N m per axis; " << sampling_text(conditions.sampling) << "; torque "
+     << (conditions.torque_limit_B ? "saturated at +-" + limit_text(*conditions.torque_limit_B) + " N m"
+                                   : std::string("unsaturated"))
+     << "\n\n";
   os << std::left << std::setw(12) << "controller" << std::right << std::setw(11) << "converged" << std::setw(12)
      << "J_max" << std::setw(12) << "violations" << std::setw(16) << "err mean [deg]" << std::setw(15)
      << "err p95 [deg]" << std::setw(15) << "err max [deg]" << std::setw(15) << "settle mean" << std::setw(14)

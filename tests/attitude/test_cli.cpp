@@ -197,6 +197,17 @@ TEST(AttitudeCli, SampledScenarioAndTheBoundedIntegratorWarning) {
   EXPECT_GT(s["noise_rms_deg"].get<double>(), 0);
   const Result table = run("attitude " + f);
   EXPECT_NE(table.out.find("sampled at 10 Hz"), std::string::npos) << table.out;
+  // The Monte Carlo reports the sampling, the noise, the saturation and the unwinding.
+  const std::string g = write("sampled_mc.yaml", slurp(f) + "  saturation: 0.5\n");
+  const Result mc = run("attitude " + g + " --monte-carlo 2 --json");
+  ASSERT_EQ(mc.code, 0) << mc.err;
+  const auto m = nlohmann::json::parse(mc.out)["monte_carlo"];
+  EXPECT_EQ(m["sampling"]["rate"], 10);
+  EXPECT_EQ(m["torque_limit"], nlohmann::json({0.5, 0.5, 0.5}));
+  EXPECT_TRUE(m["controllers"][0]["unwinding"].contains("unwound"));
+  const Result mc_table = run("attitude " + g + " --monte-carlo 2");
+  EXPECT_NE(mc_table.out.find("saturated at +-0.5 N m"), std::string::npos) << mc_table.out;
+  EXPECT_NE(mc_table.out.find("attitude noise 5 arcsec"), std::string::npos) << mc_table.out;
   EXPECT_NE(table.out.find("sampled loop (ZOH)"), std::string::npos) << table.out;
 }
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,11 +29,16 @@ void write_csv(const std::string& path, const std::vector<attitude::Study>& stud
 void plot_studies(const std::string& path, const attitude::Scenario& scenario,
                   const std::vector<attitude::Study>& studies);
 
-// `sampling`: how the cases' controllers were sampled (reported beside the ranges).
+// How the cases ran beyond their ranges (reported beside them): the controller's sampling and
+// sensor noise, and the torque limit (none: unsaturated).
+struct MonteCarloConditions {
+  attitude::Sampling sampling = {};
+  std::optional<Eigen::Vector3d> torque_limit_B = std::nullopt;
+};
 nlohmann::json monte_carlo_json(const attitude::MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports,
-                                const attitude::Sampling& sampling = {});
+                                const MonteCarloConditions& conditions = {});
 void print_monte_carlo(std::ostream& os, const attitude::MonteCarloSpec& spec,
-                       const std::vector<MonteCarloReport>& reports, const attitude::Sampling& sampling = {});
+                       const std::vector<MonteCarloReport>& reports, const MonteCarloConditions& conditions = {});
 // Histogram of the final error, and final error against λ_max(J) with J_max marked.
 void plot_monte_carlo(const std::string& path, const std::vector<MonteCarloReport>& reports);
 
