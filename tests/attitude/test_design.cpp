@@ -113,6 +113,13 @@ TEST(Design, SpecificationErrorsAreLocated) {
          "spec.yaml:6:18:", "ask for a settling time below");
   expect("  principal_moments: [10, 46.8]\n  disturbance: 0.005\n  torque_limit: 0.004\n  settling_time: 1500\n",
          "spec.yaml:5:17:", "must exceed the disturbance bound");
+  // The largest moment alone: the range looked at is the decade below it.
+  const DesignSpec l = load_design_spec_from_string(
+      "kanedyn: 1\ndesign:\n  largest_moment: 46.8\n  disturbance: 0.005\n  torque_limit: 1\n  settling_time: 1500\n",
+      "spec.yaml");
+  EXPECT_DOUBLE_EQ(l.principal_moments[0], 4.68);
+  EXPECT_DOUBLE_EQ(l.principal_moments[1], 46.8);
+  expect(good + "  largest_moment: 46.8\n", "spec.yaml:7:19:", "not both");
   // A PD part given: its kp must leave room for the disturbance; recipe-only keys are refused.
   const std::string pd = "  principal_moments: [10, 20.7]\n  disturbance: 0.05\n  torque_limit: 1\n";
   expect(pd + "  pd: {kp: 0.2, kd: 10, a: 1, b: 1}\n", "spec.yaml:6:7:", "pd.kp = 0.2");
