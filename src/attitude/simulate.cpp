@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace kanedyn::attitude {
@@ -59,8 +60,16 @@ Trajectory run(const Plant& plant, const Law& law, const StateVector& s0, const 
       e -= unit * unit.dot(e);
     }
   };
+  // The torque of the last right-hand side and where it was evaluated: rk4 evaluates the slope at
+  // each accepted state just before the observer sees it, so the observer need not evaluate again.
+  struct {
+    double t = std::numeric_limits<double>::quiet_NaN();
+    StateVector y;
+    Eigen::Vector3d u_B;
+  } last;
   settings.observer = [&](double t, const double* y) {
-    const Eigen::Vector3d u = evaluation(t, Eigen::Map<const StateVector>(y)).u_B;
+    const Eigen::Map<const StateVector> s(y);
+    const Eigen::Vector3d u = t == last.t && s == last.y ? last.u_B : evaluation(t, s).u_B;
     out.peak_torque = std::max(out.peak_torque, u.cwiseAbs().maxCoeff());
     out.effort += 0.5 * (u_prev + u.norm()) * (t - t_prev);
     u_prev = u.norm();
@@ -69,8 +78,12 @@ Trajectory run(const Plant& plant, const Law& law, const StateVector& s0, const 
   const auto integrator = integrate::make_integrator(settings, StateVector::RowsAtCompileTime,
                                                      [&](double t, const double* y, double* rate) {
                                                        ++out.rhs_evaluations;
+                                                       last.t = t;
+                                                       last.y = Eigen::Map<const StateVector>(y);
+                                                       const Evaluation e = evaluation(t, last.y);
+                                                       last.u_B = e.u_B;
                                                        Eigen::Map<StateVector> ydot(rate);
-                                                       ydot = evaluation(t, Eigen::Map<const StateVector>(y)).rate;
+                                                       ydot = e.rate;
                                                      },
                                                      {});
 
