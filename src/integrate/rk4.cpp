@@ -13,8 +13,6 @@ namespace kanedyn::integrate {
 
 namespace {
 
-using Eigen::Index;
-
 bool crossed(double before, double after, int direction) {
   const bool rise = before < 0 && after >= 0, fall = before > 0 && after <= 0;
   return direction > 0 ? rise : direction < 0 ? fall : rise || fall;
@@ -89,21 +87,16 @@ class Rk4 final : public Integrator {
   }
 
   // One RK4 step from (t_, y_) of length h (k1_ its slope), then the post-step hook on the result.
-  // Plain loops over the few states of a typical model: Eigen's dynamic-size expressions cost
-  // more in set-up than in arithmetic here.
   void step(double h, Eigen::VectorXd& out) {
-    const double t = t_, *y = y_.data(), *k1 = k1_.data(), *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data();
-    double* x = tmp_.data();
-    const Index n = y_.size();
-    for (Index i = 0; i < n; ++i) x[i] = y[i] + 0.5 * h * k1[i];
-    f_(t + 0.5 * h, x, k2_.data());
-    for (Index i = 0; i < n; ++i) x[i] = y[i] + 0.5 * h * k2[i];
-    f_(t + 0.5 * h, x, k3_.data());
-    for (Index i = 0; i < n; ++i) x[i] = y[i] + h * k3[i];
-    f_(t + h, x, k4_.data());
-    double* o = out.data();
-    for (Index i = 0; i < n; ++i) o[i] = y[i] + (h / 6) * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    if (s_.post_step) s_.post_step(t + h, o, nullptr);
+    const double t = t_;
+    tmp_ = y_ + 0.5 * h * k1_;
+    f_(t + 0.5 * h, tmp_.data(), k2_.data());
+    tmp_ = y_ + 0.5 * h * k2_;
+    f_(t + 0.5 * h, tmp_.data(), k3_.data());
+    tmp_ = y_ + h * k3_;
+    f_(t + h, tmp_.data(), k4_.data());
+    out = y_ + (h / 6) * (k1_ + 2 * k2_ + 2 * k3_ + k4_);
+    if (s_.post_step) s_.post_step(t + h, out.data(), nullptr);
   }
 
   // Earliest crossing within (t_, t_ + h]: bisection on the length of a single RK4 step from
