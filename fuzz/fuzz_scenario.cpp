@@ -1,5 +1,6 @@
 // libFuzzer target: an attitude scenario file through its loader.
 #include "kanedyn/attitude/scenario.hpp"
+#include "kanedyn/io/attitude_readers.hpp"
 #include "kanedyn/error.hpp"
 
 #include <cstddef>
@@ -8,7 +9,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    (void)kanedyn::attitude::load_scenario_from_string(std::string(reinterpret_cast<const char*>(data), size),
+    (void)kanedyn::io::load_scenario_from_string(std::string(reinterpret_cast<const char*>(data), size),
                                                        "fuzz.yaml");
   } catch (const kanedyn::Error&) {
   }

@@ -4,6 +4,7 @@
 #include "kanedyn/attitude/scenario.hpp"
 #include "kanedyn/attitude/study.hpp"
 #include "kanedyn/io/attitude_design_report.hpp"
+#include "kanedyn/io/attitude_readers.hpp"
 #include "kanedyn/io/attitude_report.hpp"
 #include "kanedyn/io/html_report.hpp"
 #include "kanedyn/io/plot.hpp"
@@ -62,7 +63,7 @@ void run_attitude(const AttitudeOptions& o) {
   if (o.monte_carlo < 0 || o.monte_carlo > kMaxMonteCarloRuns)
     throw Error("--monte-carlo " + std::to_string(o.monte_carlo) + ": expected 1 to " +
                 std::to_string(kMaxMonteCarloRuns) + " runs per controller (the limit of docs/reliability.md)");
-  const attitude::Scenario sc = attitude::load_scenario(o.scenario);
+  const attitude::Scenario sc = io::load_scenario(o.scenario);
   if (o.monte_carlo > 0) {
     if (!o.csv.empty()) throw Error("--csv writes time histories of single runs; omit it with --monte-carlo");
     attitude::MonteCarloSpec spec = sc.monte_carlo;
@@ -104,7 +105,7 @@ struct DesignOptions {
 };
 
 void run_design(const DesignOptions& o) {
-  const attitude::DesignSpec spec = attitude::load_design_spec(o.spec);
+  const attitude::DesignSpec spec = io::load_design_spec(o.spec);
   const attitude::Design design = attitude::design_gains(spec);
   if (o.json)  // the text report lists them itself
     for (const auto& w : design.warnings) std::cerr << "kanedyn: warning: " << w << "\n";

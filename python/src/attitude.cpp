@@ -5,6 +5,7 @@
 
 #include "kanedyn/attitude/closed_loop.hpp"
 #include "kanedyn/attitude/study.hpp"
+#include "kanedyn/io/attitude_readers.hpp"
 #include "kanedyn/io/attitude_report.hpp"
 
 #include <pybind11/eigen.h>
@@ -19,7 +20,7 @@ namespace kanedyn::python {
 
 namespace {
 attitude::Scenario scenario_of(const std::string& source, bool is_text, const std::string& name) {
-  return is_text ? attitude::load_scenario_from_string(source, name) : attitude::load_scenario(source);
+  return is_text ? io::load_scenario_from_string(source, name) : io::load_scenario(source);
 }
 
 // Each sample as a row [t, η, ε (3), ω_NB_B (3), x (3), ξ (3), u_B (3)].

@@ -2,8 +2,8 @@
 // definitions, frames, points, particles, bodies, constraints and the state.
 #include "model_reader.hpp"
 
-#include "kanedyn/io/suggest.hpp"
 #include "kanedyn/model/validate.hpp"
+#include "kanedyn/suggest.hpp"
 
 #include <Eigen/Core>
 

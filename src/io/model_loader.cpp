@@ -2,7 +2,7 @@
 // model_reader.hpp), --set overrides, and the entry points.
 #include "kanedyn/io/model_loader.hpp"
 
-#include "kanedyn/io/suggest.hpp"
+#include "kanedyn/suggest.hpp"
 #include "model_reader.hpp"
 
 #include <cfloat>
@@ -88,13 +88,10 @@ Description ModelReader::load(const YAML::Node& root) {
 
 model::Description load_model_from_string(const std::string& yaml, const std::string& name_for_errors,
                                           const Overrides& overrides) {
-  const YAML::Node root = parse_yaml(yaml, name_for_errors);
-  try {
-    return detail::ModelReader(name_for_errors, overrides).load(root);
-  } catch (const YAML::Exception& e) {
-    // Type mismatches (a list where a name was expected, ...) surface from yaml-cpp's conversions.
-    throw Error(Location{name_for_errors, e.mark.line + 1, e.mark.column + 1}, "unexpected YAML structure: " + e.msg);
-  }
+  model::Description d;
+  read_document(yaml, name_for_errors,
+                [&](const YAML::Node& root) { d = detail::ModelReader(name_for_errors, overrides).load(root); });
+  return d;
 }
 
 model::Description load_model(const std::string& path, const Overrides& overrides) {

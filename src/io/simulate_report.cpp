@@ -2,7 +2,7 @@
 #include "kanedyn/model/description.hpp"
 
 #include "kanedyn/io/plot.hpp"
-#include "kanedyn/io/suggest.hpp"
+#include "kanedyn/suggest.hpp"
 
 #include <iomanip>
 

@@ -1,8 +1,8 @@
 // The simulate: section of a model file: duration and output, integrator, contacts and events.
 #include "model_reader.hpp"
 
-#include "kanedyn/io/suggest.hpp"
 #include "kanedyn/model/validate.hpp"
+#include "kanedyn/suggest.hpp"
 
 #include <iomanip>
 #include <sstream>

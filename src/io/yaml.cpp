@@ -1,7 +1,7 @@
 #include "kanedyn/io/yaml.hpp"
 #include "kanedyn/model/description.hpp"
 
-#include "kanedyn/io/suggest.hpp"
+#include "kanedyn/suggest.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -87,6 +87,16 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
       first = end + 1;
     }
     throw Error(Location{file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
+  }
+}
+
+void read_document(const std::string& text, const std::string& file,
+                   const std::function<void(const YAML::Node& root)>& read) {
+  const YAML::Node root = parse_yaml(text, file);
+  try {
+    read(root);
+  } catch (const YAML::Exception& e) {
+    throw Error(Location{file, e.mark.line + 1, e.mark.column + 1}, "unexpected YAML structure: " + e.msg);
   }
 }
 

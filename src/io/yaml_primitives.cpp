@@ -3,8 +3,8 @@
 // yaml.cpp.)
 #include "model_reader.hpp"
 
-#include "kanedyn/io/suggest.hpp"
 #include "kanedyn/io/yaml.hpp"
+#include "kanedyn/suggest.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -88,7 +88,7 @@ std::array<double, 3> ModelReader::unit_axis(const YAML::Node& node, const std::
 
 std::string ModelReader::known_name(const YAML::Node& node, const std::vector<std::string>& names,
                                     const std::string& kind, const std::string& what) {
-  return io::known_name(node.as<std::string>(), names, kind, what, at(node));
+  return kanedyn::known_name(node.as<std::string>(), names, kind, what, at(node));
 }
 
 void ModelReader::add_symbol(const YAML::Node& where, const std::string& name, const GiNaC::ex& value, Kind kind,

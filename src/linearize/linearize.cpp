@@ -3,7 +3,7 @@
 #include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/kane/constraints.hpp"
 #include "kanedyn/model/description.hpp"
-#include "kanedyn/symbolic/symbols.hpp"
+#include "kanedyn/suggest.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -201,11 +201,8 @@ LinearModel linearize(const dynamics::Equations& eq, const Linearization& lin, L
   for (const auto& name : selection.inputs) {
     const auto it = std::find(d.parameter_names.begin(), d.parameter_names.end(), name);
     if (it == d.parameter_names.end())
-      throw Error(
-          Location{d.file, 0, 0}, "linearize: input '" + name + "' is not a parameter" + [&] {
-            const std::string n = symbolic::nearest_of(name, d.parameter_names);
-            return n.empty() ? std::string() : "; did you mean '" + n + "'?";
-          }());
+      throw Error(Location{d.file, 0, 0},
+                  "linearize: input '" + name + "' is not a parameter" + did_you_mean(name, d.parameter_names));
     input_cols.push_back(ny + static_cast<std::size_t>(it - d.parameter_names.begin()));
     out.inputs.push_back(name);
   }
@@ -289,8 +286,7 @@ kane::State with_value(const kane::System& s, kane::KinematicsWorkspace& ws, kan
     std::vector<std::string> all = d.parameter_names;
     all.insert(all.end(), d.coordinate_names.begin(), d.coordinate_names.end());
     all.insert(all.end(), d.speed_names.begin(), d.speed_names.end());
-    const std::string n = symbolic::nearest_of(name, all);
-    throw Error(option + ": unknown name '" + name + "'" + (n.empty() ? "" : "; did you mean '" + n + "'?") +
+    throw Error(option + ": unknown name '" + name + "'" + did_you_mean(name, all) +
                 " (expected a parameter, an independent coordinate or an independent speed)");
   }
   if (!solved.empty()) kane::solve_configuration(s, ws, st, solved);

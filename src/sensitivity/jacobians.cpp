@@ -1,8 +1,8 @@
 #include "kanedyn/sensitivity/jacobians.hpp"
 #include "kanedyn/model/description.hpp"
 
-#include "kanedyn/io/suggest.hpp"
 #include "kanedyn/kane/constraints.hpp"
+#include "kanedyn/suggest.hpp"
 
 #include <algorithm>
 
@@ -97,8 +97,8 @@ const Variable& find_variable(const std::vector<Variable>& variables, const std:
   }
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  throw Error(context + ": unknown variable '" + name + "'" + io::did_you_mean(name, names) +
-              " (expected one of: " + list + ")");
+  throw Error(context + ": unknown variable '" + name + "'" + did_you_mean(name, names) + " (expected one of: " + list +
+              ")");
 }
 
 SensitivityWorkspace::SensitivityWorkspace(const kane::System& s, const impulse::Problem& p, const Tangents& t,

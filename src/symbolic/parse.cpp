@@ -3,6 +3,8 @@
 // must report errors by column with the nearest known name.
 #include "kanedyn/symbolic/parse.hpp"
 
+#include "kanedyn/suggest.hpp"
+
 #include <cctype>
 #include <cfloat>
 #include <cmath>
@@ -206,9 +208,9 @@ class Parser {
 
   GiNaC::ex call(const std::string& fn, std::size_t start) {
     if (!is_function_name(fn)) {
-      std::string near = nearest_of(fn, {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
-                                         "exp", "log", "sqrt", "abs"});
-      fail(start, "unknown function '" + fn + "'" + (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
+      fail(start, "unknown function '" + fn + "'" +
+                      did_you_mean(fn, {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
+                                        "exp", "log", "sqrt", "abs"}));
     }
     ++pos_;  // '('
     std::vector<GiNaC::ex> args;

@@ -1,6 +1,7 @@
 #include "kanedyn/symbolic/symbols.hpp"
 
 #include "kanedyn/error.hpp"
+#include "kanedyn/suggest.hpp"
 
 #include <algorithm>
 #include <array>
@@ -48,36 +49,11 @@ const Entry* SymbolTable::find(const std::string& name) const {
   return it == entries_.end() ? nullptr : &it->second;
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string nearest_of(const std::string& name, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_d = std::max<std::size_t>(2, name.size() / 2) + 1;
-  for (const auto& c : candidates) {
-    std::size_t d = edit_distance(name, c);
-    if (d < best_d) best_d = d, best = c;
-  }
-  return best;
-}
-
 std::string SymbolTable::nearest(const std::string& name) const {
   std::vector<std::string> names;
   for (const auto& [n, e] : entries_) names.push_back(n);
   for (const char* f : kFunctions) names.emplace_back(f);
-  return nearest_of(name, names);
+  return kanedyn::nearest_of(name, names);
 }
 
 }  // namespace kanedyn::symbolic

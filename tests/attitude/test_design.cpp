@@ -2,6 +2,7 @@
 // formula it inverts.
 #include "kanedyn/attitude/design.hpp"
 #include "kanedyn/attitude/linearization.hpp"
+#include "kanedyn/io/attitude_readers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,7 +40,7 @@ DesignSpec example_spec() {
 }
 std::string design_error(const std::string& body) {
   try {
-    design_gains(load_design_spec_from_string("kanedyn: 1\ndesign:\n" + body, "spec.yaml"));
+    design_gains(kanedyn::io::load_design_spec_from_string("kanedyn: 1\ndesign:\n" + body, "spec.yaml"));
   } catch (const kanedyn::Error& e) {
     return e.what();
   }
@@ -114,7 +115,7 @@ TEST(Design, SpecificationErrorsAreLocated) {
   expect("  principal_moments: [10, 46.8]\n  disturbance: 0.005\n  torque_limit: 0.004\n  settling_time: 1500\n",
          "spec.yaml:5:17:", "must exceed the disturbance bound");
   // The largest moment alone: the range looked at is the decade below it.
-  const DesignSpec l = load_design_spec_from_string(
+  const DesignSpec l = kanedyn::io::load_design_spec_from_string(
       "kanedyn: 1\ndesign:\n  largest_moment: 46.8\n  disturbance: 0.005\n  torque_limit: 1\n  settling_time: 1500\n",
       "spec.yaml");
   EXPECT_DOUBLE_EQ(l.principal_moments[0], 4.68);

@@ -1,6 +1,7 @@
 // Scenario files: the example loads; every kind of bad input gets file:line, the offending name
 // and what was expected.
 #include "kanedyn/attitude/scenario.hpp"
+#include "kanedyn/io/attitude_readers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,7 +24,7 @@ const std::string kGood =
 // Loads `body` (the attitude section) and returns the error message, or "" if it loaded.
 std::string error_of(const std::string& body) {
   try {
-    load_scenario_from_string(kHeader + body, "case.yaml");
+    kanedyn::io::load_scenario_from_string(kHeader + body, "case.yaml");
   } catch (const kanedyn::Error& e) {
     return e.what();
   }
@@ -43,7 +44,7 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 }  // namespace
 
 TEST(Scenario, ExampleLoads) {
-  const Scenario s = load_scenario(std::string(KANEDYN_SOURCE_DIR) + "/examples/attitude/pd_vs_pi.yaml");
+  const Scenario s = kanedyn::io::load_scenario(std::string(KANEDYN_SOURCE_DIR) + "/examples/attitude/pd_vs_pi.yaml");
   EXPECT_EQ(s.name, "PD vs PI under a constant disturbance");
   ASSERT_EQ(s.controllers.size(), 2u);
   EXPECT_EQ(s.controllers[1].name, "vfpi");
@@ -65,11 +66,11 @@ TEST(Scenario, AttitudeForms) {
       "{quaternion: [0, 0, 0.7071067811865476, 0.7071067811865476], scalar: last}",
       "{mrp: [0, 0, 0.41421356237309503]}", "{euler: {sequence: zyx, angles: [1.5707963267948966, 0, 0]}}"};
   for (const char* f : forms) {
-    const Scenario s = load_scenario_from_string(kHeader + "  initial: " + f + "\n" + rest, "forms.yaml");
+    const Scenario s = kanedyn::io::load_scenario_from_string(kHeader + "  initial: " + f + "\n" + rest, "forms.yaml");
     EXPECT_NEAR(s.q0_NB.eta, std::sqrt(0.5), 1e-15) << f;
     EXPECT_NEAR(s.q0_NB.eps.z(), std::sqrt(0.5), 1e-15) << f;
   }
-  const Scenario cv = load_scenario_from_string(kHeader + "  tolerance: 1e-8\n" + rest, "cvode.yaml");
+  const Scenario cv = kanedyn::io::load_scenario_from_string(kHeader + "  tolerance: 1e-8\n" + rest, "cvode.yaml");
   EXPECT_EQ(cv.integrator.method, Method::bdf);
 }
 
@@ -102,7 +103,7 @@ TEST(Scenario, ErrorsNameLineKeyAndExpectation) {
   EXPECT_NE(e.find("case.yaml:"), std::string::npos) << e;
   EXPECT_NE(e.find("YAML syntax"), std::string::npos) << e;
   try {
-    load_scenario("/nonexistent/x.yaml");
+    kanedyn::io::load_scenario("/nonexistent/x.yaml");
     FAIL();
   } catch (const kanedyn::Error& err) {
     EXPECT_NE(std::string(err.what()).find("/nonexistent/x.yaml"), std::string::npos);
@@ -110,8 +111,8 @@ TEST(Scenario, ErrorsNameLineKeyAndExpectation) {
 }
 
 TEST(Scenario, SamplingKeys) {
-  const Scenario s =
-      load_scenario_from_string(kHeader + kGood + "  sampling: {rate: 10, noise_arcsec: 5, seed: 4}\n", "case.yaml");
+  const Scenario s = kanedyn::io::load_scenario_from_string(
+      kHeader + kGood + "  sampling: {rate: 10, noise_arcsec: 5, seed: 4}\n", "case.yaml");
   EXPECT_EQ(s.integrator.sampling.rate, 10);
   EXPECT_NEAR(s.integrator.sampling.noise, 5 * M_PI / (180 * 3600), 1e-18);
   EXPECT_EQ(s.integrator.sampling.seed, 4u);

@@ -1,7 +1,8 @@
 // The one "did you mean" of every name look-up: its wording, when it stays silent, and that the
 // model loader, the scenario loader and the command line (--set) all phrase suggestions through it.
-#include "kanedyn/io/suggest.hpp"
+#include "kanedyn/suggest.hpp"
 #include "kanedyn/attitude/scenario.hpp"
+#include "kanedyn/io/attitude_readers.hpp"
 #include "kanedyn/io/model_loader.hpp"
 
 #include <gtest/gtest.h>
@@ -12,20 +13,20 @@ namespace kanedyn {
 namespace {
 
 TEST(Suggest, NearestNameOrNothing) {
-  EXPECT_EQ(io::did_you_mean("gravty", {"forces", "gravity", "springs"}), "; did you mean 'gravity'?");
+  EXPECT_EQ(did_you_mean("gravty", {"forces", "gravity", "springs"}), "; did you mean 'gravity'?");
   // One edit away from a short name is close; a name sharing no letters is not.
-  EXPECT_EQ(io::did_you_mean("q3", {"q1", "u1"}), "; did you mean 'q1'?");
-  EXPECT_EQ(io::did_you_mean("zzzzzz", {"gravity", "forces"}), "");
-  EXPECT_EQ(io::did_you_mean("anything", {}), "");
-  EXPECT_EQ(io::did_you_mean("q", {"q1"}, "'"), "; did you mean 'q1''?");
+  EXPECT_EQ(did_you_mean("q3", {"q1", "u1"}), "; did you mean 'q1'?");
+  EXPECT_EQ(did_you_mean("zzzzzz", {"gravity", "forces"}), "");
+  EXPECT_EQ(did_you_mean("anything", {}), "");
+  EXPECT_EQ(did_you_mean("q", {"q1"}, "'"), "; did you mean 'q1''?");
 }
 
 TEST(Suggest, KnownNameReturnsItOrThrowsAtTheLocation) {
   const std::vector<std::string> points{"O", "P1", "P2"};
   const Location where{"model.yaml", 7, 12};
-  EXPECT_EQ(io::known_name("P2", points, "point", "force", where), "P2");
+  EXPECT_EQ(kanedyn::known_name("P2", points, "point", "force", where), "P2");
   try {
-    io::known_name("P3", points, "point", "force", where);
+    kanedyn::known_name("P3", points, "point", "force", where);
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), "model.yaml:7:12: error: force: unknown point 'P3'; did you mean 'P1'?");
@@ -49,7 +50,7 @@ TEST(Suggest, EveryReaderUsesTheSameWording) {
             std::string::npos);
   const std::string scenario = "kanedyn: 1\nattitde: {}\n";
   EXPECT_NE(error_of([&] {
-              attitude::load_scenario_from_string(scenario, "s.yaml");
+              io::load_scenario_from_string(scenario, "s.yaml");
             }).find("s.yaml:2:1: error: unknown key 'attitde' in the scenario; did you mean 'attitude'?"),
             std::string::npos);
   const std::string set = error_of([&] {

@@ -4,6 +4,7 @@
 // distribution), and both readers report the same broken rule.
 #include "kanedyn/model/validate.hpp"
 #include "kanedyn/attitude/scenario.hpp"
+#include "kanedyn/io/attitude_readers.hpp"
 #include "kanedyn/io/model_loader.hpp"
 
 #include <gtest/gtest.h>
@@ -73,7 +74,7 @@ std::string scenario_error(const std::string& inertia) {
   const std::string text = "kanedyn: 1\nattitude:\n  inertia: " + inertia +
                            "\n  duration: 1\n  step: 0.01\n  controllers: [{type: full-state-pd, kp: 1, kd: 1}]\n";
   try {
-    attitude::load_scenario_from_string(text, "case.yaml");
+    io::load_scenario_from_string(text, "case.yaml");
   } catch (const Error& e) {
     return e.what();
   }

@@ -63,10 +63,6 @@ struct Design {
 // spec came from a file.
 Design design_gains(const DesignSpec& spec);
 
-// The specification as a design file (YAML), errors located at file:line:col.
-DesignSpec load_design_spec(const std::string& path);
-DesignSpec load_design_spec_from_string(const std::string& yaml, const std::string& name_for_errors);
-
 // The Monte Carlo check of a design: principal moments uniform in [lo, hi] (hi = margin J_max),
 // random axes, attitudes uniform on SO(3), rates and constant disturbances within the spec's
 // bounds, saturation at the torque limit, run for kCheckSettlingTimes wanted settling times.

@@ -1,6 +1,6 @@
-// Attitude scenario files (docs/attitude.md, "Scenario files"): one plant and initial state, the
-// laws to compare on it, integration settings and Monte Carlo ranges. Every error names the file,
-// line and column, the offending key and what was expected.
+// An attitude scenario (docs/attitude.md, "Scenario files"): one plant and initial state, the laws
+// to compare on it, integration settings and Monte Carlo ranges. Read by io::load_scenario
+// (io/attitude_readers.hpp).
 #pragma once
 
 #include "kanedyn/attitude/metrics.hpp"
@@ -27,8 +27,5 @@ struct Scenario {
   MonteCarloSpec monte_carlo;  // ranges; runs and seed come from the command line
   std::vector<ControllerSpec> controllers;
 };
-
-Scenario load_scenario(const std::string& path);
-Scenario load_scenario_from_string(const std::string& yaml, const std::string& name_for_errors);
 
 }  // namespace kanedyn::attitude

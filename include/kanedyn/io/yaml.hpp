@@ -5,6 +5,7 @@
 #include "kanedyn/error.hpp"
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,11 @@ std::string read_text_file(const std::string& path, const std::string& what);
 // Parses YAML text; a syntax error becomes a kanedyn::Error at its line and column (a tab in the
 // indentation, yaml-cpp's "illegal map value", is named as such).
 YAML::Node parse_yaml(const std::string& text, const std::string& file);
+// The one shape of every reader: parses `text` and runs `read` on the root; yaml-cpp's conversion
+// errors inside `read` (a list where a name was expected, ...) become kanedyn::Errors at their line
+// and column.
+void read_document(const std::string& text, const std::string& file,
+                   const std::function<void(const YAML::Node& root)>& read);
 // The advice for a piece of an expression that YAML split at an unquoted comma ("atan2(q2", "1)").
 std::string comma_hint(const std::string& piece);
 Location location_of(const YAML::Node& node, const std::string& file);

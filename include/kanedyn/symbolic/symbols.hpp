@@ -39,7 +39,5 @@ class SymbolTable {
 
 // Functions the expression language knows, with their arity.
 bool is_function_name(const std::string& name);
-std::size_t edit_distance(const std::string& a, const std::string& b);
-std::string nearest_of(const std::string& name, const std::vector<std::string>& candidates);
 
 }  // namespace kanedyn::symbolic

@@ -1,10 +1,10 @@
-#include "kanedyn/attitude/scenario.hpp"
+#include "kanedyn/io/attitude_readers.hpp"
 
 #include "kanedyn/attitude/linearization.hpp"
 
-#include "kanedyn/io/suggest.hpp"
 #include "kanedyn/io/yaml.hpp"
 #include "kanedyn/model/validate.hpp"
+#include "kanedyn/suggest.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,8 +15,10 @@
 #include <set>
 #include <sstream>
 
-namespace kanedyn::attitude {
+namespace kanedyn::io {
 namespace {
+
+using namespace kanedyn::attitude;  // the reader builds attitude types throughout
 
 // Fixed RK4 steps per run at most: 10^7 steps of the attitude plant take about a minute.
 constexpr double kMaxSteps = 1e7;
@@ -31,9 +33,9 @@ using io::check_keys;
 using io::location_of;
 using io::read_number;
 
-class Reader {
+class ScenarioReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  explicit ScenarioReader(std::string file) : file_(std::move(file)) {}
 
   Scenario load(const YAML::Node& root) {
     if (!root.IsMap())
@@ -328,7 +330,7 @@ class Reader {
         {"velocity-free-pi-bounded", {"kp", "kd", "ki", "a", "b", "xi_max"}}};
     if (!gains.count(type))
       throw Error(at(n["type"]),
-                  "unknown controller type '" + type + "'" + io::did_you_mean(type, types) +
+                  "unknown controller type '" + type + "'" + did_you_mean(type, types) +
                       " (expected one of: full-state-pd, full-state-pid, velocity-free-pd, velocity-free-pi, "
                       "velocity-free-pi-bounded)");
     ControllerSpec spec;
@@ -355,17 +357,15 @@ class Reader {
 
 }  // namespace
 
-Scenario load_scenario_from_string(const std::string& yaml, const std::string& name_for_errors) {
-  const YAML::Node root = io::parse_yaml(yaml, name_for_errors);
-  try {
-    return Reader(name_for_errors).load(root);
-  } catch (const YAML::Exception& e) {
-    throw Error(Location{name_for_errors, e.mark.line + 1, e.mark.column + 1}, "unexpected YAML structure: " + e.msg);
-  }
+attitude::Scenario load_scenario_from_string(const std::string& yaml, const std::string& name_for_errors) {
+  attitude::Scenario result;
+  read_document(yaml, name_for_errors,
+                [&](const YAML::Node& root) { result = ScenarioReader(name_for_errors).load(root); });
+  return result;
 }
 
-Scenario load_scenario(const std::string& path) {
-  return load_scenario_from_string(io::read_text_file(path, "scenario file"), path);
+attitude::Scenario load_scenario(const std::string& path) {
+  return load_scenario_from_string(read_text_file(path, "scenario file"), path);
 }
 
-}  // namespace kanedyn::attitude
+}  // namespace kanedyn::io

@@ -1,5 +1,7 @@
 // Stage: reading a gain-design file (docs/attitude.md, "Gain design"). Every error names the
 // file, line and column, the key and what was expected.
+#include "kanedyn/io/attitude_readers.hpp"
+
 #include "kanedyn/attitude/design.hpp"
 
 #include "kanedyn/io/yaml.hpp"
@@ -8,8 +10,10 @@
 
 #include <array>
 
-namespace kanedyn::attitude {
+namespace kanedyn::io {
 namespace {
+
+using namespace kanedyn::attitude;  // the reader builds attitude types throughout
 
 class DesignReader {
  public:
@@ -111,17 +115,15 @@ class DesignReader {
 
 }  // namespace
 
-DesignSpec load_design_spec_from_string(const std::string& yaml, const std::string& name_for_errors) {
-  const YAML::Node root = io::parse_yaml(yaml, name_for_errors);
-  try {
-    return DesignReader(name_for_errors).load(root);
-  } catch (const YAML::Exception& e) {
-    throw Error(Location{name_for_errors, e.mark.line + 1, e.mark.column + 1}, "unexpected YAML structure: " + e.msg);
-  }
+attitude::DesignSpec load_design_spec_from_string(const std::string& yaml, const std::string& name_for_errors) {
+  attitude::DesignSpec result;
+  read_document(yaml, name_for_errors,
+                [&](const YAML::Node& root) { result = DesignReader(name_for_errors).load(root); });
+  return result;
 }
 
-DesignSpec load_design_spec(const std::string& path) {
-  return load_design_spec_from_string(io::read_text_file(path, "design file"), path);
+attitude::DesignSpec load_design_spec(const std::string& path) {
+  return load_design_spec_from_string(read_text_file(path, "design file"), path);
 }
 
-}  // namespace kanedyn::attitude
+}  // namespace kanedyn::io
