@@ -6,6 +6,7 @@
 #include "kanedyn/attitude/simulate.hpp"
 
 #include "kanedyn/attitude/random.hpp"
+#include "kanedyn/integrate/rk4.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,7 +62,8 @@ Trajectory run(const Plant& plant, const Law& law, const StateVector& s0, const 
     }
   };
   // The torque of the last right-hand side and where it was evaluated: rk4 evaluates the slope at
-  // each accepted state just before the observer sees it, so the observer need not evaluate again.
+  // each accepted state just before the observer sees it (integrate/rk4.hpp), so the observer
+  // takes that torque; CVODE's observer checks that the last evaluation was at its state.
   struct {
     double t = std::numeric_limits<double>::quiet_NaN();
     StateVector y;
@@ -69,23 +71,28 @@ Trajectory run(const Plant& plant, const Law& law, const StateVector& s0, const 
   } last;
   settings.observer = [&](double t, const double* y) {
     const Eigen::Map<const StateVector> s(y);
-    const Eigen::Vector3d u = t == last.t && s == last.y ? last.u_B : evaluation(t, s).u_B;
+    const Eigen::Vector3d u = rk4 || (t == last.t && s == last.y) ? last.u_B : evaluation(t, s).u_B;
     out.peak_torque = std::max(out.peak_torque, u.cwiseAbs().maxCoeff());
     out.effort += 0.5 * (u_prev + u.norm()) * (t - t_prev);
     u_prev = u.norm();
     t_prev = t;
   };
-  const auto integrator = integrate::make_integrator(settings, StateVector::RowsAtCompileTime,
-                                                     [&](double t, const double* y, double* rate) {
-                                                       ++out.rhs_evaluations;
-                                                       last.t = t;
-                                                       last.y = Eigen::Map<const StateVector>(y);
-                                                       const Evaluation e = evaluation(t, last.y);
-                                                       last.u_B = e.u_B;
-                                                       Eigen::Map<StateVector> ydot(rate);
-                                                       ydot = e.rate;
-                                                     },
-                                                     {});
+  auto rhs = [&](double t, const double* y, double* rate) {
+    ++out.rhs_evaluations;
+    const Evaluation e = evaluation(t, Eigen::Map<const StateVector>(y));
+    if (!rk4) {
+      last.t = t;
+      last.y = Eigen::Map<const StateVector>(y);
+    }
+    last.u_B = e.u_B;
+    Eigen::Map<StateVector> ydot(rate);
+    ydot = e.rate;
+  };
+  // rk4 with the closed loop inlined into fixed-size stages (13 states); CVODE type-erased.
+  constexpr int kStates = StateVector::RowsAtCompileTime;
+  const std::unique_ptr<integrate::Integrator> integrator =
+      rk4 ? std::make_unique<integrate::Rk4<kStates, decltype(rhs)>>(settings, kStates, rhs, integrate::RootFunctions{})
+          : integrate::make_integrator(settings, kStates, rhs, {});
 
   Eigen::VectorXd y = s0;
   std::vector<int> roots;

@@ -48,7 +48,8 @@ inline Evaluation plant_rate(const Plant& plant, double t, const StateVector& s,
 }
 
 template <class Law>
-Evaluation closed_loop(const Plant& plant, const Law& law, double t, const StateVector& s, PlantWorkspace& ws) {
+[[gnu::flatten]] Evaluation closed_loop(const Plant& plant, const Law& law, double t, const StateVector& s,
+                                        PlantWorkspace& ws) {
   const ControllerOutput c =
       evaluate(law, measure<Law>(t, quaternion_of(s), s.segment<3>(slot::w)), controller_state_of(s));
   Evaluation e = plant_rate(plant, t, s, saturate(plant, c.u_B), ws);
