@@ -37,7 +37,7 @@ target_include_directories(kanedyn PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOUR
 # PUBLIC: what include/kanedyn/ includes (GiNaC, Eigen, nlohmann/json); PRIVATE: the rest.
 target_link_libraries(kanedyn PUBLIC PkgConfig::GINAC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_link_libraries(kanedyn PRIVATE yaml-cpp PkgConfig::NLOPT)
-target_link_libraries(kanedyn PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
+target_link_libraries(kanedyn PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial)
 kanedyn_sanitize(kanedyn)
 
 # The viewer page template (web/dist/template.html, a committed build product of web/) compiled into

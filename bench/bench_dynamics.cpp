@@ -2,6 +2,7 @@
 // force tape, LU of [A1; A2 Q]) and a 10 s simulation, for an N-link planar chain under gravity
 // (relative joint angles, point masses) and for the four-bar under gravity. Baseline in the same
 // run: the kinematic tape plus mass-matrix assembly alone, the part the impulse solver also pays.
+#include "../tests/support/falling_chain.hpp"
 #include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kanedyn.hpp"
@@ -100,12 +101,36 @@ void BM_ChainRhs(benchmark::State& s) { rhs(s, std::to_string(s.range(0))); }
 void BM_ChainBaseline(benchmark::State& s) { baseline(s, std::to_string(s.range(0))); }
 void BM_ChainSimulate10s(benchmark::State& s) { simulate10(s, std::to_string(s.range(0))); }
 
+// The chain's 10 s run by each integrator at rtol 1e-8, atol 1e-10 (the model of chain_yaml through
+// tests/support/falling_chain.hpp; BM_ChainSimulate10s is the BDF baseline of the same run):
+// range(0) = N, range(1) = method (0 erk, 1 adams, 2 the default choice).
+void BM_ChainSimulate10sMethod(benchmark::State& bs) {
+  const int n = static_cast<int>(bs.range(0));
+  static const char* names[] = {"erk", "adams", ""};
+  const std::string method = names[bs.range(1)];
+  const CompiledModel cm = compile_model(io::load_model_from_string(
+      testing_support::falling_chain_model(
+          n, (method.empty() ? "{" : "{method: " + method + ", ") + "rtol: 1e-8, atol: 1e-10}"),
+      "chain.yaml"));
+  dynamics::DynamicsWorkspace ws(cm.equations());
+  const kane::State start = dynamics::initial_state(cm.equations(), ws);
+  dynamics::Result r;
+  for (auto _ : bs) {
+    r = dynamics::simulate(cm.equations(), start);
+    benchmark::DoNotOptimize(r.final.q.data());
+  }
+  bs.counters["steps"] = static_cast<double>(r.steps);
+  bs.SetLabel(method.empty() ? std::string("default: ") + (r.method == integrate::Method::erk ? "erk" : "bdf")
+                             : method);
+}
+
 BENCHMARK(BM_FourbarBaseline);
 BENCHMARK(BM_FourbarRhs);
 BENCHMARK(BM_FourbarSimulate10s)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainBaseline)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainRhs)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainSimulate10s)->RangeMultiplier(2)->Range(2, 32)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ChainSimulate10sMethod)->ArgsProduct({{2, 4, 8, 16, 32}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

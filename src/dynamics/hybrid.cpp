@@ -1,5 +1,7 @@
 #include "kanedyn/dynamics/simulate.hpp"
 
+#include "kanedyn/dynamics/choose_method.hpp"
+
 #include "kanedyn/integrate/integrator.hpp"
 #include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/model/description.hpp"
@@ -58,27 +60,11 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
   ws.state.parameters = initial.parameters;
   set_mode(eq, ws, active_mode(eq));
 
-  integrate::Settings settings;
-  settings.method = spec.method;
-  settings.rtol = spec.rtol;
-  settings.atol = spec.atol;
-  settings.step = spec.step > 0 ? spec.step : spec.output / 10;
   const double t0 = initial.t, t_end = initial.t + options.duration.value_or(spec.duration);
-  settings.t_end = t_end;
-  Eigen::VectorXd projected(static_cast<Index>(eq.state_size()));
-  // CVODE's projection with bdf; rk4 and adams drift and are projected between outputs below.
-  if (spec.method == integrate::Method::bdf && (s.num_constraints() > 0 || !eq.rows().empty()))
-    settings.post_step = [&](double t, double* y, double*) {
-      projected = Eigen::Map<const Eigen::VectorXd>(y, projected.size());
-      project(eq, ws, t, projected);
-      std::copy(projected.data(), projected.data() + projected.size(), y);
-    };
   integrate::RootFunctions roots;
   roots.count = num_roots(eq);
   roots.direction = root_directions(eq);
-  roots.evaluate = [&](double t, const double* y, double* g) { evaluate_roots(eq, ws, t, y, g); };
-  auto integrator = integrate::make_integrator(
-      settings, eq.state_size(), [&](double t, const double* y, double* yd) { evaluate_rhs(eq, ws, t, y, yd); }, roots);
+  roots.evaluate = [&](double tr, const double* yr, double* g) { evaluate_roots(eq, ws, tr, yr, g); };
 
   Result res;
   Eigen::VectorXd y = stack(initial);
@@ -125,6 +111,26 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
         handle_roots(eq, ws, jumps, t, y, touching, res.events).changed)
       project(eq, ws, t, y);
   }
+  // The method: the model's, or chosen from the damping at the start (choose_method.hpp), in the
+  // mode the run starts in.
+  res.method = spec.method ? *spec.method : default_method(eq, ws, t, y, spec.output);
+  integrate::Settings settings;
+  settings.method = res.method;
+  settings.rtol = spec.rtol;
+  settings.atol = spec.atol;
+  settings.step = spec.step > 0 ? spec.step : spec.output / 10;
+  settings.t_end = t_end;
+  Eigen::VectorXd projected(static_cast<Index>(eq.state_size()));
+  // CVODE's projection with bdf; rk4, adams and erk drift and are projected between outputs below.
+  if (res.method == integrate::Method::bdf && (s.num_constraints() > 0 || !eq.rows().empty()))
+    settings.post_step = [&](double tp, double* yp, double*) {
+      projected = Eigen::Map<const Eigen::VectorXd>(yp, projected.size());
+      project(eq, ws, tp, projected);
+      std::copy(projected.data(), projected.data() + projected.size(), yp);
+    };
+  auto integrator = integrate::make_integrator(
+      settings, eq.state_size(), [&](double tr, const double* yr, double* yd) { evaluate_rhs(eq, ws, tr, yr, yd); },
+      roots);
   integrator->reset(t, y);
   sample(false);
   res.energy_initial = res.samples.front().energy;

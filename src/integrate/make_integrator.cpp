@@ -10,6 +10,9 @@ std::unique_ptr<Integrator> make_integrator(const Settings& s, std::size_t n, Fu
   switch (s.method) {
     case Method::rk4:
       return make_rk4(s, n, std::move(rhs), std::move(roots));
+    case Method::erk:
+      if (s.post_step) throw Error("integrator method erk cannot apply a post-step projection; use bdf or rk4");
+      return make_erk(s, n, std::move(rhs), std::move(roots));
     case Method::adams:
       if (s.post_step)
         throw Error(

@@ -39,8 +39,8 @@ nlohmann::json simulate_json(const dynamics::Equations& eq, const dynamics::Resu
   const model::Description& d = eq.system().description();
   nlohmann::json j;
   j["model"] = d.name;
-  static const char* methods[] = {"bdf", "adams", "rk4"};
-  j["integrator"] = {{"method", methods[static_cast<int>(eq.spec().method)]},
+  static const char* methods[] = {"bdf", "adams", "rk4", "erk"};  // in the order of integrate::Method
+  j["integrator"] = {{"method", methods[static_cast<int>(r.method)]},
                      {"rtol", eq.spec().rtol},
                      {"atol", eq.spec().atol},
                      {"steps", r.steps},
@@ -90,10 +90,11 @@ void print_event_log(std::ostream& os, const dynamics::Equations& eq, const dyna
 void print_summary(std::ostream& os, const dynamics::Equations& eq, const dynamics::Result& result) {
   const auto j = simulate_json(eq, result);
   os << eq.system().description().name << "\n"
-     << "  final time " << result.final.t << ", " << result.steps << " steps, " << result.projections
-     << " projections\n  energy " << result.energy_initial << " -> " << result.energy_final
-     << "\n  max constraint residual " << result.max_constraint_residual << "\n  final coordinates "
-     << j["final"]["coordinates"].dump() << "\n  final speeds " << j["final"]["speeds"].dump() << "\n";
+     << "  final time " << result.final.t << ", " << result.steps << " steps ("
+     << j["integrator"]["method"].get<std::string>() << "), " << result.projections << " projections\n  energy "
+     << result.energy_initial << " -> " << result.energy_final << "\n  max constraint residual "
+     << result.max_constraint_residual << "\n  final coordinates " << j["final"]["coordinates"].dump()
+     << "\n  final speeds " << j["final"]["speeds"].dump() << "\n";
   print_event_log(os, eq, result);
 }
 

@@ -77,14 +77,15 @@ void ModelReader::simulate(const YAML::Node& node) {
 }
 
 void ModelReader::integrator(const YAML::Node& in, model::SimulateSpec& s) {
-  if (!in.IsMap()) throw Error(at(in), "integrator must be {method: bdf | adams | rk4, rtol, atol, step}");
+  if (!in.IsMap()) throw Error(at(in), "integrator must be {method: erk | bdf | adams | rk4, rtol, atol, step}");
   check_keys(in, {"method", "rtol", "atol", "step"}, "integrator", file_);
   if (const YAML::Node& m = in["method"]) {
     const std::string method = m.as<std::string>();
     if (method == "bdf") s.method = integrate::Method::bdf;
     else if (method == "adams") s.method = integrate::Method::adams;
     else if (method == "rk4") s.method = integrate::Method::rk4;
-    else throw Error(at(m), "integrator method '" + method + "': expected 'bdf', 'adams' or 'rk4'");
+    else if (method == "erk") s.method = integrate::Method::erk;
+    else throw Error(at(m), "integrator method '" + method + "': expected 'erk', 'bdf', 'adams' or 'rk4'");
   }
   auto positive = [&](const char* key, double& out) {
     if (!in[key]) return;
@@ -98,7 +99,7 @@ void ModelReader::integrator(const YAML::Node& in, model::SimulateSpec& s) {
   if (s.method != integrate::Method::rk4 && in["step"])
     throw Error(
         at(in["step"]),
-        "integrator step: only the fixed-step method rk4 takes 'step:' (bdf and adams choose their own steps from rtol, atol)");
+        "integrator step: only the fixed-step method rk4 takes 'step:' (erk, bdf and adams choose their own steps from rtol, atol)");
 }
 
 // The inertial origin (a `fixed_in:` point), struck by one-point contacts. Every chain of

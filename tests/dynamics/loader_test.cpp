@@ -51,7 +51,7 @@ simulate:
   EXPECT_EQ(d.loads.forces.size(), 1u);
   EXPECT_EQ(d.loads.springs[0].point_b, "P");
   ASSERT_TRUE(d.simulate);
-  EXPECT_EQ(d.simulate->method, integrate::Method::rk4);
+  EXPECT_EQ(d.simulate->method, std::optional(integrate::Method::rk4));
   EXPECT_DOUBLE_EQ(d.simulate->step, 0.001);
   EXPECT_DOUBLE_EQ(d.simulate->output, 0.002);      // duration / 1000 by default
   EXPECT_EQ(d.simulate->contacts[0].point_b, "O");  // a one-point contact strikes the fixed point
@@ -68,7 +68,7 @@ TEST(DynamicsLoader, ErrorsNameTheLineTheItemAndWhatWasExpected) {
       {"simulate: {duration: 1, integrater: {method: bdf}}\n",
        "model.yaml:10:25: error: unknown key 'integrater' in simulate; did you mean 'integrator'?"},
       {"simulate: {duration: 1, integrator: {method: euler}}\n",
-       "model.yaml:10:46: error: integrator method 'euler': expected 'bdf', 'adams' or 'rk4'"},
+       "model.yaml:10:46: error: integrator method 'euler': expected 'erk', 'bdf', 'adams' or 'rk4'"},
       {"simulate: {duration: -1}\n", "model.yaml:10:22: error: simulate duration must be positive, got -1"},
       {"simulate: {duration: 1, integrator: {method: bdf, step: 0.1}}\n",
        "integrator step: only the fixed-step method rk4 takes 'step:'"},

@@ -31,6 +31,28 @@ SimRun run(const std::string& path, const io::Overrides& overrides = {}) {
   return r;
 }
 
+// The example with its `method: bdf` replaced by another method at the same tolerances.
+SimRun run_with(const std::string& path, const std::string& method) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string from = "method: bdf";
+  yaml.replace(yaml.find(from), from.size(), "method: " + method);
+  SimRun r{loads(yaml, path), nullptr, {}};
+  r.eq = &r.model.equations();
+  r.result = simulate(r.model);
+  EXPECT_EQ(r.result.method, method == "erk"     ? integrate::Method::erk
+                             : method == "adams" ? integrate::Method::adams
+                                                 : integrate::Method::bdf);
+  return r;
+}
+
+// The examples' truths hold for CVODE's BDF (the examples' own method), CVODE's Adams (the
+// default for non-stiff models) and ARKODE's explicit Runge–Kutta.
+class ByMethod : public ::testing::TestWithParam<std::string> {};
+INSTANTIATE_TEST_SUITE_P(Methods, ByMethod, ::testing::Values("bdf", "adams", "erk"));
+
 std::vector<const dynamics::EventRecord*> events(const dynamics::Result& r, const std::string& kind) {
   std::vector<const dynamics::EventRecord*> out;
   for (const auto& e : r.events)
@@ -63,8 +85,8 @@ TEST(Dynamics, PendulumPeriodIsTheCompleteEllipticIntegral) {
   EXPECT_NEAR(r.result.energy_final / r.result.energy_initial, 1.0, 1e-9);
 }
 
-TEST(Dynamics, FourBarNonminimalAndMinimalCoordinatesAgree) {
-  const SimRun full = run(kExamples + "fourbar_gravity.yaml");
+TEST_P(ByMethod, FourBarNonminimalAndMinimalCoordinatesAgree) {
+  const SimRun full = run_with(kExamples + "fourbar_gravity.yaml", GetParam());
   const SimRun minimal = run(kData + "fourbar_gravity_minimal.yaml");
   ASSERT_EQ(full.result.samples.size(), minimal.result.samples.size());
   double worst = 0;
@@ -88,8 +110,8 @@ TEST(Dynamics, FourBarNonminimalAndMinimalCoordinatesAgree) {
   EXPECT_LT(full.result.max_constraint_residual, 1e-10);
 }
 
-TEST(Dynamics, BouncingBallApexRatioAndRestTime) {
-  const SimRun r = run(kExamples + "bouncing_ball.yaml");
+TEST_P(ByMethod, BouncingBallApexRatioAndRestTime) {
+  const SimRun r = run_with(kExamples + "bouncing_ball.yaml", GetParam());
   const double e = 0.8, g = 9.81, h0 = 1.0, rest_speed = 0.01;
   const auto apex = events(r.result, "crossing");
   ASSERT_GE(apex.size(), 6u);
@@ -227,8 +249,8 @@ TEST(Dynamics, ElbowLockConservesAngularMomentumAboutTheShoulder) {
   EXPECT_NEAR(r.result.final.q[1], 0.5, 1e-10);  // stays locked (projection keeps the residual down)
 }
 
-TEST(Dynamics, RimlessWheelReachesTheClosedFormLimitCycle) {
-  const SimRun r = run(kExamples + "rimless_wheel.yaml");
+TEST_P(ByMethod, RimlessWheelReachesTheClosedFormLimitCycle) {
+  const SimRun r = run_with(kExamples + "rimless_wheel.yaml", GetParam());
   const double n = 8, a = M_PI / n, l = 1, m = 1, I = 0.1, g = 9.81, gam = 0.1;
   const double eta = (m * l * l * std::cos(2 * a) + I) / (m * l * l + I);
   const double w_minus = std::sqrt(4 * m * g * l * std::sin(a) * std::sin(gam) / ((m * l * l + I) * (1 - eta * eta)));
@@ -251,23 +273,23 @@ TEST(Dynamics, RimlessWheelReachesTheClosedFormLimitCycle) {
 
 TEST(Dynamics, IntegratorsAgreeOnThePendulum) {
   const SimRun bdf = run(kExamples + "pendulum.yaml");
-  // Adams and RK4 (step 1e-3: error ~ h^4 = 1e-12 per unit time) on the same model.
+  // Adams, ERK and RK4 (step 1e-3: error ~ h^4 = 1e-12 per unit time) on the same model.
   const std::string pendulum = kExamples + "pendulum.yaml";
-  for (const char* method : {"adams", "rk4"}) {
+  for (const char* method : {"adams", "erk", "rk4"}) {
     std::ifstream in(pendulum);
     std::stringstream text;
     text << in.rdbuf();
     std::string yaml = text.str();
     const std::string from = "{method: bdf, rtol: 1e-12, atol: 1e-12}";
-    yaml.replace(
-        yaml.find(from), from.size(),
-        std::string(method) == "rk4" ? "{method: rk4, step: 1e-3}" : "{method: adams, rtol: 1e-12, atol: 1e-12}");
+    yaml.replace(yaml.find(from), from.size(),
+                 std::string(method) == "rk4" ? "{method: rk4, step: 1e-3}"
+                                              : "{method: " + std::string(method) + ", rtol: 1e-12, atol: 1e-12}");
     const dynamics::Result other = simulate(loads(yaml, "pendulum.yaml"));
     ASSERT_EQ(other.samples.size(), bdf.result.samples.size()) << method;
     double worst = 0;
     for (std::size_t i = 0; i < other.samples.size(); ++i)
       worst = std::max(worst, std::abs(other.samples[i].q[0] - bdf.result.samples[i].q[0]));
-    // Adams at rtol 1e-12 and RK4 at h = 1e-3 over 10 s both resolve the angle to ~1e-9.
+    // Adams and ERK at rtol 1e-12 and RK4 at h = 1e-3 over 10 s resolve the angle to ~1e-9.
     EXPECT_LT(worst, 1e-7) << method;
     const auto a = events(other, "crossing"), b = events(bdf.result, "crossing");
     ASSERT_EQ(a.size(), b.size()) << method;

@@ -63,7 +63,7 @@ TEST(Integrator, RootsWithAnObserverAreFoundAndNotLost) {
   // y' = 1 from y(0) = -(0.5 + 1e-6): root just after the first stop 0.5. CVODE takes large steps
   // on a linear problem, so its step across 0.5 also crosses the root: the root must come back
   // on the next advance, y(0.5) interpolated meanwhile.
-  for (const Method m : {Method::rk4, Method::bdf, Method::adams}) {
+  for (const Method m : {Method::rk4, Method::bdf, Method::adams, Method::erk}) {
     Settings s = settings(m);
     long seen = 0;
     s.observer = [&](double, const double*) { ++seen; };
@@ -79,7 +79,7 @@ TEST(Integrator, RootsWithAnObserverAreFoundAndNotLost) {
     EXPECT_NEAR(y[0], -1e-6, 1e-12);  // exact for every method on a linear solution, to round-off
     const double t = integrator->advance(1.0, y, roots);
     EXPECT_EQ(roots, std::vector<int>{1});
-    // CVODE's root finder stops within its tolerance 100 ulp(t) + |h| 1e-14 (rootfinding docs);
+    // CVODE's and ARKODE's root finders stop within 100 ulp(t) + |h| 1e-14 (rootfinding docs);
     // RK4's bisection brackets the crossing to 4e-16 (|t| + h).
     EXPECT_NEAR(t, 0.5 + 1e-6, 1e-12);
     EXPECT_NEAR(y[0], 0, 1e-12);
@@ -87,10 +87,33 @@ TEST(Integrator, RootsWithAnObserverAreFoundAndNotLost) {
   }
 }
 
-TEST(Integrator, AdamsRefusesAPostStepHook) {
-  Settings s = settings(Method::adams);
-  s.post_step = [](double, double*, double*) {};
-  EXPECT_THROW(make_integrator(s, 2, kRotation, {}), kanedyn::Error);
+TEST(Integrator, ErkFollowsTheCircleToItsTolerance) {
+  // Without a projection only the integration error moves y off cos t, sin t: Verner's 6(5) pair
+  // at rtol = atol = 1e-10 keeps the local error below 1e-10 per step, ~1e-9 after 10 rad (the
+  // same bound as CVODE's above). Normal mode and one step at a time (observer) alike.
+  for (const bool observe : {false, true}) {
+    Settings s = settings(Method::erk);
+    long seen = 0;
+    if (observe) s.observer = [&](double, const double*) { ++seen; };
+    auto integrator = make_integrator(s, 2, kRotation, {});
+    Eigen::VectorXd y(2);
+    y << 1, 0;
+    integrator->reset(0, y);
+    std::vector<int> roots;
+    for (int k = 1; k <= 10; ++k) EXPECT_DOUBLE_EQ(integrator->advance(k, y, roots), k);
+    EXPECT_NEAR(y[0], std::cos(10.0), 1e-8);
+    EXPECT_NEAR(y[1], std::sin(10.0), 1e-8);
+    EXPECT_GT(integrator->steps, 10);
+    if (observe) EXPECT_EQ(seen, integrator->steps);
+  }
+}
+
+TEST(Integrator, AdamsAndErkRefuseAPostStepHook) {
+  for (const Method m : {Method::adams, Method::erk}) {
+    Settings s = settings(m);
+    s.post_step = [](double, double*, double*) {};
+    EXPECT_THROW(make_integrator(s, 2, kRotation, {}), kanedyn::Error);
+  }
   Settings rk4_without_step;
   rk4_without_step.method = Method::rk4;
   EXPECT_THROW(make_integrator(rk4_without_step, 2, kRotation, {}), kanedyn::Error);

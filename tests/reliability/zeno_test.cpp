@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
 
 namespace {
 
@@ -51,11 +52,12 @@ std::vector<const dynamics::EventRecord*> events(const dynamics::Result& r, cons
   return out;
 }
 
-class Accumulation : public ::testing::TestWithParam<double> {};
+// The rest speed, and the integrator (CVODE's BDF and Adams, ARKODE's explicit Runge–Kutta).
+class Accumulation : public ::testing::TestWithParam<std::tuple<double, std::string>> {};
 
 TEST_P(Accumulation, EndsRestingOnTheFloorAtTheZenoTime) {
-  const double rest_speed = GetParam();
-  const CompiledModel m = loads(ball(std::to_string(rest_speed)), "ball.yaml");
+  const auto& [rest_speed, method] = GetParam();
+  const CompiledModel m = loads(ball(std::to_string(rest_speed), method), "ball.yaml");
   const dynamics::Result r = simulate(m);
   const double e = 0.8, g = 9.81, h0 = 1.0, atol = 1e-12;
 
@@ -98,7 +100,9 @@ TEST_P(Accumulation, EndsRestingOnTheFloorAtTheZenoTime) {
   EXPECT_NEAR(r.energy_final, 0.0, 1e-9);  // m g y + m v^2 / 2 at rest on the floor
 }
 
-INSTANTIATE_TEST_SUITE_P(RestSpeeds, Accumulation, ::testing::Values(0.0, 1e-6, 1e-3));
+INSTANTIATE_TEST_SUITE_P(RestSpeeds, Accumulation,
+                         ::testing::Combine(::testing::Values(0.0, 1e-6, 1e-3),
+                                            ::testing::Values("bdf", "adams", "erk")));
 
 TEST(Accumulation, TheReproducerNoLongerFallsThroughTheFloor) {
   // tests/data/regression/sim_ball_rs_1e-6.yaml: it used to end at y = -18.4 with exit status 0.

@@ -1,11 +1,12 @@
 // dynamics::simulate — a run through time from a model's state: continuous motion by the
-// nonminimal equations, integrated by CVODE (BDF, Adams) or RK4; events, impacts, resting
-// contacts and latches handled at the integrator's root crossings; constraint drift projected
-// after each output interval.
+// nonminimal equations, integrated by ARKODE (explicit Runge–Kutta), CVODE (BDF, Adams) or RK4; events, impacts,
+// resting contacts and latches handled at the integrator's root crossings; constraint drift projected after each output
+// interval.
 #pragma once
 
 #include "kanedyn/dynamics/events.hpp"
 #include "kanedyn/dynamics/projection.hpp"
+#include "kanedyn/integrate/method.hpp"
 
 #include <functional>
 #include <optional>
@@ -26,6 +27,7 @@ struct Result {
   double energy_initial = 0, energy_final = 0;
   double max_constraint_residual = 0;  // over the samples, before projection
   long steps = 0, projections = 0;
+  integrate::Method method = integrate::Method::adams;  // the one used: the model's, or default_method's
 };
 
 struct Options {

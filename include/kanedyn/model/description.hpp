@@ -214,7 +214,9 @@ struct Event {
 struct SimulateSpec {
   double duration = 0;
   double output = 0;  // sample interval of the time series; 0: duration / 1000
-  integrate::Method method = integrate::Method::bdf;
+  // Empty: chosen per model at the start of the run (dynamics::default_method: adams unless the
+  // damping is stiff, then bdf).
+  std::optional<integrate::Method> method;
   double rtol = 1e-8, atol = 1e-10;
   double step = 0;                  // rk4 step; 0: output / 10
   std::vector<std::string> active;  // names of events' constraints that are in force at the start

@@ -1,0 +1,43 @@
+// The default integrator against the one it replaced (BDF) on the 16-link chain of the benchmarks
+// (tests/support/falling_chain.hpp), 10 s at rtol 1e-8. The freely released chain is chaotic: its
+// whip amplifies tolerance-sized differences ~1e4-fold within 2 s (Adams and BDF differ by 6e-5
+// rad at t = 2 s, by O(1) at 10 s), so no final state of it can be checked. With joint damping
+// c = 1e-3 N m s (a decay time of the whipping modes below a second, the slow swing lightly
+// damped) the motion is no longer chaotic and two correct methods must agree at t = 10 s.
+#include "../support/falling_chain.hpp"
+#include "kanedyn/kanedyn.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace kanedyn;
+
+dynamics::Result run(const std::string& integrator) {
+  return simulate(loads(testing_support::falling_chain_model(16, integrator, 1e-3), "chain.yaml"));
+}
+
+TEST(ChainMethods, TheDefaultAgreesWithBdfAfterTenSeconds) {
+  const dynamics::Result chosen = run("{rtol: 1e-8, atol: 1e-10}");
+  const dynamics::Result bdf = run("{method: bdf, rtol: 1e-8, atol: 1e-10}");
+  EXPECT_EQ(chosen.method, integrate::Method::adams);  // joint damping 1e-3 is far from stiff
+  ASSERT_EQ(chosen.final.t, 10.0);
+  ASSERT_EQ(bdf.final.t, 10.0);
+  // Each run keeps its local errors below rtol |y| + atol (|q| <= ~10 rad, |u| <= ~10 rad/s at
+  // the end) and the damped chain does not amplify them: measured 3e-8 rad apart. 100 rtol |y|
+  // = 1e-5 allows the accumulation over ~1e4 steps; a wrong method or a lost event would differ
+  // by O(1).
+  const double dq = (chosen.final.q - bdf.final.q).cwiseAbs().maxCoeff();
+  const double du = (chosen.final.u - bdf.final.u).cwiseAbs().maxCoeff();
+  EXPECT_LT(dq, 1e-5);
+  EXPECT_LT(du, 1e-5);
+  // Not trivially at rest: the chain still swings, far from its start.
+  EXPECT_GT(chosen.final.u.cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_GT(std::abs(chosen.final.q[0] + 0.5), 0.5);
+  // Energy: both lose the same work to the dampers (to the same tolerance).
+  EXPECT_NEAR(chosen.energy_final, bdf.energy_final, 1e-6);
+  std::cout << "max |dq| = " << dq << ", max |du| = " << du << ", steps adams " << chosen.steps << ", bdf " << bdf.steps
+            << "\n";
+}
+
+}  // namespace
