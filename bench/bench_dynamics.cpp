@@ -120,8 +120,8 @@ void BM_ChainSimulate10sMethod(benchmark::State& bs) {
     benchmark::DoNotOptimize(r.final.q.data());
   }
   bs.counters["steps"] = static_cast<double>(r.steps);
-  bs.SetLabel(method.empty() ? std::string("default: ") + (r.method == integrate::Method::erk ? "erk" : "bdf")
-                             : method);
+  static const char* used[] = {"bdf", "adams", "rk4", "erk"};  // in the order of integrate::Method
+  bs.SetLabel(method.empty() ? std::string("default: ") + used[static_cast<int>(r.method)] : method);
 }
 
 BENCHMARK(BM_FourbarBaseline);

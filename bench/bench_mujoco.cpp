@@ -38,6 +38,7 @@ std::string chain_yaml(int n, const std::string& method, double rtol) {
 // inertia (MuJoCo needs one) is 1e-12, below 1e-7 of the smallest link's m l^2 at N = 64.
 std::string chain_mjcf(int n, double dt) {
   std::ostringstream x;
+  x.precision(17);  // the step and the lengths exactly: 10 s / dt whole
   const double l = 1.0 / n, m = 1.0 / n;
   x << "<mujoco><option timestep=\"" << dt << "\" integrator=\"RK4\" gravity=\"0 -9.81 0\">"
     << "<flag contact=\"disable\"/></option><worldbody>";
@@ -128,16 +129,17 @@ void BM_KanedynRhs(benchmark::State& bs) {
 }
 BENCHMARK(BM_KanedynRhs)->RangeMultiplier(2)->Range(2, 64);
 
-// MuJoCo RK4 for 10 s at step 10^(-k/2): range(0) = N, range(1) = k.
+// MuJoCo RK4 for 10 s at about 10^(-k/2) s per step: range(0) = N, range(1) = k. The step is
+// 10 s / its whole number of steps, so that the run ends at t = 10 exactly.
 void BM_MujocoRk4_10s(benchmark::State& bs) {
   const int n = static_cast<int>(bs.range(0));
-  const double dt = std::pow(10.0, -static_cast<double>(bs.range(1)) / 2);
+  const long steps = std::lround(10.0 / std::pow(10.0, -static_cast<double>(bs.range(1)) / 2));
+  const double dt = 10.0 / static_cast<double>(steps);
   const Eigen::VectorXd& ref = reference(n).q;
   double error = 0;
   Mj mj(n, dt);
   for (auto _ : bs) {
     mj.reset();
-    const long steps = std::lround(10.0 / dt);
     for (long s = 0; s < steps; ++s) mj_step(mj.m, mj.d);
     error = 0;
     for (int i = 0; i < n; ++i) error = std::max(error, std::abs(mj.d->qpos[i] - ref[i]));

@@ -24,7 +24,7 @@ TEST(ChainMethods, TheDefaultAgreesWithBdfAfterTenSeconds) {
   ASSERT_EQ(chosen.final.t, 10.0);
   ASSERT_EQ(bdf.final.t, 10.0);
   // Each run keeps its local errors below rtol |y| + atol (|q| <= ~10 rad, |u| <= ~10 rad/s at
-  // the end) and the damped chain does not amplify them: measured 3e-8 rad apart. 100 rtol |y|
+  // the end) and the damped chain does not amplify them: measured 2e-7 rad apart. 100 rtol |y|
   // = 1e-5 allows the accumulation over ~1e4 steps; a wrong method or a lost event would differ
   // by O(1).
   const double dq = (chosen.final.q - bdf.final.q).cwiseAbs().maxCoeff();

@@ -268,7 +268,9 @@ TEST_P(ByMethod, RimlessWheelReachesTheClosedFormLimitCycle) {
   }
   // It started away from the cycle.
   EXPECT_GT(std::abs(-strikes[0]->u_after[2] - w_plus), 0.05);
-  EXPECT_LT(r.result.max_constraint_residual, 1e-10);
+  // BDF projects after every step; Adams and ERK only at the samples, so one output interval's
+  // drift remains, the integration error at rtol 1e-10 of coordinates of order 1.
+  EXPECT_LT(r.result.max_constraint_residual, GetParam() == "bdf" ? 1e-10 : 1e-9);
 }
 
 TEST(Dynamics, IntegratorsAgreeOnThePendulum) {

@@ -104,7 +104,9 @@ TEST(Integrator, ErkFollowsTheCircleToItsTolerance) {
     EXPECT_NEAR(y[0], std::cos(10.0), 1e-8);
     EXPECT_NEAR(y[1], std::sin(10.0), 1e-8);
     EXPECT_GT(integrator->steps, 10);
-    if (observe) EXPECT_EQ(seen, integrator->steps);
+    if (observe) {
+      EXPECT_EQ(seen, integrator->steps);
+    }
   }
 }
 
