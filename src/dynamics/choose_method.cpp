@@ -19,6 +19,7 @@ constexpr double kStiffRatio = 100;
 
 double damping_rate(const Equations& eq, DynamicsWorkspace& ws, double t, const Eigen::VectorXd& y) {
   const Index nq = static_cast<Index>(eq.nq()), nu = static_cast<Index>(eq.nu());
+  if (nu == 0) return 0;  // nothing moves: no damping (and Eigen has no eigenvalues of a 0 x 0 matrix)
   Eigen::VectorXd x = y, plus(nq + nu), minus(nq + nu);
   x.tail(nu).setZero();
   Eigen::MatrixXd J(nu, nu);

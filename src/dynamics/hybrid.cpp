@@ -1,7 +1,6 @@
 #include "kanedyn/dynamics/simulate.hpp"
 
 #include "kanedyn/dynamics/choose_method.hpp"
-
 #include "kanedyn/integrate/integrator.hpp"
 #include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/model/description.hpp"
