@@ -34,8 +34,10 @@ void run_optimize(const OptimizeCliOptions& o) {
       if (b.variable.name == var.name) throw Error("--over " + text + ": '" + var.name + "' is given twice");
     // The optimizer may evaluate anywhere between the bounds: a mass is checked on a grid of
     // them (exact for masses and inertias linear in the parameter, as they usually are).
-    require_physical(study.system, study.state.parameters, var, Eigen::VectorXd::LinSpaced(65, range.from, range.to),
-                     "--over");
+    naming_sets(o.sets, [&] {
+      require_physical(study.system, study.state.parameters, var, Eigen::VectorXd::LinSpaced(65, range.from, range.to),
+                       "--over");
+    });
     bounds.push_back({var, range.from, range.to});
   }
   sensitivity::OptimizeOptions opt;

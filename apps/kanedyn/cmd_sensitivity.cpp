@@ -20,13 +20,8 @@ struct SensitivityOptions {
 void run_sensitivity(const SensitivityOptions& o) {
   const DesignStudy study = design_study(o.model, io::parse_overrides(o.sets));
   const auto& vars = study.variables;
-  const sensitivity::Jacobians J = kanedyn::jacobians(study.model, study.state, vars);
-  require_finite(study.system, study.problem, J.result, "", o.sets);
-  std::vector<std::string> columns, impacts;
-  for (const auto& v : vars) columns.push_back(v.name);
-  for (const auto& im : study.problem.impacts()) impacts.push_back(im.name);
-  require_finite(J.d_speeds_after, "derivative", study.system.description().speed_names, columns, o.sets);
-  require_finite(J.d_impulses, "derivative", impacts, columns, o.sets);
+  const sensitivity::Jacobians J =
+      naming_sets(o.sets, [&] { return kanedyn::jacobians(study.model, study.state, vars); });
   if (o.json) std::cout << io::jacobians_json(study.system, study.problem, vars, J).dump(2) << "\n";
   else io::print_jacobians(std::cout, study.system, study.problem, vars, J);
 }

@@ -9,7 +9,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 namespace kanedyn::app {
 
@@ -23,26 +22,11 @@ struct SweepOptions {
 
 void run_sweep(const SweepOptions& o) {
   const DesignStudy study = design_study(o.model, io::parse_overrides(o.sets));
-  const sensitivity::Range range = sensitivity::parse_range(o.vary, "--vary", true);
-  const sensitivity::Variable& var =
-      sensitivity::state_variable(study.system, study.tangents, study.variables, range.name, "--vary");
-  require_physical(study.system, study.state.parameters, var,
-                   Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(range.count), range.from, range.to), "--vary");
   const auto start = std::chrono::steady_clock::now();
-  const sensitivity::SweepResult r = sensitivity::sweep(study.system, study.problem, study.tangents, study.state, var,
-                                                        range, o.threads, o.derivatives);
+  const sensitivity::SweepResult r =
+      naming_sets(o.sets, [&] { return kanedyn::sweep(study.model, o.vary, "--vary", o.threads, o.derivatives); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (Eigen::Index i = 0; i < r.values.size(); ++i) {
-    impulse::Result point;
-    point.u_after = r.u_after.row(i).transpose();
-    point.impulses = r.impulses.row(i).transpose();
-    point.kinetic_energy_before = r.energy(i, 0);
-    point.kinetic_energy_after = r.energy(i, 1);
-    std::ostringstream where;
-    where << "at --vary " << var.name << " = " << r.values[i];
-    require_finite(study.system, study.problem, point, where.str(), o.sets);
-  }
-  std::cerr << "kanedyn: sweep of " << var.name << " over " << range.count << " points in " << seconds * 1e3
+  std::cerr << "kanedyn: sweep of " << r.variable.name << " over " << r.values.size() << " points in " << seconds * 1e3
             << " ms on " << o.threads << " thread(s)\n";
   if (o.csv.empty()) {
     io::write_csv(std::cout, study.system, study.problem, r);

@@ -6,6 +6,7 @@
 #include "model.hpp"
 
 #include "errors.hpp"
+#include "kanedyn/api/checks.hpp"
 #include "kanedyn/sensitivity/move.hpp"
 
 #include <pybind11/numpy.h>
@@ -77,6 +78,7 @@ void bind_batch(py::class_<Model, std::shared_ptr<Model>>& cls) {
               if ((i - first) % kBlock == kBlock - 1) check();
               sensitivity::move_state(s, ws, st, t, vars, {V + i * nv, nv});
               impulse::solve(s, ws.impulse, st, p, r);
+              require_finite(s, p, r);
               std::copy(st.q.data(), st.q.data() + nq, Q + i * nq);
               std::copy(r.u_before.data(), r.u_before.data() + nu, UB + i * nu);
               std::copy(r.u_after.data(), r.u_after.data() + nu, UA + i * nu);

@@ -3,6 +3,7 @@
 #include "model.hpp"
 
 #include "errors.hpp"
+#include "kanedyn/api/checks.hpp"
 #include "kanedyn/io/equations_report.hpp"
 #include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/kane/constraints.hpp"
@@ -300,6 +301,7 @@ void bind_model(py::module_& mod) {
             ImpulseView out{{}, m.names};
             numeric([&] {
               impulse::solve(m.system(), *ws, state ? state->state : *m.file_state, m.problem(how), out.result);
+              require_finite(m.system(), m.problem(how), out.result);
             });
             return out;
           },

@@ -1,5 +1,6 @@
 #include "kanedyn/api/tasks.hpp"
 
+#include "kanedyn/api/checks.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/model/description.hpp"
@@ -29,10 +30,14 @@ impulse::Result solve_impulse(const CompiledModel& model, const kane::State& sta
   if (method && *method != own.method()) {
     const impulse::Problem other = own.with_method(*method);
     impulse::ImpulseWorkspace ws(model.system(), other);
-    return impulse::solve(model.system(), ws, state, other);
+    impulse::Result r = impulse::solve(model.system(), ws, state, other);
+    require_finite(model.system(), other, r);
+    return r;
   }
   impulse::ImpulseWorkspace ws(model.system(), own);
-  return impulse::solve(model.system(), ws, state, own);
+  impulse::Result r = impulse::solve(model.system(), ws, state, own);
+  require_finite(model.system(), own, r);
+  return r;
 }
 
 dynamics::Result simulate(const CompiledModel& model, const dynamics::Options& options) {
@@ -52,6 +57,7 @@ sensitivity::Jacobians jacobians(const CompiledModel& model, const kane::State& 
   sensitivity::SensitivityWorkspace ws(model.system(), model.impulse(), model.tangents(), all.size());
   sensitivity::Jacobians out;
   sensitivity::jacobians(model.system(), ws, state, model.impulse(), model.tangents(), all, out);
+  require_finite(model.system(), model.impulse(), out, all);
   return out;
 }
 
@@ -73,8 +79,13 @@ sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& ra
   const std::vector<sensitivity::Variable> variables = sensitivity_variables(model);
   const sensitivity::Variable& variable =
       sensitivity::state_variable(model.system(), model.tangents(), variables, range.name, option);
-  return sensitivity::sweep(model.system(), model.impulse(), model.tangents(), file_state(model), variable, range,
-                            threads, derivatives);
+  const kane::State state = file_state(model);
+  require_physical(model.system(), state.parameters, variable,
+                   Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(range.count), range.from, range.to), option);
+  sensitivity::SweepResult r = sensitivity::sweep(model.system(), model.impulse(), model.tangents(), state, variable,
+                                                  range, threads, derivatives);
+  require_finite(model.system(), model.impulse(), r, option);
+  return r;
 }
 
 std::vector<std::size_t> solved_coordinates(const CompiledModel& model) {

@@ -12,6 +12,27 @@ namespace kanedyn::impulse {
 using Eigen::Index;
 namespace {
 Index idx(std::size_t i) { return static_cast<Index>(i); }
+
+// Where the model file gives the impact or the activated constraint `name`, for messages: the
+// impulse: section, else an event's activate: (a problem assembled from a run's catalog). Empty
+// when neither names it.
+Location where_in_file(const model::Description& d, const std::string& name) {
+  auto in_set = [&](const model::ConstraintSet& set) -> const Location* {
+    for (const auto* list : {&set.holonomic, &set.nonholonomic})
+      for (const model::Constraint& c : *list)
+        if (c.name == name) return c.statement ? &c.statement->where : &c.expr.where;
+    return nullptr;
+  };
+  if (d.impulse) {
+    for (const model::ImpactSpec& im : d.impulse->impacts)
+      if (im.name == name) return im.where;
+    if (const Location* at = in_set(d.impulse->activate)) return *at;
+  }
+  if (d.simulate)
+    for (const model::Event& e : d.simulate->events)
+      if (const Location* at = in_set(e.activate)) return *at;
+  return {};
+}
 }  // namespace
 
 ImpulseWorkspace::ImpulseWorkspace(const kane::System& s, const Problem& p) : kin(s), slots(p.tape().make_slots()) {
@@ -62,7 +83,15 @@ void evaluate_configuration(const kane::System& s, ImpulseWorkspace& ws, const k
       ws.C_all(m0 + idx(i), r) = ws.out[idx(row.C + static_cast<std::size_t>(r) * row.stride)];
     ws.c_all[m0 + idx(i)] = ws.out[idx(row.c)];
   }
-  kane::partition_constraints(ws.C_all, ws.c_all, p.after(), s.description().speed_names, ws.partition);
+  try {
+    kane::partition_constraints(ws.C_all, ws.c_all, p.after(), s.description().speed_names, ws.partition);
+  } catch (const Error& e) {
+    // The state's own constraints were partitioned when it was prepared: the activated ones
+    // make the rows after the instant singular. Located at the first of them.
+    if (p.activated().empty()) throw;
+    throw Error(where_in_file(s.description(), p.activated().front().name),
+                e.message() + " (the constraints after the instant, with those activated)");
+  }
 
   // Generalized impulses: per unit impact magnitude (G) and of the applied impulses.
   ws.I_applied.setZero();
@@ -229,9 +258,13 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
     if (!(pivot_ratio(ws.S_lu) > kSingularPivotRatio)) {
       std::ostringstream os;
       os << "the impacts are redundant: their normal relative speeds are not independent at this configuration (";
-      for (Index c = 0; c < k; ++c) os << (c ? ", " : "") << p.impacts()[static_cast<std::size_t>(c)].name;
+      for (Index c = 0; c < k; ++c) {
+        const std::string& name = p.impacts()[static_cast<std::size_t>(c)].name;
+        const Location at = where_in_file(s.description(), name);
+        os << (c ? ", " : "") << name << (c > 0 && at.line > 0 ? " at " + at.str() : "");
+      }
       os << "); an impact between points that cannot move relative to each other along the normal has no solution";
-      throw Error(os.str());
+      throw Error(where_in_file(s.description(), p.impacts().front().name), os.str());
     }
     ws.lambda.noalias() = ws.S_lu.solve(ws.s_rhs);
     ws.x = ws.TinvE;
@@ -313,7 +346,7 @@ Result solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st,
       std::ostringstream os;
       os << "activated holonomic constraint '" << row.name << "' does not hold at the state (residual " << f
          << "); a constraint can only activate where it is satisfied";
-      throw Error(os.str());
+      throw Error(where_in_file(s.description(), row.name), os.str());
     }
   }
   return res;

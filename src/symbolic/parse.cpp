@@ -60,10 +60,13 @@ class Parser {
 
   // An exact constant power is evaluated exactly by GiNaC: 2^2^2^2^2^2^2 would take minutes and
   // gigabytes. Refuse any constant power beyond the double range, where it could not be used anyway.
+  // GiNaC throws for 0^0 and 0^-1 from inside the power it is building, and leaks it: refuse them first.
   void check_constant_power(std::size_t at, const GiNaC::ex& base, const GiNaC::ex& exponent) const {
     if (!GiNaC::is_a<GiNaC::numeric>(base) || !GiNaC::is_a<GiNaC::numeric>(exponent)) return;
     const auto& b = GiNaC::ex_to<GiNaC::numeric>(base);
     const auto& x = GiNaC::ex_to<GiNaC::numeric>(exponent);
+    if (b.is_zero() && !(x.is_real() && x.is_positive()))
+      fail(at, x.is_zero() ? "0^0 is undefined" : "division by zero (0 to a power that is not positive)");
     if (!b.is_real() || !x.is_real() || b.is_zero()) return;
     const double log2_magnitude = x.to_double() * std::log2(std::fabs(b.to_double()));
     if (std::fabs(log2_magnitude) > DBL_MAX_EXP)

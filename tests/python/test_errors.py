@@ -57,6 +57,15 @@ def test_solve_error_for_singular_impulse_problem():
     assert "R" in info.value.message
 
 
+def test_solve_error_for_a_result_that_is_not_finite(fourbar):
+    # u4 = 1e308 before the impact: the exit speeds overflow a double; the library says so instead
+    # of returning inf (the check is in the library, not only on the command line).
+    with pytest.raises(kanedyn.SolveError, match=r"the result is not finite: speed u1 after = inf"):
+        fourbar.impulse(fourbar.state(u={"u4": 1e308}))
+    with pytest.raises(kanedyn.SolveError, match=r"impulse_batch at point 1 \(u4 = 1e\+308\).*not finite"):
+        fourbar.impulse_batch(u4=[4.0, 1e308])
+
+
 def test_bad_arguments_are_python_errors(fourbar):
     with pytest.raises(ValueError, match="method"):
         fourbar.impulse(method="fastest")

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace {
@@ -162,6 +163,55 @@ TEST(Messages, RestitutionMayBeAParameterSoSetReachesIt) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("restitution must lie in [0, 1], got e = 4"), std::string::npos) << e.what();
   }
+}
+
+// The impulse problem's own errors carry the model file's location: the activated constraint that
+// does not hold, the redundant impacts, the redundant activated constraints.
+std::string impulse_error(const std::string& yaml, const std::string& name, const Overrides& overrides = {}) {
+  try {
+    const CompiledModel m = loads(yaml, name, overrides);
+    (void)solve_impulse(m, file_state(m));
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string example(const std::string& name) {
+  std::ifstream f(kExamples + name);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+TEST(Messages, AnActivatedConstraintThatDoesNotHoldIsLocated) {
+  // joint_lock.yaml locks the elbow at q2 = qlock = 0.5; at q2 = 0.7 the lock cannot engage.
+  const std::string yaml = example("joint_lock.yaml");
+  EXPECT_EQ(impulse_error(yaml, "lock.yaml"), "");
+  const std::string err = impulse_error(yaml, "lock.yaml", {{"q2", 0.7}});
+  EXPECT_NE(err.find("lock.yaml:39:"), std::string::npos) << err;  // the line of {name: lock, expr: ...}
+  EXPECT_NE(err.find("activated holonomic constraint 'lock' does not hold at the state (residual 0.2"),
+            std::string::npos)
+      << err;
+}
+
+TEST(Messages, RedundantImpactsAreLocated) {
+  // A second impact on the same pair along the same normal: the two normal speeds are one.
+  std::string yaml = example("fourbar.yaml");
+  yaml.replace(yaml.find("      restitution: 0.8"), 22,
+               "      restitution: 0.8\n    - {name: R2, points: [P1, P3], normal: [0, 1, 0], restitution: 0.8}");
+  const std::string err = impulse_error(yaml, "two.yaml");
+  EXPECT_NE(err.find("two.yaml:39:7: error: the impacts are redundant"), std::string::npos) << err;
+  EXPECT_NE(err.find("(R, R2 at two.yaml:43:7)"), std::string::npos) << err;
+}
+
+TEST(Messages, RedundantActivatedConstraintsAreLocated) {
+  // Two locks of the same elbow: their rows after the instant are proportional.
+  std::string yaml = example("joint_lock.yaml");
+  yaml.replace(yaml.find("    dependent: [u2]"), 19,
+               "      - {name: lock2, expr: \"2*q2 - 2*qlock\"}\n    dependent: [u2, u1]");
+  const std::string err = impulse_error(yaml, "locks.yaml");
+  EXPECT_NE(err.find("locks.yaml:39:"), std::string::npos) << err;
+  EXPECT_NE(err.find("the constraints are redundant at this configuration"), std::string::npos) << err;
+  EXPECT_NE(err.find("with those activated"), std::string::npos) << err;
 }
 
 }  // namespace

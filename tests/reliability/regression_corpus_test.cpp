@@ -100,6 +100,8 @@ INSTANTIATE_TEST_SUITE_P(
         // Constant arithmetic that used to escape as "internal error".
         Case{"simulate {D}expr_divzero_const.yaml", "expr_divzero_const" + kAt + "division by zero"},
         Case{"simulate {D}expr_1e400.yaml", "expr_1e400" + kAt + "beyond the double range"},
+        // Found by fuzz_expression (ASan's leak check): GiNaC leaked the power whose evaluation threw.
+        Case{"simulate {D}fuzz_leak_zero_pow_zero.yaml", "fuzz_leak_zero_pow_zero" + kAt + "0\\^0 is undefined"},
         Case{"equations {D}fuzz_internal_divzero.yaml",
              "fuzz_internal_divzero" + kAt + "key 'description' is given twice"},
         Case{"impulse {D}imp_normal_zero.yaml", "imp_normal_zero" + kAt + "impact 'R': the normal is zero"},
@@ -116,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"equations {E}pendulum.yaml --set q1=1", "--set q1=1: equations prints the equations symbolically"},
         // Non-finite or unphysical values reached from the command line, after the loader's checks.
         Case{"impulse {E}fourbar.yaml --set u4=1e308 --json",
-             "the result is not finite: speed u1 after = inf \\(inputs given: --set u4=1e308\\)"},
+             "the result is not finite: speed u1 after = inf; .*\\(inputs given: --set u4=1e308\\)"},
         Case{"sensitivity {E}fourbar.yaml --set u4=1e308", "the result is not finite: .*--set u4=1e308"},
         Case{"sweep {E}fourbar.yaml --vary u4=0:1e308:3", "the result is not finite: .* at --vary u4 = 5e\\+307"},
         Case{"sweep {E}fourbar.yaml --vary m1=-1:1:3",

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -188,6 +189,67 @@ TEST(Accumulation, RestingOnTheFloorAtTheStartStaysThere) {
   ASSERT_EQ(events(r, "rest").size(), 1u);
   EXPECT_EQ(events(r, "rest")[0]->time, 0.0);
   for (const auto& s : r.samples) ASSERT_GE(s.q[0], -1e-11) << "t = " << s.t;
+}
+
+TEST(Accumulation, TwoBallsAccumulateIndependentlyAndBothRest) {
+  // Two balls on one floor, dropped from h1 = 1 m (e1 = 0.8) and h2 = 0.5 m (e2 = 0.6), rest speed
+  // 0: two contacts whose impact sequences interleave, the first at rest while the second still
+  // bounces and the other way round never. Each ball moves alone, so each rests at its own
+  //   t_Z = sqrt(2 h / g) + (2 sqrt(2 g h) / g) e / (1 - e)   (the single ball's series above).
+  const std::string yaml = R"(kanedyn: 1
+parameters: {m: 1.0, g: 9.81}
+coordinates: [y1, y2]
+speeds: {v1: y1', v2: y2'}
+frames: {N: inertial}
+points:
+  O: {fixed_in: N}
+  P1: {from: O, position: [0, y1, 0], frame: N}
+  P2: {from: O, position: [1, y2, 0], frame: N}
+particles:
+  P1: {mass: m}
+  P2: {mass: m}
+loads:
+  gravity: [0, -g, 0]
+state:
+  coordinates: {y1: 1.0, y2: 0.5}
+  speeds: {v1: 0, v2: 0}
+simulate:
+  duration: 6
+  output: 0.005
+  integrator: {method: bdf, rtol: 1e-10, atol: 1e-12}
+  contacts:
+    - {name: floor1, point: P1, gap: y1, normal: [0, 1, 0], restitution: 0.8, rest_speed: 0}
+    - {name: floor2, point: P2, gap: y2, normal: [0, 1, 0], restitution: 0.6, rest_speed: 0}
+)";
+  const dynamics::Result r = simulate(loads(yaml, "two_balls.yaml"));
+  const double g = 9.81, atol = 1e-12;
+  const auto rest = events(r, "rest");
+  ASSERT_EQ(rest.size(), 2u);
+  EXPECT_TRUE(events(r, "release").empty());
+  struct Ball {
+    std::string contact;
+    double h, e;
+  };
+  for (const Ball& b : {Ball{"floor1", 1.0, 0.8}, Ball{"floor2", 0.5, 0.6}}) {
+    const auto at = std::find_if(rest.begin(), rest.end(), [&](const auto* ev) { return ev->name == b.contact; });
+    ASSERT_NE(at, rest.end()) << b.contact;
+    const double t0 = std::sqrt(2 * b.h / g), v0 = std::sqrt(2 * g * b.h);
+    const double t_Z = t0 + (2 * v0 / g) * b.e / (1 - b.e);
+    // The cut series of the single ball (rest speed 0: v_cut from 10 resolutions of the gap).
+    const double v_cut = std::sqrt(2 * g * 10 * atol);
+    EXPECT_LE((*at)->time, t_Z + 1e-9) << b.contact;
+    EXPECT_GE((*at)->time, t_Z - 2 * (2 * v_cut / (g * (1 - b.e))) - 1e-9) << b.contact;
+  }
+  // Energy falls at every impact; neither ball goes through the floor; both end at rest on it.
+  for (const auto* h : events(r, "impact")) EXPECT_LT(h->energy_after, h->energy_before) << h->time;
+  for (const auto& s : r.samples) {
+    ASSERT_GE(s.q[0], -10 * atol) << "t = " << s.t;
+    ASSERT_GE(s.q[1], -10 * atol) << "t = " << s.t;
+  }
+  EXPECT_NEAR(r.final.q[0], 0.0, 10 * atol);
+  EXPECT_NEAR(r.final.q[1], 0.0, 10 * atol);
+  EXPECT_NEAR(r.final.u.norm(), 0.0, 1e-12);
+  EXPECT_NEAR(r.energy_final, 0.0, 1e-9);
 }
 
 }  // namespace

@@ -33,7 +33,8 @@ CompiledModel loads(const std::string& yaml, const std::string& name = "<string>
 // completed. Throws kanedyn::Error when the model has no `state:` section or it is inconsistent.
 kane::State file_state(const CompiledModel& model);
 
-// The model's impulse problem solved at `state` (by `method` when given, else the file's).
+// The model's impulse problem solved at `state` (by `method` when given, else the file's). Throws
+// kanedyn::Error when a value of the result is not finite (api/checks.hpp).
 impulse::Result solve_impulse(const CompiledModel& model, const kane::State& state,
                               std::optional<impulse::Method> method = std::nullopt);
 
@@ -43,7 +44,8 @@ dynamics::Result simulate(const CompiledModel& model, const dynamics::Options& o
 // Every sensitivity variable of the model's impulse problem (needs CompileOptions::tangents).
 std::vector<sensitivity::Variable> sensitivity_variables(const CompiledModel& model);
 
-// The exit speeds' and impulses' derivatives with respect to `variables` (all when empty) at `state`.
+// The exit speeds' and impulses' derivatives with respect to `variables` (all when empty) at `state`;
+// kanedyn::Error when one of them or of the solve's values is not finite.
 sensitivity::Jacobians jacobians(const CompiledModel& model, const kane::State& state,
                                  const std::vector<sensitivity::Variable>& variables = {});
 
@@ -62,7 +64,8 @@ struct DesignStudy {
 DesignStudy design_study(const std::string& path, const Overrides& overrides = {});
 
 // The impulse problem on a grid of one state variable ("NAME=FROM:TO:COUNT", named `option` in
-// messages), from the file's state.
+// messages), from the file's state. kanedyn::Error when a grid value of a parameter makes a mass
+// or inertia unphysical, or a point's result is not finite.
 sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& range, const std::string& option,
                                std::size_t threads, bool derivatives);
 
