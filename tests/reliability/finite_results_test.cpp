@@ -25,18 +25,29 @@ std::string error_of(F&& f) {
   return "";
 }
 
-// u4 = 1e308 before the impact: the exit speeds are linear in it with gains above 1 (the four-bar's
-// u1 after is about 1.2 u4 at u4 = 5, checked here), so they overflow the double range.
+// The kinetic energy before the impact is quadratic in the speeds, T = c u4^2 with the four-bar's
+// c of order 1 (measured at u4 = 5): finite at u4 = 1e150 (c 1e300), beyond the double range at
+// u4 = 1e160 (c 1e320) while every speed and impulse, linear in u4, is still finite.
 TEST(FiniteResults, ImpulseOverflowIsAnErrorInTheLibrary) {
   const CompiledModel ok = load(kFourbar, {{"u4", 5.0}});
   const impulse::Result r = solve_impulse(ok, file_state(ok));
   ASSERT_TRUE(r.u_after.allFinite());
-  ASSERT_GT(std::abs(r.u_after[0]) / 5.0, 1.0);  // the gain that makes 1e308 overflow
+  const double c = r.kinetic_energy_before / 25.0;
+  ASSERT_GT(c, 1e-8);
+  ASSERT_LT(c, 1e8);
 
-  const CompiledModel big = load(kFourbar, {{"u4", 1e308}});
+  const CompiledModel finite = load(kFourbar, {{"u4", 1e150}});
+  EXPECT_EQ(error_of([&] { return solve_impulse(finite, file_state(finite)); }), "");
+
+  const CompiledModel big = load(kFourbar, {{"u4", 1e160}});
   const std::string err = error_of([&] { return solve_impulse(big, file_state(big)); });
-  EXPECT_NE(err.find("the result is not finite: speed u1 after = inf"), std::string::npos) << err;
+  EXPECT_NE(err.find("the result is not finite: kinetic energy before = inf"), std::string::npos) << err;
   EXPECT_NE(err.find("use smaller ones, or other units"), std::string::npos) << err;
+
+  // At 1e308 the solve's sums overflow too: the first value named is then a speed.
+  const CompiledModel huge = load(kFourbar, {{"u4", 1e308}});
+  EXPECT_NE(error_of([&] { return solve_impulse(huge, file_state(huge)); }).find("the result is not finite: speed"),
+            std::string::npos);
 }
 
 TEST(FiniteResults, JacobiansOverflowIsAnError) {
@@ -49,8 +60,9 @@ TEST(FiniteResults, SweepNamesTheGridPointThatOverflows) {
   const CompiledModel m = load(kFourbar, {}, {.tangents = true});
   EXPECT_TRUE(sweep(m, "u4=0:5:3", "--vary", 1, false).u_after.allFinite());
   const std::string err = error_of([&] { return sweep(m, "u4=0:1e308:3", "--vary", 1, false); });
-  // Point 0 (u4 = 0) is finite; point 1 (5e307) overflows first.
-  EXPECT_NE(err.find("the result is not finite: speed u1 after = inf at --vary u4 = 5e+307"), std::string::npos) << err;
+  // Point 0 (u4 = 0) is finite; at point 1 (5e307) the energy, quadratic in u4, overflows.
+  EXPECT_NE(err.find("the result is not finite: kinetic energy before = inf at --vary u4 = 5e+307"), std::string::npos)
+      << err;
 }
 
 TEST(FiniteResults, SweepOfAMassThroughZeroIsAnError) {

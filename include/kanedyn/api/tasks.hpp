@@ -1,8 +1,8 @@
-// The common tasks over a compiled model, each written once: load → compile → state → impulse /
-// simulate / sensitivity / sweep. The command-line program, the tests' support code and the
-// benchmarks go through these; a new front end (Python, a web page) should too. Each call makes
-// its own workspace; for repeated calls in a hot loop use the stage functions with a workspace
-// kept by the caller (impulse::solve, dynamics::simulate, sensitivity::jacobians).
+// The common tasks over a compiled model, each written once: load → compile → state → impulse / simulate /
+// sensitivity / sweep. The command line, the tests' support code and the benchmarks go through these; a new front
+// end (Python, a web page) should too. Each call makes its own workspace; for hot loops use the stage functions with
+// a workspace kept by the caller (impulse::solve, dynamics::simulate, sensitivity::jacobians), then api/checks.hpp:
+// solve_impulse, jacobians and sweep throw kanedyn::Error for a value that is not finite or a grid's unphysical mass.
 #pragma once
 
 #include "kanedyn/api/compiled_model.hpp"
@@ -33,8 +33,7 @@ CompiledModel loads(const std::string& yaml, const std::string& name = "<string>
 // completed. Throws kanedyn::Error when the model has no `state:` section or it is inconsistent.
 kane::State file_state(const CompiledModel& model);
 
-// The model's impulse problem solved at `state` (by `method` when given, else the file's). Throws
-// kanedyn::Error when a value of the result is not finite (api/checks.hpp).
+// The model's impulse problem solved at `state` (by `method` when given, else the file's).
 impulse::Result solve_impulse(const CompiledModel& model, const kane::State& state,
                               std::optional<impulse::Method> method = std::nullopt);
 
@@ -44,8 +43,7 @@ dynamics::Result simulate(const CompiledModel& model, const dynamics::Options& o
 // Every sensitivity variable of the model's impulse problem (needs CompileOptions::tangents).
 std::vector<sensitivity::Variable> sensitivity_variables(const CompiledModel& model);
 
-// The exit speeds' and impulses' derivatives with respect to `variables` (all when empty) at `state`;
-// kanedyn::Error when one of them or of the solve's values is not finite.
+// The exit speeds' and impulses' derivatives with respect to `variables` (all when empty) at `state`.
 sensitivity::Jacobians jacobians(const CompiledModel& model, const kane::State& state,
                                  const std::vector<sensitivity::Variable>& variables = {});
 
@@ -64,8 +62,7 @@ struct DesignStudy {
 DesignStudy design_study(const std::string& path, const Overrides& overrides = {});
 
 // The impulse problem on a grid of one state variable ("NAME=FROM:TO:COUNT", named `option` in
-// messages), from the file's state. kanedyn::Error when a grid value of a parameter makes a mass
-// or inertia unphysical, or a point's result is not finite.
+// messages), from the file's state.
 sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& range, const std::string& option,
                                std::size_t threads, bool derivatives);
 
