@@ -1,8 +1,8 @@
-// The common tasks over a compiled model, each written once: load → compile → state → impulse /
-// simulate / sensitivity / sweep. The command-line program, the tests' support code and the
-// benchmarks go through these; a new front end (Python, a web page) should too. Each call makes
-// its own workspace; for repeated calls in a hot loop use the stage functions with a workspace
-// kept by the caller (impulse::solve, dynamics::simulate, sensitivity::jacobians).
+// The common tasks over a compiled model, each written once: load → compile → state → impulse / simulate /
+// sensitivity / sweep. The command line, the tests' support code and the benchmarks go through these; a new front
+// end (Python, a web page) should too. Each call makes its own workspace; for hot loops use the stage functions with
+// a workspace kept by the caller (impulse::solve, dynamics::simulate, sensitivity::jacobians), then api/checks.hpp:
+// solve_impulse, jacobians and sweep throw kanedyn::Error for a value that is not finite or a grid's unphysical mass.
 #pragma once
 
 #include "kanedyn/api/compiled_model.hpp"
