@@ -82,6 +82,23 @@ void baseline(benchmark::State& bs, const std::string& key) {
   }
 }
 
+// The mass matrix alone (kinematics evaluated once): the System's method (composite inertia for the
+// chain) against the point sum over every point's partial velocities, in the same run.
+void mass_matrix(benchmark::State& bs, const std::string& key, bool by_points) {
+  Model& m = model(key);
+  const kane::System& s = m.compiled.system();
+  kane::KinematicsWorkspace ws(s);
+  kane::evaluate_kinematics(s, ws, m.start);
+  for (auto _ : bs) {
+    if (by_points) kane::assemble_mass_matrix_by_points(s, ws);
+    else kane::assemble_mass_matrix(s, ws);
+    benchmark::DoNotOptimize(ws.Q.data());
+  }
+  bs.SetLabel(by_points                                                             ? "point sum"
+              : s.mass_matrix_method() == kane::MassMatrixMethod::composite_inertia ? "composite inertia"
+                                                                                    : "point sum (no tree)");
+}
+
 void simulate10(benchmark::State& bs, const std::string& key) {
   Model& m = model(key);
   long steps = 0;
@@ -99,12 +116,16 @@ void BM_FourbarSimulate10s(benchmark::State& s) { simulate10(s, "fourbar"); }
 void BM_ChainRhs(benchmark::State& s) { rhs(s, std::to_string(s.range(0))); }
 void BM_ChainBaseline(benchmark::State& s) { baseline(s, std::to_string(s.range(0))); }
 void BM_ChainSimulate10s(benchmark::State& s) { simulate10(s, std::to_string(s.range(0))); }
+void BM_ChainMassMatrix(benchmark::State& s) { mass_matrix(s, std::to_string(s.range(0)), false); }
+void BM_ChainMassMatrixByPoints(benchmark::State& s) { mass_matrix(s, std::to_string(s.range(0)), true); }
 
 BENCHMARK(BM_FourbarBaseline);
 BENCHMARK(BM_FourbarRhs);
 BENCHMARK(BM_FourbarSimulate10s)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainBaseline)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainRhs)->RangeMultiplier(2)->Range(2, 64);
+BENCHMARK(BM_ChainMassMatrixByPoints)->RangeMultiplier(2)->Range(2, 64);
+BENCHMARK(BM_ChainMassMatrix)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainSimulate10s)->RangeMultiplier(2)->Range(2, 32)->Unit(benchmark::kMillisecond);
 
 }  // namespace

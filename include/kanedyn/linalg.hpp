@@ -3,6 +3,8 @@
 
 #include <Eigen/Dense>
 
+#include <variant>
+
 namespace kanedyn {
 
 // min |U_ii| / max |U_ii| of a partial-pivoting LU: a cheap singularity test that allocates
@@ -17,5 +19,34 @@ inline double pivot_ratio(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
 // Below this pivot ratio a factorized system is treated as singular: a physically posed one sits
 // many orders above, an exact dependence at round-off (1e-16) below.
 constexpr double kSingularPivotRatio = 1e-12;
+
+// LU with partial pivoting of an n x n matrix whose n is fixed when the workspace is made (a
+// model's sizes do not change between evaluations). For n <= kMaxFixedLU it is Eigen's
+// fixed-size factorization, chosen once at construction: loops of compile-time length that the
+// compiler unrolls, no blocking and no size logic per call, which is most of the cost of Eigen's
+// dynamic LU on the 1x1 to 6x6 systems of small mechanisms. Above, Eigen's dynamic one.
+class DenseLU {
+ public:
+  static constexpr int kMaxFixedLU = 6;
+  explicit DenseLU(Eigen::Index n = 0);
+
+  Eigen::Index size() const { return n_; }
+  void compute(const Eigen::Ref<const Eigen::MatrixXd>& A);
+  double pivot_ratio() const;  // as kanedyn::pivot_ratio; 1 for n = 0
+
+  // x = A^-1 b and x = A^-T b for one right-hand side; nothing is allocated. x must not alias b.
+  void solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) const;
+  void solve_transpose(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) const;
+  // Column by column (vector solves; Eigen's blocked multi-column solve allocates panels).
+  void solve_columns(const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::Ref<Eigen::MatrixXd> x) const;
+
+ private:
+  template <int N>
+  using Fixed = Eigen::PartialPivLU<Eigen::Matrix<double, N, N>>;
+  using Dynamic = Eigen::PartialPivLU<Eigen::MatrixXd>;
+  Eigen::Index n_ = 0;
+  std::variant<Fixed<1>, Fixed<2>, Fixed<3>, Fixed<4>, Fixed<5>, Fixed<6>, Dynamic> lu_;
+  mutable Eigen::VectorXd scratch_;  // n: solve_transpose's intermediate (one thread per workspace)
+};
 
 }  // namespace kanedyn

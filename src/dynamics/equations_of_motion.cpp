@@ -124,15 +124,14 @@ void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const do
     for (Index i = 0; i < m; ++i) p.C_D.col(i) = ws.C_all.col(idx(dep[i]));
     for (std::size_t k = 0; k < ind.size(); ++k) p.C_I.col(idx(k)) = ws.C_all.col(idx(ind[k]));
     p.lu.compute(p.C_D);
-    const auto pivots = p.lu.matrixLU().diagonal().cwiseAbs();
-    if (!(pivots.minCoeff() > kSingularPivotRatio * pivots.maxCoeff()))
+    if (!(p.lu.pivot_ratio() > kSingularPivotRatio))
       throw Error("at t = " + std::to_string(t) + ": " +
                   kane::diagnose_singular_constraints(ws.C_all, ws.partition, s.description().speed_names));
     if (!ind.empty()) {  // empty when the constraints take every speed (a ball resting on the ground)
-      p.A.noalias() = p.lu.solve(p.C_I);
+      p.lu.solve_columns(p.C_I, p.A);
       p.A *= -1.0;
     }
-    ws.top.noalias() = p.lu.solve(ws.g_all);
+    p.lu.solve(ws.g_all, ws.top);
   }
   // Rows of A1 (dependent speeds), then of A2 Q: row k of A2 is e_ind(k) + sum_i A(i, k) e_dep(i).
   const auto& Q = ws.kin.Q;
@@ -155,10 +154,8 @@ void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const do
     ws.rhs[row] = f;
   }
   ws.T_lu.compute(ws.T);
-  const auto T_pivots = ws.T_lu.matrixLU().diagonal().cwiseAbs();
-  if (nu > 0 && !(T_pivots.minCoeff() > kSingularPivotRatio * T_pivots.maxCoeff()))
-    throw Error(singular_mass_matrix(eq, ws, t));
-  ws.udot.noalias() = ws.T_lu.solve(ws.rhs);
+  if (nu > 0 && !(ws.T_lu.pivot_ratio() > kSingularPivotRatio)) throw Error(singular_mass_matrix(eq, ws, t));
+  ws.T_lu.solve(ws.rhs, ws.udot);
   Eigen::Map<Eigen::VectorXd>(ydot + nq, nu) = ws.udot;
 }
 
@@ -169,7 +166,7 @@ void constraint_multipliers(const Equations& eq, DynamicsWorkspace& ws) {
   ws.residual -= ws.Fnet;
   for (std::size_t i = 0; i < dep.size(); ++i) ws.residual_D[idx(i)] = ws.residual[idx(dep[i])];
   // C^T mu = Q u' - F + L; its dependent rows give C_D^T mu.
-  ws.mu.noalias() = ws.constraints.lu.transpose().solve(ws.residual_D);
+  ws.constraints.lu.solve_transpose(ws.residual_D, ws.mu);
 }
 
 double energy(const Equations& eq, const DynamicsWorkspace& ws, const Eigen::VectorXd& u) {

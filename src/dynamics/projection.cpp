@@ -65,7 +65,9 @@ Residual project(const Equations& eq, DynamicsWorkspace& ws, double t, Eigen::Ve
   const auto& dep = ws.partition.dependent;
   const auto& ind = ws.partition.independent;
   if (!dep.empty()) {
-    const Eigen::VectorXd B = -ws.constraints.lu.solve(ws.c_all);
+    Eigen::VectorXd B(ws.c_all.size());
+    ws.constraints.lu.solve(ws.c_all, B);
+    B *= -1.0;
     for (std::size_t i = 0; i < dep.size(); ++i) {
       double v = B[idx(i)];
       for (std::size_t k = 0; k < ind.size(); ++k) v += ws.constraints.A(idx(i), idx(k)) * y[nq + idx(ind[k])];

@@ -29,13 +29,13 @@ ImpulseWorkspace::ImpulseWorkspace(const kane::System& s, const Problem& p) : ki
   T = Eigen::MatrixXd::Zero(n_sys, n_sys);
   E0 = Eigen::VectorXd::Zero(n_sys);
   H = Eigen::MatrixXd::Zero(n_sys, k);
-  T_lu = Eigen::PartialPivLU<Eigen::MatrixXd>(n_sys);
+  T_lu = DenseLU(n_sys);
   TinvH = Eigen::MatrixXd::Zero(n_sys, k);
   S = Eigen::MatrixXd::Zero(k, k);
   TinvE = Eigen::VectorXd::Zero(n_sys);
   s_rhs = Eigen::VectorXd::Zero(k);
   lambda = Eigen::VectorXd::Zero(k);
-  S_lu = Eigen::PartialPivLU<Eigen::MatrixXd>(k);
+  S_lu = DenseLU(k);
   Nmat = Eigen::MatrixXd::Zero(nu, pdof);
   b0 = Eigen::VectorXd::Zero(nu);
   Jt = Eigen::MatrixXd::Zero(3, pdof);
@@ -198,15 +198,13 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
   else build_nonminimal(s, ws, st, p);
 
   ws.T_lu.compute(ws.T);
-  if (!(pivot_ratio(ws.T_lu) > kSingularPivotRatio)) throw Error(mass_diagnosis(s, ws, p));
+  if (!(ws.T_lu.pivot_ratio() > kSingularPivotRatio)) throw Error(mass_diagnosis(s, ws, p));
 
   // Impact magnitudes: restitution rows on u(t2) = T^-1 (E0 + H lambda) [+ mapped through N].
   const Index k = idx(p.impacts().size());
-  ws.TinvE.noalias() = ws.T_lu.solve(ws.E0);
+  ws.T_lu.solve(ws.E0, ws.TinvE);
   if (k > 0) {
-    // Column by column: Eigen's multi-column triangular solve packs and blocks, which costs more
-    // than the arithmetic for the few impacts of a real problem.
-    for (Index c = 0; c < k; ++c) ws.TinvH.col(c).noalias() = ws.T_lu.solve(ws.H.col(c));
+    ws.T_lu.solve_columns(ws.H, ws.TinvH);
     for (Index c = 0; c < k; ++c) {
       const double e = p.impacts()[static_cast<std::size_t>(c)].restitution;
       const double before = ws.Rr.row(c).dot(st.u) + ws.r0[c];
@@ -226,14 +224,14 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
       }
     }
     ws.S_lu.compute(ws.S);
-    if (!(pivot_ratio(ws.S_lu) > kSingularPivotRatio)) {
+    if (!(ws.S_lu.pivot_ratio() > kSingularPivotRatio)) {
       std::ostringstream os;
       os << "the impacts are redundant: their normal relative speeds are not independent at this configuration (";
       for (Index c = 0; c < k; ++c) os << (c ? ", " : "") << p.impacts()[static_cast<std::size_t>(c)].name;
       os << "); an impact between points that cannot move relative to each other along the normal has no solution";
       throw Error(os.str());
     }
-    ws.lambda.noalias() = ws.S_lu.solve(ws.s_rhs);
+    ws.S_lu.solve(ws.s_rhs, ws.lambda);
     ws.x = ws.TinvE;
     ws.x.noalias() += ws.TinvH * ws.lambda;
   } else {
@@ -265,12 +263,7 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
     ws.momentum_residual.noalias() -= ws.G * ws.lambda;
     for (std::size_t i = 0; i < p.after().dependent.size(); ++i)
       ws.r_dep[idx(i)] = ws.momentum_residual[idx(p.after().dependent[i])];
-    // C_D^T mu = r_D with P C_D = L U: U^T L^T (P mu) = r_D. Done by hand: Eigen's transposed
-    // solve permutes in place, which allocates a mask on every call.
-    const auto& LU = ws.partition.lu.matrixLU();
-    LU.triangularView<Eigen::Upper>().transpose().solveInPlace(ws.r_dep);
-    LU.triangularView<Eigen::UnitLower>().transpose().solveInPlace(ws.r_dep);
-    ws.mu.noalias() = ws.partition.lu.permutationP().transpose() * ws.r_dep;
+    ws.partition.lu.solve_transpose(ws.r_dep, ws.mu);  // C_D^T mu = r_D
     res.constraint_impulses = ws.mu.tail(ma);
   }
 

@@ -1,6 +1,7 @@
 #include "kanedyn/kane/compile_system.hpp"
 
 #include <algorithm>
+#include <optional>
 
 namespace kanedyn::kane {
 
@@ -23,6 +24,168 @@ std::pair<std::size_t, std::size_t> speed_support(const std::vector<Vec3>& parti
   if (first > last) first = last = 0;
   return {first, last};
 }
+// Whether the model is a tree of hinges (System's MassMatrixMethod::composite_inertia): q' = u,
+// every coordinate the angle of at most one frame's axis-angle rotation and in no other rotation
+// or position, and every mass point moved rigidly by each speed: along its chain of `from`
+// points, the ones placed in frames that speed turns form an unbroken tail, which starts at the
+// same pivot point for every mass point. Returns the structure (with `axis`, `pivot` and `p` still
+// to be placed in the tape), or nothing when any condition fails and Q is assembled by points.
+struct TreeSpeed {
+  std::size_t frame = 0;
+  std::optional<std::size_t> pivot;  // point index; none: N's origin
+};
+struct Tree {
+  CompositeLayout layout;
+  std::vector<TreeSpeed> speeds;
+};
+
+std::optional<Tree> hinge_tree(const model::Description& d, const Derivation& der) {
+  const std::size_t nq = der.nq, nu = der.nu, nf = d.frames.size(), np = d.points.size();
+  if (nq != nu) return std::nullopt;
+  for (std::size_t j = 0; j < nq; ++j) {
+    if (!der.X[j].is_zero()) return std::nullopt;
+    for (std::size_t r = 0; r < nu; ++r)
+      if (!(der.W[j][r] - (j == r ? 1 : 0)).is_zero()) return std::nullopt;
+  }
+  auto has_coordinate = [&](const GiNaC::ex& e) {
+    for (const auto& q : d.coordinates)
+      if (e.has(q)) return true;
+    return false;
+  };
+  std::vector<std::optional<std::size_t>> frame_of(nq);  // the frame each coordinate turns
+  std::vector<std::size_t> parent(nf, 0), depth(nf, 0);
+  for (std::size_t f = 1; f < nf; ++f) {
+    const model::Rotation& rot = d.frames[f].rotation;
+    parent[f] = static_cast<std::size_t>(d.frame_index(d.frames[f].parent));
+    depth[f] = depth[parent[f]] + 1;
+    bool depends = false;
+    for (const auto& e : rot.angles) depends = depends || has_coordinate(e.value);
+    for (const auto& e : rot.quaternion) depends = depends || has_coordinate(e.value);
+    if (rot.type != model::Rotation::Type::axis_angle) {
+      if (depends) return std::nullopt;
+      continue;
+    }
+    if (!has_coordinate(rot.angle.value)) continue;
+    std::optional<std::size_t> j;
+    for (std::size_t k = 0; k < nq; ++k)
+      if (rot.angle.value.is_equal(d.coordinates[k])) j = k;
+    if (!j || frame_of[*j]) return std::nullopt;
+    frame_of[*j] = f;
+  }
+  for (const auto& pt : d.points) {
+    if (pt.disc_contact) return std::nullopt;
+    for (const auto& c : pt.position.components)
+      if (has_coordinate(c.value)) return std::nullopt;
+  }
+  auto within = [&](std::size_t f, std::size_t root) {  // f in the subtree of root
+    while (depth[f] > depth[root]) f = parent[f];
+    return f == root;
+  };
+  std::vector<std::size_t> point_frame(np, 0);
+  std::vector<bool> zero_position(np, false);
+  for (std::size_t k = 0; k < np; ++k) {
+    const auto& pos = d.points[k].position;
+    point_frame[k] = pos.frame.empty() ? 0 : static_cast<std::size_t>(d.frame_index(pos.frame));
+    zero_position[k] =
+        pos.components[0].value.is_zero() && pos.components[1].value.is_zero() && pos.components[2].value.is_zero();
+  }
+  // Mass points: particles, then bodies' mass centers (the members' order).
+  std::vector<std::size_t> mass_point;
+  for (const auto& p : d.particles) mass_point.push_back(static_cast<std::size_t>(d.point_index(p.point)));
+  for (const auto& b : d.bodies) mass_point.push_back(static_cast<std::size_t>(d.point_index(b.mass_center)));
+  const std::size_t nm = mass_point.size(), n_particles = d.particles.size();
+
+  Tree tree;
+  tree.speeds.resize(nu);
+  std::vector<std::vector<bool>> moves(nu, std::vector<bool>(nm, false));
+  enum class State { still, turned, broken };
+  for (std::size_t r = 0; r < nu; ++r) {
+    if (!frame_of[r]) continue;  // moves nothing: q_r is in no rotation or position
+    const std::size_t F = *frame_of[r];
+    tree.speeds[r].frame = F;
+    // Per point, in `from` order: still, turned rigidly about pivot[k], or moved otherwise.
+    std::vector<State> state(np, State::still);
+    std::vector<std::optional<std::size_t>> pivot(np);
+    for (std::size_t k = 0; k < np; ++k) {
+      const model::Point& pt = d.points[k];
+      const std::optional<std::size_t> from =
+          pt.from.empty() ? std::nullopt : std::optional<std::size_t>(static_cast<std::size_t>(d.point_index(pt.from)));
+      const State base = from ? state[*from] : State::still;
+      if (zero_position[k] || base == State::broken) {
+        state[k] = base;
+        if (from) pivot[k] = pivot[*from];
+      } else if (within(point_frame[k], F)) {
+        state[k] = State::turned;
+        pivot[k] = base == State::turned ? pivot[*from] : from;
+      } else {
+        state[k] = base == State::turned ? State::broken : State::still;
+      }
+    }
+    std::optional<std::optional<std::size_t>> common;
+    for (std::size_t i = 0; i < nm; ++i) {
+      const std::size_t k = mass_point[i];
+      if (state[k] == State::broken) return std::nullopt;
+      // A body turns with its frame: the frame must be turned exactly when its mass center is.
+      const bool body_turns =
+          i >= n_particles && within(static_cast<std::size_t>(d.frame_index(d.bodies[i - n_particles].frame)), F);
+      if (i >= n_particles && body_turns != (state[k] == State::turned)) return std::nullopt;
+      if (state[k] != State::turned) continue;
+      if (common && *common != pivot[k]) return std::nullopt;
+      common = pivot[k];
+      moves[r][i] = true;
+    }
+    if (common) tree.speeds[r].pivot = *common;
+  }
+  // Parents: the speed of the nearest enclosing turned frame. Sets must nest along parents and
+  // be disjoint otherwise.
+  CompositeLayout& cl = tree.layout;
+  cl.speeds.resize(nu);
+  std::vector<std::optional<std::size_t>> speed_of_frame(nf);
+  for (std::size_t r = 0; r < nu; ++r)
+    if (frame_of[r]) speed_of_frame[*frame_of[r]] = r;
+  auto any_mass = [&](std::size_t r) { return std::find(moves[r].begin(), moves[r].end(), true) != moves[r].end(); };
+  for (std::size_t r = 0; r < nu; ++r) {
+    if (!frame_of[r] || !any_mass(r)) continue;
+    cl.order.push_back(r);
+    cl.speeds[r].parent = r;
+    for (std::size_t f = *frame_of[r]; f != 0;) {
+      f = parent[f];
+      if (speed_of_frame[f] && any_mass(*speed_of_frame[f])) {
+        cl.speeds[r].parent = *speed_of_frame[f];
+        break;
+      }
+    }
+  }
+  auto ancestor = [&](std::size_t a, std::size_t r) {  // a's set encloses r's along parents
+    for (;; r = cl.speeds[r].parent) {
+      if (r == a) return true;
+      if (cl.speeds[r].parent == r) return false;
+    }
+  };
+  for (std::size_t a : cl.order)
+    for (std::size_t b : cl.order) {
+      if (a == b) continue;
+      const bool encloses = ancestor(a, b);
+      for (std::size_t i = 0; i < nm; ++i)
+        if (moves[b][i] && !moves[a][i] && encloses) return std::nullopt;
+        else if (moves[b][i] && moves[a][i] && !encloses && !ancestor(b, a)) return std::nullopt;
+    }
+  std::stable_sort(cl.order.begin(), cl.order.end(),
+                   [&](std::size_t a, std::size_t b) { return depth[*frame_of[a]] < depth[*frame_of[b]]; });
+  for (std::size_t i = 0; i < nm; ++i) {
+    std::optional<std::size_t> inner;
+    for (std::size_t r : cl.order)
+      if (moves[r][i] && (!inner || depth[*frame_of[r]] > depth[*frame_of[*inner]])) inner = r;
+    if (!inner) continue;
+    CompositeMember mb;
+    mb.body = i >= n_particles;
+    mb.index = mb.body ? i - n_particles : i;
+    mb.speed = *inner;
+    cl.members.push_back(mb);
+  }
+  return tree;
+}
+
 }  // namespace
 
 struct SystemCompiler {
@@ -100,6 +263,25 @@ CompiledSystem SystemCompiler::run(std::shared_ptr<const model::Description> des
     for (const auto& e : M) place(e);
     std::tie(bl.first_speed, bl.last_speed) = speed_support(der.bodies[k].w_NB_B.partial);
     sys.bodies_.push_back(bl);
+  }
+  if (std::optional<Tree> tree = hinge_tree(d, der)) {
+    sys.mass_matrix_method_ = MassMatrixMethod::composite_inertia;
+    CompositeLayout& cl = tree->layout;
+    auto place_vec = [&](const Vec3& v) {
+      const std::size_t at = next_offset();
+      for (const auto& e : v) place(e);
+      return at;
+    };
+    for (std::size_t r : cl.order) {
+      const TreeSpeed& ts = tree->speeds[r];
+      cl.speeds[r].axis = place_vec(der.frames[ts.frame].w_NF_N.partial[r]);
+      cl.speeds[r].pivot = place_vec(ts.pivot ? der.points[*ts.pivot].p_NoP_N : Vec3{0, 0, 0});
+    }
+    for (CompositeMember& mb : cl.members) {
+      const std::size_t point = mb.body ? sys.bodies_[mb.index].point : sys.particles_[mb.index].point;
+      mb.p = place_vec(der.points[point].p_NoP_N);
+    }
+    sys.composite_ = std::move(cl);
   }
   sys.kinematic_size_ = out.kinematic.size();
   sys.kinematic_tape_ = compile::TapeBuilder::from(tape_inputs(d), &der.graph, out.kinematic);

@@ -102,9 +102,9 @@ NewtonReport solve_configuration(const System& s, KinematicsWorkspace& ws, State
     }
     if (!ws.F_s.allFinite()) break;  // a constraint is undefined here (e.g. sqrt of a negative)
     ws.F_s_lu.compute(ws.F_s);
-    if (!(pivot_ratio(ws.F_s_lu) > kSingularPivotRatio))
+    if (!(ws.F_s_lu.pivot_ratio() > kSingularPivotRatio))
       throw Error(s.description().state ? s.description().state->where : Location{}, singular_jacobian(s, ws, solve));
-    ws.dq.noalias() = ws.F_s_lu.solve(ws.f);
+    ws.F_s_lu.solve(ws.f, ws.dq);
     // A Newton step at the round-off level of q: the residual cannot fall further (large
     // mechanisms have terms well above 1, so their floor sits above an absolute tolerance).
     if (ws.dq.cwiseAbs().maxCoeff() <= 1e-14 * (1 + st.q.cwiseAbs().maxCoeff())) {

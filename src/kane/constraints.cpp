@@ -51,11 +51,10 @@ void partition_constraints(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eig
   for (std::size_t k = 0; k < p.independent.size(); ++k)
     s.C_I.col(static_cast<Eigen::Index>(k)) = C.col(static_cast<Eigen::Index>(p.independent[k]));
   s.lu.compute(s.C_D);
-  if (!(pivot_ratio(s.lu) > kSingularPivotRatio)) throw Error(diagnose_singular_constraints(C, p, speed_names));
-  // Column by column (vector solves): cheaper than Eigen's blocked multi-column path at these sizes.
-  for (Eigen::Index k = 0; k < s.C_I.cols(); ++k) s.A.col(k).noalias() = s.lu.solve(s.C_I.col(k));
+  if (!(s.lu.pivot_ratio() > kSingularPivotRatio)) throw Error(diagnose_singular_constraints(C, p, speed_names));
+  s.lu.solve_columns(s.C_I, s.A);
   s.A *= -1.0;
-  s.B.noalias() = s.lu.solve(c);
+  s.lu.solve(c, s.B);
   s.B *= -1.0;
 }
 

@@ -15,7 +15,10 @@ KinematicsWorkspace::KinematicsWorkspace(const System& s)
       F_s_lu(s.num_holonomic()),
       f(Eigen::VectorXd::Zero(s.num_holonomic())),
       dq(Eigen::VectorXd::Zero(s.num_holonomic())),
-      q_trial(Eigen::VectorXd::Zero(s.nq())) {
+      q_trial(Eigen::VectorXd::Zero(s.nq())),
+      set_mass(Eigen::VectorXd::Zero(s.nu())),
+      set_center(Eigen::Matrix3Xd::Zero(3, s.nu())),
+      set_inertia(Eigen::MatrixXd::Zero(3, 3 * s.nu())) {
   constraints.resize(static_cast<Eigen::Index>(s.num_constraints()), static_cast<Eigen::Index>(s.nu()));
 }
 
@@ -24,7 +27,7 @@ void PartitionScratch::resize(Eigen::Index m, Eigen::Index nu) {
   C_I = Eigen::MatrixXd::Zero(m, nu - m);
   A = Eigen::MatrixXd::Zero(m, nu - m);
   B = Eigen::VectorXd::Zero(m);
-  lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m);
+  lu = DenseLU(m);
 }
 
 void load_inputs(const System& s, KinematicsWorkspace& ws, const State& st) {
@@ -61,7 +64,87 @@ Eigen::Map<const Eigen::Vector3d> v_t(const System& s, const KinematicsWorkspace
   return Eigen::Map<const Eigen::Vector3d>(ws.kin.data() + s.points()[point].v_t);
 }
 
+namespace {
+
+using Vec3d = Eigen::Vector3d;
+using Mat3d = Eigen::Matrix3d;
+
+// m (|d|^2 1 - d d^T): the inertia of a point mass m at offset d.
+Mat3d point_inertia(double m, const Vec3d& d) { return m * (d.squaredNorm() * Mat3d::Identity() - d * d.transpose()); }
+
+// Featherstone's composite-rigid-body recursion on the speeds' nested sets (System's
+// CompositeLayout): each set's mass, mass center and central inertia from the leaves in, then
+// Q_jk = w_j . (I_k w_k + (g_k - c_j) x m_k w_k x (g_k - c_k)) for k and each speed j whose set
+// contains k's (the angular momentum about j's pivot of k's set turning about its own axis).
+// Inertias are kept about the sets' mass centers, so no entry is a difference of large terms.
+void assemble_by_composites(const System& s, KinematicsWorkspace& ws) {
+  const CompositeLayout& cl = s.composite();
+  const double* kin = ws.kin.data();
+  auto vec = [&](std::size_t at) { return Eigen::Map<const Vec3d>(kin + at); };
+  auto inertia = [&](std::size_t r) { return Eigen::Map<Mat3d>(ws.set_inertia.data() + 9 * r); };
+  for (std::size_t r : cl.order) {
+    ws.set_mass[Index(r)] = 0;
+    ws.set_center.col(Index(r)).setZero();
+    inertia(r).setZero();
+  }
+  auto member_mass = [&](const CompositeMember& mb) {
+    return kin[mb.body ? s.bodies()[mb.index].mass : s.particles()[mb.index].mass];
+  };
+  // Masses and first moments, then mass centers.
+  for (const CompositeMember& mb : cl.members) {
+    const double m = member_mass(mb);
+    ws.set_mass[Index(mb.speed)] += m;
+    ws.set_center.col(Index(mb.speed)) += m * vec(mb.p);
+  }
+  for (auto it = cl.order.rbegin(); it != cl.order.rend(); ++it) {
+    const std::size_t parent = cl.speeds[*it].parent;
+    const double M = ws.set_mass[Index(*it)];
+    if (M > 0) ws.set_center.col(Index(*it)) /= M;
+    if (parent == *it) continue;
+    ws.set_mass[Index(parent)] += M;
+    ws.set_center.col(Index(parent)) += M * ws.set_center.col(Index(*it));
+  }
+  // Central inertias: the members', then each set's shifted into its parent's (parallel axes).
+  for (const CompositeMember& mb : cl.members) {
+    const Vec3d d = vec(mb.p) - ws.set_center.col(Index(mb.speed));
+    Mat3d I = point_inertia(member_mass(mb), d);
+    if (mb.body) {
+      const BodyLayout& b = s.bodies()[mb.index];
+      Eigen::Map<const Mat3d> R(kin + b.R_NB), I_B(kin + b.inertia);
+      I.noalias() += R * I_B * R.transpose();
+    }
+    inertia(mb.speed) += I;
+  }
+  for (auto it = cl.order.rbegin(); it != cl.order.rend(); ++it) {
+    const std::size_t parent = cl.speeds[*it].parent;
+    if (parent == *it) continue;
+    const Vec3d d = ws.set_center.col(Index(*it)) - ws.set_center.col(Index(parent));
+    inertia(parent) += inertia(*it) + point_inertia(ws.set_mass[Index(*it)], d);
+  }
+  ws.Q.setZero();
+  for (std::size_t k : cl.order) {
+    const CompositeSpeed& sk = cl.speeds[k];
+    const Vec3d w = vec(sk.axis), g = ws.set_center.col(Index(k));
+    const Vec3d h = ws.set_mass[Index(k)] * w.cross(g - vec(sk.pivot));  // linear momentum
+    const Vec3d H_g = inertia(k) * w;                                    // angular, about g
+    for (std::size_t j = k;; j = cl.speeds[j].parent) {
+      const Vec3d c = vec(cl.speeds[j].pivot);
+      const double q = vec(cl.speeds[j].axis).dot(H_g + (g - c).cross(h));
+      ws.Q(Index(j), Index(k)) = q;
+      ws.Q(Index(k), Index(j)) = q;
+      if (cl.speeds[j].parent == j) break;
+    }
+  }
+}
+
+}  // namespace
+
 void assemble_mass_matrix(const System& s, KinematicsWorkspace& ws) {
+  if (s.mass_matrix_method() == MassMatrixMethod::composite_inertia) assemble_by_composites(s, ws);
+  else assemble_mass_matrix_by_points(s, ws);
+}
+
+void assemble_mass_matrix_by_points(const System& s, KinematicsWorkspace& ws) {
   // The lower triangle only, as scalar loops over each field's speed support (Q is symmetric; the
   // rank-3 products are too thin for Eigen's blocked kernels to pay), then mirrored once.
   ws.Q.setZero();
@@ -96,16 +179,19 @@ void assemble_mass_matrix(const System& s, KinematicsWorkspace& ws) {
 
 double kinetic_energy(const System& s, const KinematicsWorkspace& ws, const Eigen::VectorXd& u) {
   double T = 0;
-  for (const auto& p : s.particles()) {
-    const Eigen::Vector3d v = J(s, ws, p.point) * u + v_t(s, ws, p.point);
-    T += 0.5 * ws.kin[static_cast<Index>(p.mass)] * v.squaredNorm();
-  }
-  const Index nu = static_cast<Index>(s.nu());
+  // Over each field's speed support only: the other columns of the partials are zero.
+  auto velocity = [&](std::size_t point) -> Eigen::Vector3d {
+    const PointLayout& pl = s.points()[point];
+    const Index first = Index(pl.first_speed), n = Index(pl.last_speed - pl.first_speed);
+    return J(s, ws, point).middleCols(first, n) * u.segment(first, n) + v_t(s, ws, point);
+  };
+  for (const auto& p : s.particles()) T += 0.5 * ws.kin[static_cast<Index>(p.mass)] * velocity(p.point).squaredNorm();
   for (const auto& b : s.bodies()) {
-    const Eigen::Vector3d v = J(s, ws, b.point) * u + v_t(s, ws, b.point);
+    const Eigen::Vector3d v = velocity(b.point);
     Eigen::Map<const Eigen::Matrix3d> I(ws.kin.data() + b.inertia);
-    Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Wb(ws.kin.data() + b.Wb, 3, nu);
-    const Eigen::Vector3d w = Wb * u + Eigen::Map<const Eigen::Vector3d>(ws.kin.data() + b.w_t);
+    const Index first = Index(b.first_speed), n = Index(b.last_speed - b.first_speed);
+    Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Wb(ws.kin.data() + b.Wb + 3 * b.first_speed, 3, n);
+    const Eigen::Vector3d w = Wb * u.segment(first, n) + Eigen::Map<const Eigen::Vector3d>(ws.kin.data() + b.w_t);
     T += 0.5 * ws.kin[static_cast<Index>(b.mass)] * v.squaredNorm() + 0.5 * w.dot(I * w);
   }
   return T;

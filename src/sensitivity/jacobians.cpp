@@ -224,11 +224,7 @@ void constraint_multipliers(const impulse::Problem& p, const impulse::ImpulseWor
   ws.momentum_residual.noalias() -= iw.G * iw.lambda;
   for (std::size_t i = 0; i < dep.size(); ++i) ws.dependent_residual[idx(i)] = ws.momentum_residual[idx(dep[i])];
   if (z.m > 0) {
-    // (P^T L U)^T mu = r_D by hand: Eigen's lu.transpose() copies the factorization.
-    const auto& lu = iw.partition.lu;
-    lu.matrixLU().triangularView<Eigen::Upper>().transpose().solveInPlace(ws.dependent_residual);
-    lu.matrixLU().triangularView<Eigen::UnitLower>().transpose().solveInPlace(ws.dependent_residual);
-    ws.multipliers.noalias() = lu.permutationP().transpose() * ws.dependent_residual;
+    iw.partition.lu.solve_transpose(ws.dependent_residual, ws.multipliers);
   }
 }
 
@@ -256,7 +252,7 @@ void speeds_before_derivatives(const kane::System& s, kane::KinematicsWorkspace&
       Eigen::Map<const Eigen::VectorXd> dc0(tan + t.kinematic(s.c_offset()), z.m0);
       ws.constraint_drift_before.noalias() = dC0 * u1;
       ws.constraint_drift_before += dc0;
-      ws.dependent_speed_drift.noalias() = kw.constraints.lu.solve(ws.constraint_drift_before);
+      kw.constraints.lu.solve(ws.constraint_drift_before, ws.dependent_speed_drift);
       for (std::size_t i = 0; i < dep0.size(); ++i) du1[idx(dep0[i])] = -ws.dependent_speed_drift[idx(i)];
     }
   }
@@ -421,7 +417,7 @@ void solve_reduced_system(const impulse::Problem& p, const impulse::ImpulseWorks
   ws.reduced_rhs.resize(iw.T.rows(), z.ncol);
   ws.speeds_after.resize(z.nu, z.ncol);
   ws.constraint_rhs_solved.resize(z.m, z.ncol);
-  if (z.m > 0) solve_columns(iw.partition.lu, ws.constraint_rhs, ws.constraint_rhs_solved);
+  if (z.m > 0) iw.partition.lu.solve_columns(ws.constraint_rhs, ws.constraint_rhs_solved);
   if (minimal) {
     auto& du2 = ws.speeds_after;
     du2.setZero();  // the particular solution du_p
@@ -429,7 +425,7 @@ void solve_reduced_system(const impulse::Problem& p, const impulse::ImpulseWorks
     ws.momentum_rhs.noalias() -= iw.kin.Q * du2;
     ws.reduced_rhs.noalias() = iw.Nmat.transpose() * ws.momentum_rhs;
     ws.reduced_speeds.resize(ws.reduced_rhs.rows(), z.ncol);
-    solve_columns(iw.T_lu, ws.reduced_rhs, ws.reduced_speeds);
+    iw.T_lu.solve_columns(ws.reduced_rhs, ws.reduced_speeds);
     du2.noalias() += iw.Nmat * ws.reduced_speeds;
   } else {
     const Eigen::MatrixXd& A = iw.partition.A;
@@ -439,7 +435,7 @@ void solve_reduced_system(const impulse::Problem& p, const impulse::ImpulseWorks
       row = ws.momentum_rhs.row(idx(ind[kk]));
       for (std::size_t i = 0; i < dep.size(); ++i) row += A(idx(i), idx(kk)) * ws.momentum_rhs.row(idx(dep[i]));
     }
-    solve_columns(iw.T_lu, ws.reduced_rhs, ws.speeds_after);
+    iw.T_lu.solve_columns(ws.reduced_rhs, ws.speeds_after);
   }
 }
 
@@ -451,7 +447,7 @@ void restitution_correction(const impulse::ImpulseWorkspace& iw, bool minimal, c
   ws.restitution_residual = ws.restitution_rhs;
   ws.restitution_residual.noalias() -= iw.Rr * ws.speeds_after;
   ws.impulses.resize(z.k, z.ncol);
-  solve_columns(iw.S_lu, ws.restitution_residual, ws.impulses);
+  iw.S_lu.solve_columns(ws.restitution_residual, ws.impulses);
   if (minimal) {
     ws.reduced_correction.noalias() = iw.TinvH * ws.impulses;
     ws.speeds_after.noalias() += iw.Nmat * ws.reduced_correction;

@@ -11,6 +11,7 @@
 #include "kanedyn/kanedyn.hpp"
 
 #include "../support/allocation_counter.hpp"
+#include "../support/chain_model.hpp"
 
 #include <gtest/gtest.h>
 
@@ -107,6 +108,48 @@ TEST_P(NoAllocRhs, AfterWarmUp) {
 INSTANTIATE_TEST_SUITE_P(Examples, NoAllocRhs,
                          ::testing::Values("fourbar_gravity.yaml", "spinning_body.yaml", "rimless_wheel.yaml",
                                            "arm_lock.yaml", "pendulum.yaml"));
+
+// The chains of the benchmarks: Q by composite inertia, T factorized by the fixed-size LU (N = 3,
+// 6) and by the dynamic one (N = 12); relative angles (hinge tree) and absolute ones (point sum).
+class NoAllocChain : public ::testing::TestWithParam<std::pair<int, testing_support::ChainAngles>> {};
+
+TEST_P(NoAllocChain, SolveAndRhsAfterWarmUp) {
+  const auto [n, angles] = GetParam();
+  const CompiledModel m = loads(testing_support::chain_model(n, angles), "chain.yaml", {},
+                                CompileOptions{.tangents = false, .equations = true});
+  EXPECT_EQ(m.system().mass_matrix_method(), angles == testing_support::ChainAngles::relative
+                                                 ? kane::MassMatrixMethod::composite_inertia
+                                                 : kane::MassMatrixMethod::point_sum);
+  kane::State state = file_state(m);
+  impulse::ImpulseWorkspace iws(m.system(), m.impulse());
+  impulse::Result result;
+  impulse::solve(m.system(), iws, state, m.impulse(), result);
+  const dynamics::Equations& eq = m.equations();
+  dynamics::DynamicsWorkspace dws(eq);
+  dws.state.parameters = state.parameters;
+  Eigen::VectorXd y(state.q.size() + state.u.size()), ydot(y.size());
+  y << state.q, state.u;
+  dynamics::evaluate_rhs(eq, dws, 0.0, y.data(), ydot.data());
+  const Eigen::VectorXd first_u = result.u_after, first_ydot = ydot;
+  const Counts c = count([&] {
+    for (int i = 0; i < 10; ++i) {
+      state.u[0] += 1e-3;
+      impulse::solve(m.system(), iws, state, m.impulse(), result);
+      y.array() += 1e-4;
+      dynamics::evaluate_rhs(eq, dws, 0.01 * i, y.data(), ydot.data());
+    }
+  });
+  EXPECT_EQ(c.news, 0) << n;
+  EXPECT_EQ(c.mallocs, 0) << n;
+  EXPECT_NE(result.u_after, first_u);
+  EXPECT_NE(ydot, first_ydot);
+}
+
+INSTANTIATE_TEST_SUITE_P(Chains, NoAllocChain,
+                         ::testing::Values(std::pair{3, testing_support::ChainAngles::relative},
+                                           std::pair{6, testing_support::ChainAngles::relative},
+                                           std::pair{12, testing_support::ChainAngles::relative},
+                                           std::pair{4, testing_support::ChainAngles::absolute}));
 
 }  // namespace
 }  // namespace kanedyn

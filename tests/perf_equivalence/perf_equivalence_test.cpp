@@ -1,8 +1,10 @@
 // The compiled equations of motion against an independent formulation, on random states: the
 // inertia remainder L of the recursive accelerations against L_r = sum m v_r . d/dt(v) +
 // w_r . (I d/dt(w) + w x I w) with every velocity differentiated as a whole (the formulation the
-// recursion replaced), the mass matrix Q against sum m v_r . v_s + w_r . I w_s from a fresh
-// derivation, and the right-hand side u' against Q u' = F - L + C^T mu, C u' = -g.
+// recursion replaced), the mass matrix Q (by composite inertia on hinge trees, by points
+// otherwise) against sum m v_r . v_s + w_r . I w_s from a fresh derivation, the right-hand side
+// u' against Q u' = F - L + C^T mu, C u' = -g, and the impulse solve against the momentum balance
+// Q (u2 - u1) = G lambda + C^T mu with that independent Q.
 #include "../support/chain_model.hpp"
 #include "kanedyn/kanedyn.hpp"
 
@@ -131,28 +133,110 @@ constraints:
   dependent: [u2]
 )";
 
+// A branched spatial tree of hinges (composite inertia): A turns about N's z axis, B (about A's x)
+// and C (about A's y) branch off A, D is fixed in B at a constant angle, E turns in D about an
+// oblique axis; full central inertias, a particle on C, pivots off the mass centers, gravity, a
+// spring, a point moving in time (no partials), and a nonholonomic row when `constrained`.
+std::string spatial_tree(bool constrained) {
+  std::string y = R"(kanedyn: 1
+name: spatial hinge tree
+parameters: {mA: 1.3, mB: 0.7, mC: 0.9, mE: 0.4, mP: 0.25, g: 9.81}
+coordinates: [a, b, c, e]
+frames:
+  N: inertial
+  A: {parent: N, rotation: {axis: [0, 0, 1], angle: a}}
+  B: {parent: A, rotation: {axis: [1, 0, 0], angle: b}}
+  C: {parent: A, rotation: {axis: [0, 1, 0], angle: c}}
+  D: {parent: B, rotation: {axis: [0, 1, 0], angle: 0.3}}
+  E: {parent: D, rotation: {axis: [0.6, 0, 0.8], angle: e}}
+points:
+  O: {fixed_in: N}
+  J1: {from: O, position: [0, 0, 0.5], frame: N}
+  GA: {from: J1, position: [0.2, 0.1, 0], frame: A}
+  JB: {from: J1, position: [0.5, 0, 0], frame: A}
+  GB: {from: JB, position: [0.1, 0.3, 0.2], frame: B}
+  JC: {from: J1, position: [0, -0.4, 0.1], frame: A}
+  GC: {from: JC, position: [0.2, 0, 0.3], frame: C}
+  PC: {from: GC, position: [0.1, 0.1, 0], frame: C}
+  GE: {from: GB, position: [0, 0.2, 0.1], frame: E}
+  M: {from: GE, position: [0.1*sin(t), 0, 0], frame: E}
+particles:
+  PC: {mass: mP}
+bodies:
+  A: {frame: A, mass_center: GA, mass: mA, inertia: [0.3, 0.4, 0.5, -0.05, 0.03, -0.02]}
+  B: {frame: B, mass_center: GB, mass: mB, inertia: [0.2, 0.1, 0.25, 0.01, -0.02, 0.04]}
+  C: {frame: C, mass_center: GC, mass: mC, inertia: [0.15, 0.2, 0.1, 0.02, 0.01, -0.03]}
+  E: {frame: E, mass_center: GE, mass: mE, inertia: [0.05, 0.07, 0.06, 0, 0.01, 0]}
+loads:
+  gravity: [0, 0, -g]
+  springs: [{between: [O, M], stiffness: 3.0, length: 0.4, damping: 0.2}]
+)";
+  if (constrained)
+    y += "constraints:\n  nonholonomic:\n    - {name: roll, expr: \"u1 + 0.5*cos(b)*u3 - 0.2*u4\"}\n"
+         "  dependent: [u1]\n";
+  return y;
+}
+
+// A planar four-bar closed as a loop of two hinge branches (composite inertia with holonomic
+// constraints): crank A and coupler B (relative to A) from O, rocker C from the ground pivot D;
+// uniform bars as bodies; the coupler's tip meets the rocker's.
+const char* kHingeFourbar = R"(kanedyn: 1
+name: four-bar of hinges
+parameters: {L1: 1.0, L2: 3.0, L3: 2.5, d: 2.0, m1: 1.0, m2: 2.0, m3: 1.5, g: 9.81}
+coordinates: [q1, q2, q3]
+frames:
+  N: inertial
+  A: {parent: N, rotation: {axis: [0, 0, 1], angle: q1}}
+  B: {parent: A, rotation: {axis: [0, 0, 1], angle: q2}}
+  C: {parent: N, rotation: {axis: [0, 0, 1], angle: q3}}
+points:
+  O: {fixed_in: N}
+  D: {from: O, position: [d, 0, 0], frame: N}
+  G1: {from: O, position: [L1/2, 0, 0], frame: A}
+  P1: {from: O, position: [L1, 0, 0], frame: A}
+  G2: {from: P1, position: [L2/2, 0, 0], frame: B}
+  G3: {from: D, position: [L3/2, 0, 0], frame: C}
+bodies:
+  A: {frame: A, mass_center: G1, mass: m1, inertia: [0.01, m1*L1^2/12, m1*L1^2/12, 0, 0, 0]}
+  B: {frame: B, mass_center: G2, mass: m2, inertia: [0.01, m2*L2^2/12, m2*L2^2/12, 0, 0, 0]}
+  C: {frame: C, mass_center: G3, mass: m3, inertia: [0.01, m3*L3^2/12, m3*L3^2/12, 0, 0, 0]}
+constraints:
+  holonomic:
+    - L1*cos(q1) + L2*cos(q1 + q2) - d - L3*cos(q3)
+    - L1*sin(q1) + L2*sin(q1 + q2) - L3*sin(q3)
+  dependent: [u2, u3]
+loads:
+  gravity: [0, -g, 0]
+)";
+
 struct Case {
   std::string name;
   std::function<CompiledModel()> load;
+  kane::MassMatrixMethod method;  // the assembly the compiler must choose
 };
 
 std::vector<Case> cases() {
   const CompileOptions eq{.tangents = false, .equations = true};
   const std::string ex = std::string(KANEDYN_SOURCE_DIR) + "/examples/";
+  using M = kane::MassMatrixMethod;
   return {
       {"chain6_relative",
-       [=] {
-         return loads(testing_support::chain_model(6, testing_support::ChainAngles::relative), "c.yaml", {}, eq);
-       }},
+       [=] { return loads(testing_support::chain_model(6, testing_support::ChainAngles::relative), "c.yaml", {}, eq); },
+       M::composite_inertia},
       {"chain4_absolute",
-       [=] {
-         return loads(testing_support::chain_model(4, testing_support::ChainAngles::absolute), "c.yaml", {}, eq);
-       }},
-      {"fourbar_closed_loop", [=] { return load(ex + "fourbar_gravity.yaml", {}, eq); }},
-      {"quaternion_body", [=] { return load(ex + "spinning_body.yaml", {}, eq); }},
-      {"rigid_body_motion_variables", [=] { return load(ex + "rigid_body_ground.yaml", {}, eq); }},
-      {"sled_nonholonomic", [=] { return loads(kSled, "sled.yaml", {}, eq); }},
-      {"spatial_chain_slider", [=] { return loads(kSpatialChain, "spatial.yaml", {}, eq); }},
+       [=] { return loads(testing_support::chain_model(4, testing_support::ChainAngles::absolute), "c.yaml", {}, eq); },
+       M::point_sum},
+      {"fourbar_closed_loop", [=] { return load(ex + "fourbar_gravity.yaml", {}, eq); }, M::point_sum},
+      {"hinge_fourbar_closed_loop", [=] { return loads(kHingeFourbar, "hinge4.yaml", {}, eq); }, M::composite_inertia},
+      {"quaternion_body", [=] { return load(ex + "spinning_body.yaml", {}, eq); }, M::point_sum},
+      {"rigid_body_motion_variables", [=] { return load(ex + "rigid_body_ground.yaml", {}, eq); }, M::point_sum},
+      {"sled_nonholonomic", [=] { return loads(kSled, "sled.yaml", {}, eq); }, M::point_sum},
+      {"spatial_chain_slider", [=] { return loads(kSpatialChain, "spatial.yaml", {}, eq); }, M::point_sum},
+      {"spatial_hinge_tree", [=] { return loads(spatial_tree(false), "tree.yaml", {}, eq); }, M::composite_inertia},
+      {"spatial_hinge_tree_nonholonomic", [=] { return loads(spatial_tree(true), "tree.yaml", {}, eq); },
+       M::composite_inertia},
+      {"double_pendulum_particles", [=] { return load(ex + "double_pendulum_wall.yaml", {}, eq); },
+       M::composite_inertia},
   };
 }
 
@@ -162,6 +246,7 @@ TEST_P(Equivalence, RecursiveAccelerationsMassMatrixAndRhsMatchTheWholeVelocityF
   const CompiledModel m = GetParam().load();
   const dynamics::Equations& eq = m.equations();
   const kane::System& s = m.system();
+  EXPECT_EQ(s.mass_matrix_method(), GetParam().method);
   Reference ref = reference(m.description());
   const auto nq = static_cast<Eigen::Index>(s.nq()), nu = static_cast<Eigen::Index>(s.nu());
   dynamics::DynamicsWorkspace ws(eq);
@@ -203,6 +288,54 @@ TEST_P(Equivalence, RecursiveAccelerationsMassMatrixAndRhsMatchTheWholeVelocityF
     const double scale = 1 + F.cwiseAbs().maxCoeff() + L_ref.cwiseAbs().maxCoeff();
     EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-9 * scale) << "equations of motion, trial " << trial;
   }
+}
+
+// Composite inertia against the point sum in the same System, on random configurations: the two
+// assemblies share the kinematic tape, so they must agree to round-off.
+TEST_P(Equivalence, MassMatrixAssembliesAgree) {
+  const CompiledModel m = GetParam().load();
+  const kane::System& s = m.system();
+  kane::KinematicsWorkspace ws(s), by_points(s);
+  kane::State st = kane::make_state(s);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uni(-2.0, 2.0);
+  for (int trial = 0; trial < 5; ++trial) {
+    for (Eigen::Index i = 0; i < st.q.size(); ++i) st.q[i] = uni(rng);
+    st.t = uni(rng);
+    kane::evaluate_kinematics(s, ws, st);
+    kane::assemble_mass_matrix(s, ws);
+    kane::evaluate_kinematics(s, by_points, st);
+    kane::assemble_mass_matrix_by_points(s, by_points);
+    const double scale = 1 + by_points.Q.cwiseAbs().maxCoeff();
+    EXPECT_LT((ws.Q - by_points.Q).cwiseAbs().maxCoeff(), 1e-13 * scale) << "trial " << trial;
+  }
+}
+
+// The impulse solve's momentum balance with the independent Q: Q_ref (u2 - u1) - I_applied -
+// G lambda lies in the row space of the constraints after the instant (their impulses).
+TEST_P(Equivalence, ImpulseSolveBalancesMomentumWithTheIndependentMassMatrix) {
+  const CompiledModel m = GetParam().load();
+  if (!m.has_impulse()) GTEST_SKIP() << "no impulse: section";
+  const kane::System& s = m.system();
+  const kane::State st = file_state(m);
+  impulse::ImpulseWorkspace ws(s, m.impulse());
+  const impulse::Result r = impulse::solve(s, ws, st, m.impulse());
+  Reference ref = reference(m.description());
+  const auto nu = static_cast<Eigen::Index>(s.nu());
+  Eigen::VectorXd in(ws.kin.inputs.size() + nu), out(static_cast<Eigen::Index>(ref.tape.num_outputs()));
+  in << ws.kin.inputs, st.u;
+  ref.tape.evaluate({in.data(), static_cast<std::size_t>(in.size())}, ref.slots,
+                    {out.data(), static_cast<std::size_t>(out.size())});
+  const Eigen::MatrixXd Q_ref = Eigen::Map<const Eigen::MatrixXd>(out.data() + nu, nu, nu);
+  Eigen::VectorXd residual = Q_ref * (r.u_after - r.u_before) - ws.I_applied - ws.G * r.impulses;
+  if (ws.C_all.rows() > 0) {
+    const Eigen::VectorXd mu = ws.C_all.transpose().colPivHouseholderQr().solve(residual);
+    residual -= ws.C_all.transpose() * mu;
+  }
+  // One LU solve of a well-conditioned T: 1e-10 relative to the momenta involved.
+  const double scale = 1 + (Q_ref * r.u_before).cwiseAbs().maxCoeff() + r.impulses.cwiseAbs().sum();
+  EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-10 * scale);
+  EXPECT_GT(r.impulses.cwiseAbs().sum(), 0.0);  // the impact did act
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Equivalence, ::testing::ValuesIn(cases()),

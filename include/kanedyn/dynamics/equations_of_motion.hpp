@@ -31,20 +31,20 @@ struct DynamicsWorkspace {
   std::vector<double> event_slots;  // event tape registers               (evaluate_roots)
   Eigen::VectorXd event_out;        // event tape outputs                 (evaluate_roots)
 
-  Mode mode;                                  // constraints in force               (set_mode)
-  kane::ConstraintPartition partition;        // dependent / independent speeds (set_mode)
-  Eigen::MatrixXd C_all;                      // m x nu: constraint rows in force   (evaluate_rhs)
-  Eigen::VectorXd c_all, g_all;               // m: c and g = C' u + c'             (evaluate_rhs)
-  kane::PartitionScratch constraints;         // A (m x nu-m), LU of C_D        (evaluate_rhs)
-  Eigen::VectorXd Fnet;                       // nu: F - L                          (evaluate_rhs)
-  Eigen::MatrixXd T;                          // nu x nu: [A1; A2 Q]                (evaluate_rhs)
-  Eigen::VectorXd rhs;                        // nu: [B' - A1' u; A2 (F - L)]       (evaluate_rhs)
-  Eigen::PartialPivLU<Eigen::MatrixXd> T_lu;  //                        (evaluate_rhs)
-  Eigen::VectorXd top;                        // m: C_D^-1 g                        (evaluate_rhs)
-  Eigen::VectorXd udot;                       // nu: u'                             (evaluate_rhs)
-  Eigen::VectorXd ydot;                       // nq + nu: scratch derivative        (evaluate_roots, events, projection)
-  Eigen::VectorXd residual, residual_D, mu;   // nu, m, m: Q u' - F + L, its dependent rows,
-                                              // multipliers with Q u' = F - L + C^T mu (constraint_multipliers)
+  Mode mode;                                 // constraints in force               (set_mode)
+  kane::ConstraintPartition partition;       // dependent / independent speeds (set_mode)
+  Eigen::MatrixXd C_all;                     // m x nu: constraint rows in force   (evaluate_rhs)
+  Eigen::VectorXd c_all, g_all;              // m: c and g = C' u + c'             (evaluate_rhs)
+  kane::PartitionScratch constraints;        // A (m x nu-m), LU of C_D        (evaluate_rhs)
+  Eigen::VectorXd Fnet;                      // nu: F - L                          (evaluate_rhs)
+  Eigen::MatrixXd T;                         // nu x nu: [A1; A2 Q]                (evaluate_rhs)
+  Eigen::VectorXd rhs;                       // nu: [B' - A1' u; A2 (F - L)]       (evaluate_rhs)
+  DenseLU T_lu;                              // of T, fixed-size for nu <= 6    (evaluate_rhs)
+  Eigen::VectorXd top;                       // m: C_D^-1 g                        (evaluate_rhs)
+  Eigen::VectorXd udot;                      // nu: u'                             (evaluate_rhs)
+  Eigen::VectorXd ydot;                      // nq + nu: scratch derivative        (evaluate_roots, events, projection)
+  Eigen::VectorXd residual, residual_D, mu;  // nu, m, m: Q u' - F + L, its dependent rows,
+                                             // multipliers with Q u' = F - L + C^T mu (constraint_multipliers)
 };
 
 // Puts the mode in force: sizes the per-mode buffers (the only allocation, at events).

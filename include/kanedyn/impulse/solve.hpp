@@ -50,10 +50,10 @@ struct ImpulseWorkspace {
   Eigen::MatrixXd T;                 // nu x nu (nonminimal) or p x p (minimal)
   Eigen::VectorXd E0;                // right-hand side without the impact impulses
   Eigen::MatrixXd H;                 // rows of T's system x k: impact impulse columns
-  Eigen::PartialPivLU<Eigen::MatrixXd> T_lu;
-  Eigen::MatrixXd TinvH, S;  // T^-1 H, k x k Schur complement
+  DenseLU T_lu;                      // of T (fixed-size for small systems)
+  Eigen::MatrixXd TinvH, S;          // T^-1 H, k x k Schur complement
   Eigen::VectorXd TinvE, s_rhs, lambda;
-  Eigen::PartialPivLU<Eigen::MatrixXd> S_lu;
+  DenseLU S_lu;                       // of S
   Eigen::MatrixXd Nmat;               // nu x p null-space basis N (minimal)
   Eigen::VectorXd b0;                 // nu: particular solution [0; B] (minimal)
   Eigen::MatrixXd Jt;                 // 3 x p scratch: v~ of one point (minimal)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "kanedyn/compile/tape.hpp"
+#include "kanedyn/linalg.hpp"
 
 #include <Eigen/Dense>
 
@@ -35,6 +36,36 @@ struct BodyLayout {
 struct ParticleLayout {
   std::size_t point = 0;
   std::size_t mass = 0;
+};
+
+// How Q is assembled, chosen when the System is compiled.
+//  - point_sum: Q = sum over particles m J^T J + over bodies (m Jc^T Jc + Wb^T I Wb), over each
+//    field's speed support; any model (O(N^3) for an N-link chain).
+//  - composite_inertia: the composite-rigid-body recursion (Featherstone's CRBA in Kane's terms),
+//    O(N^2) for a chain. Chosen when the model is a tree of hinges: every speed is the rate
+//    (q' = u) of one frame's axis-angle rotation whose angle is that coordinate, and no point's
+//    position depends on a coordinate. Then speed r moves a set of particles and bodies rigidly,
+//    turning them about the axis w_r through a pivot point, and the sets of two speeds are nested
+//    or disjoint; Q_rs = w_r . H_s(about the pivot of r), H_s the angular momentum of the set of s
+//    turning at unit rate about its own axis, summed set by set from the leaves inwards.
+enum class MassMatrixMethod { point_sum, composite_inertia };
+
+// Layout of the composite-inertia recursion (System::composite()).
+struct CompositeSpeed {
+  std::size_t axis = 0;    // 3: w_r, angular velocity per unit u_r, N components (kinematic output)
+  std::size_t pivot = 0;   // 3: p_NoC_N of a point C on the axis (kinematic output)
+  std::size_t parent = 0;  // speed whose set is the next larger; == speed itself at a root
+};
+struct CompositeMember {
+  bool body = false;
+  std::size_t index = 0;  // into System::particles() or System::bodies()
+  std::size_t speed = 0;  // the innermost speed that moves it (its set is the smallest containing it)
+  std::size_t p = 0;      // 3: p_NoG_N, position of its mass point (kinematic output)
+};
+struct CompositeLayout {
+  std::vector<std::size_t> order;        // speeds that move some mass, parents before children
+  std::vector<CompositeSpeed> speeds;    // nu entries; meaningful for the speeds in `order`
+  std::vector<CompositeMember> members;  // particles and bodies moved by some speed
 };
 
 // Which speeds a set of constraint rows eliminates.
@@ -73,6 +104,9 @@ class System {
   const std::vector<ParticleLayout>& particles() const { return particles_; }
   std::size_t kinematic_size() const { return kinematic_size_; }
 
+  MassMatrixMethod mass_matrix_method() const { return mass_matrix_method_; }
+  const CompositeLayout& composite() const { return composite_; }  // composite_inertia only
+
  private:
   friend struct SystemCompiler;
   std::shared_ptr<const model::Description> description_;
@@ -84,6 +118,8 @@ class System {
   std::vector<BodyLayout> bodies_;
   std::vector<ParticleLayout> particles_;
   std::size_t kinematic_size_ = 0;
+  MassMatrixMethod mass_matrix_method_ = MassMatrixMethod::point_sum;
+  CompositeLayout composite_;
 };
 
 // The values a computation starts from: configuration, time, speeds and parameters.
@@ -95,10 +131,10 @@ struct State {
 
 // u_D = A u_I + B (Eq. 17) and the factorization it came from.
 struct PartitionScratch {
-  Eigen::MatrixXd C_D, C_I;                 // m x m, m x (nu - m): C split by dependent / independent columns
-  Eigen::MatrixXd A;                        // m x (nu - m)
-  Eigen::VectorXd B;                        // m
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // of C_D
+  Eigen::MatrixXd C_D, C_I;  // m x m, m x (nu - m): C split by dependent / independent columns
+  Eigen::MatrixXd A;         // m x (nu - m)
+  Eigen::VectorXd B;         // m
+  DenseLU lu;                // of C_D (m x m)
   void resize(Eigen::Index m, Eigen::Index nu);
 };
 
@@ -106,16 +142,21 @@ struct PartitionScratch {
 struct KinematicsWorkspace {
   explicit KinematicsWorkspace(const System& system);
 
-  Eigen::VectorXd inputs;                       // [q | t | parameters]               (evaluate_kinematics)
-  std::vector<double> kin_slots;                // kinematic tape registers            (evaluate_kinematics)
-  std::vector<double> hol_slots;                // holonomic tape registers            (configuration)
-  Eigen::VectorXd kin;                          // kinematic outputs, System layout    (evaluate_kinematics)
-  Eigen::VectorXd hol;                          // f then df/dq                       (configuration)
-  Eigen::MatrixXd Q;                            // nu x nu generalized mass matrix      (assemble_mass_matrix)
-  PartitionScratch constraints;                 // A, B of u_D = A u_I + B               (partition_constraints)
-  Eigen::MatrixXd F_s;                          // m_h x m_h: df/dq of the solved coordinates (configuration)
-  Eigen::PartialPivLU<Eigen::MatrixXd> F_s_lu;  //                         (configuration)
-  Eigen::VectorXd f, dq, q_trial;               // m_h, m_h, nq                         (configuration)
+  Eigen::VectorXd inputs;          // [q | t | parameters]               (evaluate_kinematics)
+  std::vector<double> kin_slots;   // kinematic tape registers            (evaluate_kinematics)
+  std::vector<double> hol_slots;   // holonomic tape registers            (configuration)
+  Eigen::VectorXd kin;             // kinematic outputs, System layout    (evaluate_kinematics)
+  Eigen::VectorXd hol;             // f then df/dq                       (configuration)
+  Eigen::MatrixXd Q;               // nu x nu generalized mass matrix      (assemble_mass_matrix)
+  PartitionScratch constraints;    // A, B of u_D = A u_I + B               (partition_constraints)
+  Eigen::MatrixXd F_s;             // m_h x m_h: df/dq of the solved coordinates (configuration)
+  DenseLU F_s_lu;                  // of F_s                  (configuration)
+  Eigen::VectorXd f, dq, q_trial;  // m_h, m_h, nq                         (configuration)
+  // Per speed (composite_inertia): the mass, mass center p_NoG_N and central inertia (N
+  // components) of the set the speed moves, summed from the leaves in  (assemble_mass_matrix).
+  Eigen::VectorXd set_mass;     // nu
+  Eigen::Matrix3Xd set_center;  // 3 x nu
+  Eigen::MatrixXd set_inertia;  // 3 x 3 nu, column-major 3 x 3 blocks
 };
 
 // Copies (q, t, parameters) into ws.inputs, the input vector of every tape.
@@ -133,8 +174,12 @@ Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> J(const System& s, co
                                                              std::size_t point);
 Eigen::Map<const Eigen::Vector3d> v_t(const System& s, const KinematicsWorkspace& ws, std::size_t point);
 
-// Q = sum over particles m J^T J + over bodies (m Jc^T Jc + Wb^T I Wb), from ws.kin into ws.Q.
+// Q from ws.kin into ws.Q, by the System's mass_matrix_method().
 void assemble_mass_matrix(const System& system, KinematicsWorkspace& ws);
+
+// Q = sum over particles m J^T J + over bodies (m Jc^T Jc + Wb^T I Wb), for any System: the
+// point_sum method (also the baseline the benchmarks compare the composite recursion with).
+void assemble_mass_matrix_by_points(const System& system, KinematicsWorkspace& ws);
 
 // Kinetic energy at speeds u from the evaluated kinematics (includes explicit-time terms).
 double kinetic_energy(const System& system, const KinematicsWorkspace& ws, const Eigen::VectorXd& u);
