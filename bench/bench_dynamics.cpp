@@ -4,6 +4,7 @@
 // run: the kinematic tape plus mass-matrix assembly alone, the part the impulse solver also pays.
 #include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/kane/mass_matrix.hpp"
 #include "kanedyn/kanedyn.hpp"
 
 #include <benchmark/benchmark.h>
@@ -91,12 +92,10 @@ void mass_matrix(benchmark::State& bs, const std::string& key, bool by_points) {
   kane::evaluate_kinematics(s, ws, m.start);
   for (auto _ : bs) {
     if (by_points) kane::assemble_mass_matrix_by_points(s, ws);
-    else kane::assemble_mass_matrix(s, ws);
+    else kane::assemble_mass_matrix_by_composites(s, ws);
     benchmark::DoNotOptimize(ws.Q.data());
   }
-  bs.SetLabel(by_points                                                             ? "point sum"
-              : s.mass_matrix_method() == kane::MassMatrixMethod::composite_inertia ? "composite inertia"
-                                                                                    : "point sum (no tree)");
+  bs.SetLabel(by_points ? "point sum" : "composite inertia");
 }
 
 void simulate10(benchmark::State& bs, const std::string& key) {

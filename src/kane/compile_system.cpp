@@ -265,8 +265,22 @@ CompiledSystem SystemCompiler::run(std::shared_ptr<const model::Description> des
     sys.bodies_.push_back(bl);
   }
   if (std::optional<Tree> tree = hinge_tree(d, der)) {
-    sys.mass_matrix_method_ = MassMatrixMethod::composite_inertia;
     CompositeLayout& cl = tree->layout;
+    // Estimated work (calibrated on the chain's bench_dynamics BM_ChainMassMatrix*): the point
+    // sum's triangle entries against the recursion's per-set and per-pair work.
+    std::size_t by_points = 0, by_composites = 40 * (cl.order.size() + cl.members.size());
+    auto triangle = [](std::size_t n) { return n * (n + 1) / 2; };
+    for (const auto& p : sys.particles_)
+      by_points += triangle(sys.points_[p.point].last_speed - sys.points_[p.point].first_speed);
+    for (const auto& b : sys.bodies_)
+      by_points += triangle(sys.points_[b.point].last_speed - sys.points_[b.point].first_speed) +
+                   3 * triangle(b.last_speed - b.first_speed);
+    for (std::size_t k : cl.order)
+      for (std::size_t j = k;; j = cl.speeds[j].parent) {
+        by_composites += 4;
+        if (cl.speeds[j].parent == j) break;
+      }
+    if (by_composites < by_points) sys.mass_matrix_method_ = MassMatrixMethod::composite_inertia;
     auto place_vec = [&](const Vec3& v) {
       const std::size_t at = next_offset();
       for (const auto& e : v) place(e);

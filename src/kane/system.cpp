@@ -1,5 +1,8 @@
 #include "kanedyn/kane/system.hpp"
 
+#include "kanedyn/error.hpp"
+#include "kanedyn/kane/mass_matrix.hpp"
+
 #include "kanedyn/model/description.hpp"
 
 namespace kanedyn::kane {
@@ -76,8 +79,12 @@ Mat3d point_inertia(double m, const Vec3d& d) { return m * (d.squaredNorm() * Ma
 // CompositeLayout): each set's mass, mass center and central inertia from the leaves in, then
 // Q_jk = w_j . (I_k w_k + (g_k - c_j) x m_k w_k x (g_k - c_k)) for k and each speed j whose set
 // contains k's (the angular momentum about j's pivot of k's set turning about its own axis).
+}  // namespace
+
 // Inertias are kept about the sets' mass centers, so no entry is a difference of large terms.
-void assemble_by_composites(const System& s, KinematicsWorkspace& ws) {
+void assemble_mass_matrix_by_composites(const System& s, KinematicsWorkspace& ws) {
+  KANEDYN_THROW_UNLESS(!s.composite().order.empty() || (s.particles().empty() && s.bodies().empty()),
+                       "the composite-inertia recursion needs a hinge tree that moves some mass");
   const CompositeLayout& cl = s.composite();
   const double* kin = ws.kin.data();
   auto vec = [&](std::size_t at) { return Eigen::Map<const Vec3d>(kin + at); };
@@ -137,10 +144,8 @@ void assemble_by_composites(const System& s, KinematicsWorkspace& ws) {
   }
 }
 
-}  // namespace
-
 void assemble_mass_matrix(const System& s, KinematicsWorkspace& ws) {
-  if (s.mass_matrix_method() == MassMatrixMethod::composite_inertia) assemble_by_composites(s, ws);
+  if (s.mass_matrix_method() == MassMatrixMethod::composite_inertia) assemble_mass_matrix_by_composites(s, ws);
   else assemble_mass_matrix_by_points(s, ws);
 }
 

@@ -109,21 +109,26 @@ INSTANTIATE_TEST_SUITE_P(Examples, NoAllocRhs,
                          ::testing::Values("fourbar_gravity.yaml", "spinning_body.yaml", "rimless_wheel.yaml",
                                            "arm_lock.yaml", "pendulum.yaml"));
 
-// The chains of the benchmarks: Q by composite inertia, T factorized by the fixed-size LU (N = 3,
-// 6) and by the dynamic one (N = 12); relative angles (hinge tree) and absolute ones (point sum).
+// The chains of the benchmarks: T factorized by the fixed-size LU (N = 3, 6) and by the dynamic one
+// (N = 12, 40); Q by composite inertia (N = 40) and by points (the shorter and absolute chains).
 class NoAllocChain : public ::testing::TestWithParam<std::pair<int, testing_support::ChainAngles>> {};
 
 TEST_P(NoAllocChain, SolveAndRhsAfterWarmUp) {
   const auto [n, angles] = GetParam();
   const CompiledModel m = loads(testing_support::chain_model(n, angles), "chain.yaml", {},
                                 CompileOptions{.tangents = false, .equations = true});
-  EXPECT_EQ(m.system().mass_matrix_method(), angles == testing_support::ChainAngles::relative
-                                                 ? kane::MassMatrixMethod::composite_inertia
-                                                 : kane::MassMatrixMethod::point_sum);
+  // The composite-inertia recursion is chosen for the long relative chain (N = 40) only.
+  EXPECT_EQ(m.system().mass_matrix_method(),
+            n == 40 ? kane::MassMatrixMethod::composite_inertia : kane::MassMatrixMethod::point_sum);
   kane::State state = file_state(m);
   impulse::ImpulseWorkspace iws(m.system(), m.impulse());
   impulse::Result result;
   impulse::solve(m.system(), iws, state, m.impulse(), result);
+  if (!result.warnings.empty()) {  // the tip leaves the wall (a warning is text, and allocates): reverse
+    state.u *= -1.0;
+    impulse::solve(m.system(), iws, state, m.impulse(), result);
+  }
+  ASSERT_TRUE(result.warnings.empty()) << result.warnings.front();
   const dynamics::Equations& eq = m.equations();
   dynamics::DynamicsWorkspace dws(eq);
   dws.state.parameters = state.parameters;
@@ -149,6 +154,7 @@ INSTANTIATE_TEST_SUITE_P(Chains, NoAllocChain,
                          ::testing::Values(std::pair{3, testing_support::ChainAngles::relative},
                                            std::pair{6, testing_support::ChainAngles::relative},
                                            std::pair{12, testing_support::ChainAngles::relative},
+                                           std::pair{40, testing_support::ChainAngles::relative},
                                            std::pair{4, testing_support::ChainAngles::absolute}));
 
 }  // namespace

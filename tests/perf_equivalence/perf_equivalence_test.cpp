@@ -13,6 +13,7 @@
 #include "kanedyn/dynamics/generalized_forces.hpp"
 #include "kanedyn/kane/compile_system.hpp"
 #include "kanedyn/kane/derivation.hpp"
+#include "kanedyn/kane/mass_matrix.hpp"
 
 #include <gtest/gtest.h>
 
@@ -212,7 +213,8 @@ loads:
 struct Case {
   std::string name;
   std::function<CompiledModel()> load;
-  kane::MassMatrixMethod method;  // the assembly the compiler must choose
+  bool hinge_tree;                // the composite-inertia recursion applies
+  kane::MassMatrixMethod chosen;  // the assembly the compiler must choose (by estimated work)
 };
 
 std::vector<Case> cases() {
@@ -222,21 +224,25 @@ std::vector<Case> cases() {
   return {
       {"chain6_relative",
        [=] { return loads(testing_support::chain_model(6, testing_support::ChainAngles::relative), "c.yaml", {}, eq); },
-       M::composite_inertia},
+       true, M::point_sum},
+      {"chain32_relative",
+       [=] {
+         return loads(testing_support::chain_model(32, testing_support::ChainAngles::relative), "c.yaml", {}, eq);
+       },
+       true, M::composite_inertia},
       {"chain4_absolute",
        [=] { return loads(testing_support::chain_model(4, testing_support::ChainAngles::absolute), "c.yaml", {}, eq); },
+       false, M::point_sum},
+      {"fourbar_closed_loop", [=] { return load(ex + "fourbar_gravity.yaml", {}, eq); }, false, M::point_sum},
+      {"hinge_fourbar_closed_loop", [=] { return loads(kHingeFourbar, "hinge4.yaml", {}, eq); }, true, M::point_sum},
+      {"quaternion_body", [=] { return load(ex + "spinning_body.yaml", {}, eq); }, false, M::point_sum},
+      {"rigid_body_motion_variables", [=] { return load(ex + "rigid_body_ground.yaml", {}, eq); }, false, M::point_sum},
+      {"sled_nonholonomic", [=] { return loads(kSled, "sled.yaml", {}, eq); }, false, M::point_sum},
+      {"spatial_chain_slider", [=] { return loads(kSpatialChain, "spatial.yaml", {}, eq); }, false, M::point_sum},
+      {"spatial_hinge_tree", [=] { return loads(spatial_tree(false), "tree.yaml", {}, eq); }, true, M::point_sum},
+      {"spatial_hinge_tree_nonholonomic", [=] { return loads(spatial_tree(true), "tree.yaml", {}, eq); }, true,
        M::point_sum},
-      {"fourbar_closed_loop", [=] { return load(ex + "fourbar_gravity.yaml", {}, eq); }, M::point_sum},
-      {"hinge_fourbar_closed_loop", [=] { return loads(kHingeFourbar, "hinge4.yaml", {}, eq); }, M::composite_inertia},
-      {"quaternion_body", [=] { return load(ex + "spinning_body.yaml", {}, eq); }, M::point_sum},
-      {"rigid_body_motion_variables", [=] { return load(ex + "rigid_body_ground.yaml", {}, eq); }, M::point_sum},
-      {"sled_nonholonomic", [=] { return loads(kSled, "sled.yaml", {}, eq); }, M::point_sum},
-      {"spatial_chain_slider", [=] { return loads(kSpatialChain, "spatial.yaml", {}, eq); }, M::point_sum},
-      {"spatial_hinge_tree", [=] { return loads(spatial_tree(false), "tree.yaml", {}, eq); }, M::composite_inertia},
-      {"spatial_hinge_tree_nonholonomic", [=] { return loads(spatial_tree(true), "tree.yaml", {}, eq); },
-       M::composite_inertia},
-      {"double_pendulum_particles", [=] { return load(ex + "double_pendulum_wall.yaml", {}, eq); },
-       M::composite_inertia},
+      {"double_pendulum_particles", [=] { return load(ex + "double_pendulum_wall.yaml", {}, eq); }, true, M::point_sum},
   };
 }
 
@@ -246,7 +252,9 @@ TEST_P(Equivalence, RecursiveAccelerationsMassMatrixAndRhsMatchTheWholeVelocityF
   const CompiledModel m = GetParam().load();
   const dynamics::Equations& eq = m.equations();
   const kane::System& s = m.system();
-  EXPECT_EQ(s.mass_matrix_method(), GetParam().method);
+  EXPECT_EQ(!s.composite().order.empty(), GetParam().hinge_tree);
+  EXPECT_EQ(s.mass_matrix_method(), GetParam().chosen);
+  kane::KinematicsWorkspace by_composites(s);
   Reference ref = reference(m.description());
   const auto nq = static_cast<Eigen::Index>(s.nq()), nu = static_cast<Eigen::Index>(s.nu());
   dynamics::DynamicsWorkspace ws(eq);
@@ -271,6 +279,14 @@ TEST_P(Equivalence, RecursiveAccelerationsMassMatrixAndRhsMatchTheWholeVelocityF
     EXPECT_LT((L - L_ref).cwiseAbs().maxCoeff(), 1e-11 * scale_L) << "L, trial " << trial;
     const double scale_Q = 1 + Q_ref.cwiseAbs().maxCoeff();
     EXPECT_LT((ws.kin.Q - Q_ref).cwiseAbs().maxCoeff(), 1e-12 * scale_Q) << "Q, trial " << trial;
+    if (GetParam().hinge_tree) {  // the recursion, whichever method the System chose
+      kane::State st = kane::make_state(s);
+      st.q = y.head(nq);
+      st.t = t;
+      kane::evaluate_kinematics(s, by_composites, st);
+      kane::assemble_mass_matrix_by_composites(s, by_composites);
+      EXPECT_LT((by_composites.Q - Q_ref).cwiseAbs().maxCoeff(), 1e-12 * scale_Q) << "composite Q, trial " << trial;
+    }
 
     // u' solves Q u' = F - L + C^T mu with C u' = -g: the residual lies in the row space of C.
     const Eigen::VectorXd udot = yd.tail(nu);
@@ -293,6 +309,7 @@ TEST_P(Equivalence, RecursiveAccelerationsMassMatrixAndRhsMatchTheWholeVelocityF
 // Composite inertia against the point sum in the same System, on random configurations: the two
 // assemblies share the kinematic tape, so they must agree to round-off.
 TEST_P(Equivalence, MassMatrixAssembliesAgree) {
+  if (!GetParam().hinge_tree) GTEST_SKIP() << "not a hinge tree: Q by points only";
   const CompiledModel m = GetParam().load();
   const kane::System& s = m.system();
   kane::KinematicsWorkspace ws(s), by_points(s);
@@ -303,7 +320,7 @@ TEST_P(Equivalence, MassMatrixAssembliesAgree) {
     for (Eigen::Index i = 0; i < st.q.size(); ++i) st.q[i] = uni(rng);
     st.t = uni(rng);
     kane::evaluate_kinematics(s, ws, st);
-    kane::assemble_mass_matrix(s, ws);
+    kane::assemble_mass_matrix_by_composites(s, ws);
     kane::evaluate_kinematics(s, by_points, st);
     kane::assemble_mass_matrix_by_points(s, by_points);
     const double scale = 1 + by_points.Q.cwiseAbs().maxCoeff();

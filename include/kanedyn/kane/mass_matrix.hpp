@@ -1,0 +1,17 @@
+// The composite-inertia assembly of Q on its own, for the tests that check it against the point
+// sum and an independent derivation, and for the benchmarks that compare the two in one run.
+// System::mass_matrix_method() says which one kane::assemble_mass_matrix uses: the recursion is
+// possible on a hinge tree (System::composite().order non-empty) and chosen there when its
+// estimated work is below the point sum's (compile_system.cpp: about 40 flops per set and member
+// plus 4 per nested pair of speeds, against one per entry of each J^T J triangle); for the planar
+// chain it is chosen from about N = 32, where it starts to win (docs/performance.md).
+#pragma once
+
+#include "kanedyn/kane/system.hpp"
+
+namespace kanedyn::kane {
+
+// Q by the composite-inertia recursion into ws.Q; needs system.composite() (a hinge tree).
+void assemble_mass_matrix_by_composites(const System& system, KinematicsWorkspace& ws);
+
+}  // namespace kanedyn::kane
