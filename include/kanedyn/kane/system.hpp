@@ -42,12 +42,13 @@ struct ParticleLayout {
 //  - point_sum: Q = sum over particles m J^T J + over bodies (m Jc^T Jc + Wb^T I Wb), over each
 //    field's speed support; any model (O(N^3) for an N-link chain).
 //  - composite_inertia: the composite-rigid-body recursion (Featherstone's CRBA in Kane's terms),
-//    O(N^2) for a chain. Chosen when the model is a tree of hinges: every speed is the rate
+//    O(N^2) for a chain. Possible when the model is a tree of hinges: every speed is the rate
 //    (q' = u) of one frame's axis-angle rotation whose angle is that coordinate, and no point's
 //    position depends on a coordinate. Then speed r moves a set of particles and bodies rigidly,
 //    turning them about the axis w_r through a pivot point, and the sets of two speeds are nested
 //    or disjoint; Q_rs = w_r . H_s(about the pivot of r), H_s the angular momentum of the set of s
-//    turning at unit rate about its own axis, summed set by set from the leaves inwards.
+//    turning at unit rate about its own axis, summed set by set from the leaves inwards. Chosen
+//    there when its estimated work is below the point sum's (kane/mass_matrix.hpp).
 enum class MassMatrixMethod { point_sum, composite_inertia };
 
 // Layout of the composite-inertia recursion (System::composite()).
@@ -105,7 +106,8 @@ class System {
   std::size_t kinematic_size() const { return kinematic_size_; }
 
   MassMatrixMethod mass_matrix_method() const { return mass_matrix_method_; }
-  const CompositeLayout& composite() const { return composite_; }  // composite_inertia only
+  // The recursion's layout on a hinge tree, whichever method was chosen (order empty otherwise).
+  const CompositeLayout& composite() const { return composite_; }
 
  private:
   friend struct SystemCompiler;
