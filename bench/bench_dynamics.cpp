@@ -5,6 +5,7 @@
 #include "../tests/support/falling_chain.hpp"
 #include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/kane/mass_matrix.hpp"
 #include "kanedyn/kanedyn.hpp"
 
 #include <benchmark/benchmark.h>
@@ -83,6 +84,21 @@ void baseline(benchmark::State& bs, const std::string& key) {
   }
 }
 
+// The mass matrix alone (kinematics evaluated once): the System's method (composite inertia for the
+// chain) against the point sum over every point's partial velocities, in the same run.
+void mass_matrix(benchmark::State& bs, const std::string& key, bool by_points) {
+  Model& m = model(key);
+  const kane::System& s = m.compiled.system();
+  kane::KinematicsWorkspace ws(s);
+  kane::evaluate_kinematics(s, ws, m.start);
+  for (auto _ : bs) {
+    if (by_points) kane::assemble_mass_matrix_by_points(s, ws);
+    else kane::assemble_mass_matrix_by_composites(s, ws);
+    benchmark::DoNotOptimize(ws.Q.data());
+  }
+  bs.SetLabel(by_points ? "point sum" : "composite inertia");
+}
+
 void simulate10(benchmark::State& bs, const std::string& key) {
   Model& m = model(key);
   long steps = 0;
@@ -100,6 +116,8 @@ void BM_FourbarSimulate10s(benchmark::State& s) { simulate10(s, "fourbar"); }
 void BM_ChainRhs(benchmark::State& s) { rhs(s, std::to_string(s.range(0))); }
 void BM_ChainBaseline(benchmark::State& s) { baseline(s, std::to_string(s.range(0))); }
 void BM_ChainSimulate10s(benchmark::State& s) { simulate10(s, std::to_string(s.range(0))); }
+void BM_ChainMassMatrix(benchmark::State& s) { mass_matrix(s, std::to_string(s.range(0)), false); }
+void BM_ChainMassMatrixByPoints(benchmark::State& s) { mass_matrix(s, std::to_string(s.range(0)), true); }
 
 // The chain's 10 s run by each integrator at rtol 1e-8, atol 1e-10 (the model of chain_yaml through
 // tests/support/falling_chain.hpp; BM_ChainSimulate10s is the BDF baseline of the same run):
@@ -129,6 +147,8 @@ BENCHMARK(BM_FourbarRhs);
 BENCHMARK(BM_FourbarSimulate10s)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainBaseline)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainRhs)->RangeMultiplier(2)->Range(2, 64);
+BENCHMARK(BM_ChainMassMatrixByPoints)->RangeMultiplier(2)->Range(2, 64);
+BENCHMARK(BM_ChainMassMatrix)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainSimulate10s)->RangeMultiplier(2)->Range(2, 32)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainSimulate10sMethod)->ArgsProduct({{2, 4, 8, 16, 32}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
