@@ -138,6 +138,14 @@ TEST(Optimize, ObjectiveOfImpulseAndEnergiesHasTheChainRuleGradient) {
   EXPECT_GT(std::abs(g[0]), 0.1);
 }
 
+// A fuzz find (fuzz_options): an integer power beyond the int range made the tape builder's
+// exponent conversion throw CLN's exception, which ended the program. It compiles as pow(x, n).
+TEST(Errors, IntegerPowersBeyondTheIntRangeCompile) {
+  const DesignStudy s = fourbar();
+  EXPECT_NO_THROW(sensitivity::Objective(s.system, s.problem, "KE_after - KE_before + R^555555555551", "--minimize"));
+  EXPECT_NO_THROW(sensitivity::Objective(s.system, s.problem, "u3^(-2147483649)", "--minimize"));
+}
+
 TEST(Errors, RangesVariablesAndObjectivesSayWhatIsExpected) {
   const DesignStudy s = fourbar();
   auto range = [](const std::string& t, bool count) { return [=] { sensitivity::parse_range(t, "--vary", count); }; };
