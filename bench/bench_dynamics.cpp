@@ -18,25 +18,9 @@ namespace {
 
 using namespace kanedyn;
 
-// Planar chain of n links of length 1 / n, point masses at the joints, released horizontally.
+// The falling chain of tests/support/falling_chain.hpp with BDF, the baseline integrator.
 std::string chain_yaml(int n) {
-  std::ostringstream y;
-  y << "kanedyn: 1\nname: chain " << n << "\nparameters: {l: " << 1.0 / n << ", m: " << 1.0 / n
-    << ", g: 9.81}\ncoordinates: [";
-  for (int i = 1; i <= n; ++i) y << (i > 1 ? ", " : "") << "q" << i;
-  y << "]\nframes:\n  N: inertial\n";
-  for (int i = 1; i <= n; ++i)
-    y << "  F" << i << ": {parent: " << (i == 1 ? std::string("N") : "F" + std::to_string(i - 1))
-      << ", rotation: {axis: [0, 0, 1], angle: q" << i << "}}\n";
-  y << "points:\n  P0: {fixed_in: N}\n";
-  for (int i = 1; i <= n; ++i)
-    y << "  P" << i << ": {from: P" << i - 1 << ", position: [l, 0, 0], frame: F" << i << "}\n";
-  y << "particles:\n";
-  for (int i = 1; i <= n; ++i) y << "  P" << i << ": {mass: m}\n";
-  y << "loads: {gravity: [0, -g, 0]}\nstate:\n  coordinates: {";
-  for (int i = 1; i <= n; ++i) y << (i > 1 ? ", " : "") << "q" << i << ": " << (i == 1 ? -0.5 : 0.1);
-  y << "}\nsimulate: {duration: 10, output: 0.01, integrator: {method: bdf, rtol: 1e-8, atol: 1e-10}}\n";
-  return y.str();
+  return testing_support::falling_chain_model(n, "{method: bdf, rtol: 1e-8, atol: 1e-10}");
 }
 
 struct Model {
