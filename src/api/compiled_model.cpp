@@ -7,6 +7,7 @@
 #include "kanedyn/linearize/compile_linearization.hpp"
 #include "kanedyn/model/description.hpp"
 #include "kanedyn/sensitivity/compile_tangents.hpp"
+#include "kanedyn/symbolic/guard.hpp"
 
 namespace kanedyn {
 
@@ -52,34 +53,38 @@ const linearize::Linearization& CompiledModel::linearization() const {
   return *linearization_;
 }
 
+// The derivation locates what it can (a frame, a point: kane::derive); a GiNaC or CLN exception
+// from any later stage is located at the model file.
 CompiledModel compile_model(model::Description description, const CompileOptions& options) {
   auto d = std::make_shared<const model::Description>(std::move(description));
-  auto symbolic = std::make_shared<SymbolicModel>();
-  symbolic->derivation = kane::derive(*d);
-  kane::CompiledSystem cs = kane::compile_system(d, symbolic->derivation);
+  return symbolic::guarded(Location{d->file, 0, 0}, "cannot derive the model's equations", [&] {
+    auto symbolic = std::make_shared<SymbolicModel>();
+    symbolic->derivation = kane::derive(*d);
+    kane::CompiledSystem cs = kane::compile_system(d, symbolic->derivation);
 
-  CompiledModel m;
-  m.system_ = std::make_shared<const kane::System>(cs.system);
-  if (d->impulse) {
-    impulse::CompiledProblem cp = impulse::compile_problem(*m.system_, symbolic->derivation, *d->impulse);
-    if (options.tangents)
-      m.tangents_ =
-          std::make_shared<const sensitivity::Tangents>(sensitivity::compile_tangents(cs, cp, solved_coordinates(*d)));
-    m.problem_ = std::make_shared<const impulse::Problem>(std::move(cp.problem));
-  } else if (options.tangents) {
-    m.impulse();  // throws the missing-section message
-  }
-  if (d->simulate || options.equations || options.linearization) {
-    const model::SimulateSpec spec = d->simulate ? *d->simulate : model::SimulateSpec{};
-    dynamics::CompiledEquations ce = dynamics::compile_equations(*m.system_, symbolic->derivation, spec);
-    m.equations_ = std::make_shared<const dynamics::Equations>(std::move(ce.equations));
-    if (options.linearization)
-      m.linearization_ = std::make_shared<const linearize::Linearization>(
-          linearize::compile_linearization(*m.system_, ce.derivation, ce.forces));
-    symbolic->dynamics = SymbolicModel::Dynamics{std::move(ce.derivation), std::move(ce.forces)};
-  }
-  m.symbolic_ = std::move(symbolic);
-  return m;
+    CompiledModel m;
+    m.system_ = std::make_shared<const kane::System>(cs.system);
+    if (d->impulse) {
+      impulse::CompiledProblem cp = impulse::compile_problem(*m.system_, symbolic->derivation, *d->impulse);
+      if (options.tangents)
+        m.tangents_ = std::make_shared<const sensitivity::Tangents>(
+            sensitivity::compile_tangents(cs, cp, solved_coordinates(*d)));
+      m.problem_ = std::make_shared<const impulse::Problem>(std::move(cp.problem));
+    } else if (options.tangents) {
+      m.impulse();  // throws the missing-section message
+    }
+    if (d->simulate || options.equations || options.linearization) {
+      const model::SimulateSpec spec = d->simulate ? *d->simulate : model::SimulateSpec{};
+      dynamics::CompiledEquations ce = dynamics::compile_equations(*m.system_, symbolic->derivation, spec);
+      m.equations_ = std::make_shared<const dynamics::Equations>(std::move(ce.equations));
+      if (options.linearization)
+        m.linearization_ = std::make_shared<const linearize::Linearization>(
+            linearize::compile_linearization(*m.system_, ce.derivation, ce.forces));
+      symbolic->dynamics = SymbolicModel::Dynamics{std::move(ce.derivation), std::move(ce.forces)};
+    }
+    m.symbolic_ = std::move(symbolic);
+    return m;
+  });
 }
 
 }  // namespace kanedyn

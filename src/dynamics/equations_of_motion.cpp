@@ -1,6 +1,7 @@
 #include "kanedyn/dynamics/equations_of_motion.hpp"
 
 #include "kanedyn/kane/constraints.hpp"
+#include "kanedyn/kane/mass_matrix.hpp"
 #include "kanedyn/model/description.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -30,6 +31,13 @@ std::string singular_mass_matrix(const Equations& eq, const DynamicsWorkspace& w
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(N.transpose() * ws.kin.Q * N);
   const model::Description& d = s.description();
   std::ostringstream os;
+  const std::string overflow = kane::first_nonfinite_entry(s, ws.kin.Q);
+  if (!overflow.empty()) {
+    os << "at t = " << t << " the mass matrix is not finite (" << overflow << ") at the state";
+    for (std::size_t j = 0; j < s.nq(); ++j) os << " " << d.coordinate_names[j] << " = " << ws.state.q[idx(j)];
+    os << ": an expression of a position or rotation overflows or divides by zero there";
+    return os.str();
+  }
   os << "at t = " << t << " the mass matrix is singular";
   if (eig.info() == Eigen::Success && eig.eigenvalues().size() > 0) {
     const Eigen::VectorXd v = N * eig.eigenvectors().col(0);

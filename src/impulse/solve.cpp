@@ -1,6 +1,7 @@
 #include "kanedyn/impulse/solve.hpp"
 
 #include "kanedyn/kane/constraints.hpp"
+#include "kanedyn/kane/mass_matrix.hpp"
 #include "kanedyn/linalg.hpp"
 #include "kanedyn/model/description.hpp"
 
@@ -203,6 +204,10 @@ std::string mass_diagnosis(const kane::System& s, const ImpulseWorkspace& ws, co
   for (std::size_t k = 0; k < ind.size(); ++k) N(idx(ind[k]), idx(k)) = 1.0;
   for (std::size_t i = 0; i < p.after().dependent.size(); ++i)
     N.row(idx(p.after().dependent[i])) = ws.partition.A.row(idx(i));
+  const std::string overflow = kane::first_nonfinite_entry(s, ws.kin.Q);
+  if (!overflow.empty())
+    return "T is not finite: the mass matrix has " + overflow +
+           " at the state (an expression of a position or rotation overflows or divides by zero there)";
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(N.transpose() * ws.kin.Q * N);
   std::ostringstream os;
   os << "T is singular: the mass matrix vanishes along an admissible motion";

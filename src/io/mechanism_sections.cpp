@@ -4,9 +4,11 @@
 
 #include "kanedyn/model/validate.hpp"
 #include "kanedyn/suggest.hpp"
+#include "kanedyn/symbolic/guard.hpp"
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <set>
 
 namespace kanedyn::io::detail {
@@ -369,9 +371,8 @@ Expr ModelReader::mass(const YAML::Node& node, const std::string& what) {
   Expr e = expression(node, kConstant, what);
   GiNaC::exmap values;
   for (std::size_t i = 0; i < d_.parameters.size(); ++i) values[d_.parameters[i]] = d_.parameter_values[i];
-  GiNaC::ex v = e.value.subs(values).evalf();
-  if (!GiNaC::is_a<GiNaC::numeric>(v)) throw Error(e.where, what + " must evaluate to a number");
-  const double x = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+  const double x = symbolic::number_at(e.value, values, e.where, what);
+  if (std::isnan(x)) throw Error(e.where, what + " must evaluate to a number");
   if (const std::string problem = model::mass_problem(x); !problem.empty())
     throw Error(e.where, what + problem + ", got " + std::to_string(x) + " (\"" + e.text + "\")");
   return e;
@@ -576,15 +577,22 @@ void ModelReader::state(const YAML::Node& node) {
   s.where = at(node);
   if (node["time"]) s.time = read_number(node["time"], "state time", file_);
   if (const double* o = override_for("time")) s.time = *o;
+  // Values given as expressions are evaluated once the numbers and the --set values are in, in
+  // the order of the file, so that `y3: L1*sin(q1)` follows `--set q1=0.3`.
+  std::vector<std::pair<std::string, YAML::Node>> coordinate_expressions;
   if (const YAML::Node c = node["coordinates"]) {
     if (!c.IsMap()) throw Error(at(c), "state coordinates must be a mapping name: value");
     for (const auto& kv : c) {
       const std::string name = known_name(kv.first, d_.coordinate_names, "coordinate", "state");
-      s.coordinates[name] = read_number(kv.second, "state coordinate '" + name + "'", file_);
+      if (is_number(kv.second)) s.coordinates[name] = read_number(kv.second, "state coordinate '" + name + "'", file_);
+      else coordinate_expressions.emplace_back(name, kv.second);
     }
   }
   for (const auto& name : d_.coordinate_names)
-    if (const double* o = override_for(name)) s.coordinates[name] = *o;
+    if (const double* o = override_for(name)) {
+      s.coordinates[name] = *o;
+      std::erase_if(coordinate_expressions, [&](const auto& e) { return e.first == name; });
+    }
   if (const YAML::Node v = node["solve"]) {
     if (!v.IsSequence()) throw Error(at(v), "state solve must be a list of coordinates");
     for (const auto& c : v) {
@@ -595,6 +603,8 @@ void ModelReader::state(const YAML::Node& node) {
                              std::to_string(d_.constraints.holonomic.size()) +
                              " holonomic constraint(s); list one coordinate per constraint");
   }
+  for (const auto& [name, value] : coordinate_expressions)
+    s.coordinates[name] = state_value(value, "state coordinate '" + name + "'", s.coordinates, s.solve);
   if (const YAML::Node v = node["speeds"]) {
     if (!v.IsMap()) throw Error(at(v), "state speeds must be a mapping name: value");
     for (const auto& kv : v) {
@@ -604,7 +614,9 @@ void ModelReader::state(const YAML::Node& node) {
         throw Error(at(kv.first),
                     "state speeds: '" + name +
                         "' is a dependent speed; it follows from the constraints, give only independent speeds");
-      s.speeds[name] = read_number(kv.second, "state speed '" + name + "'", file_);
+      s.speeds[name] = is_number(kv.second)
+                           ? read_number(kv.second, "state speed '" + name + "'", file_)
+                           : state_value(kv.second, "state speed '" + name + "'", s.coordinates, s.solve);
     }
   }
   for (const auto& name : d_.speed_names)
@@ -622,6 +634,27 @@ void ModelReader::state(const YAML::Node& node) {
       s.speeds[name] = *o;
     }
   d_.state = std::move(s);
+}
+
+double ModelReader::state_value(const YAML::Node& node, const std::string& what,
+                                const std::map<std::string, double>& known, const std::vector<std::string>& solved) {
+  const Expr e = expression(node, kConstant | mask(Kind::coordinate), what);
+  GiNaC::exmap values;
+  for (std::size_t i = 0; i < d_.parameters.size(); ++i) values[d_.parameters[i]] = d_.parameter_values[i];
+  for (std::size_t j = 0; j < d_.coordinates.size(); ++j) {
+    const std::string& q = d_.coordinate_names[j];
+    if (!e.value.has(d_.coordinates[j])) continue;
+    const bool is_solved = std::find(solved.begin(), solved.end(), q) != solved.end();
+    const auto it = known.find(q);
+    if (is_solved || it == known.end())
+      throw Error(e.where, what + " = " + e.text + " uses coordinate '" + q + "', " +
+                               (is_solved ? "which state solve: finds from the constraints (its value here is a guess)"
+                                          : "which has no value before it in state coordinates"));
+    values[d_.coordinates[j]] = it->second;
+  }
+  const double x = symbolic::number_at(e.value, values, e.where, what);
+  if (!std::isfinite(x)) throw Error(e.where, what + " = " + e.text + " is not a finite number at the state");
+  return x;
 }
 
 }  // namespace kanedyn::io::detail

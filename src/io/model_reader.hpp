@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
+#include <map>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -29,6 +31,16 @@ constexpr symbolic::KindMask kConstant = mask(Kind::parameter) | mask(Kind::defi
 inline const std::string kDiscContactForm =
     "{center: P, axis: [x, y, z], frame: F, radius: r, normal: [x, y, z]} (the disc's centre, its axis fixed in F, "
     "the plane's normal in the inertial frame pointing away from the plane)";
+
+// True for a scalar that is a plain number (strtod reads all of it), and for anything that is not a
+// scalar (read_number then says what is wrong); false for an expression.
+inline bool is_number(const YAML::Node& node) {
+  if (!node.IsScalar()) return true;
+  const std::string& text = node.Scalar();
+  char* end = nullptr;
+  std::strtod(text.c_str(), &end);
+  return !text.empty() && *end == '\0';
+}
 
 class ModelReader {
  public:
@@ -104,6 +116,10 @@ class ModelReader {
                              std::size_t first_number, std::vector<model::Constraint>& out);
   model::ConstraintSet constraint_set(const YAML::Node& node, const std::string& what, bool is_base);
   void state(const YAML::Node& node);
+  // A state value given as an expression (y3: L1*sin(q1)): its value at the parameters and the
+  // state coordinates known so far (`known`); `solved` are found later by the Newton solve.
+  double state_value(const YAML::Node& node, const std::string& what, const std::map<std::string, double>& known,
+                     const std::vector<std::string>& solved);
 
   // ---- linearize: (linearize_section.cpp) ----
   void linearize(const YAML::Node& node);

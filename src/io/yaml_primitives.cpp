@@ -5,6 +5,7 @@
 
 #include "kanedyn/io/yaml.hpp"
 #include "kanedyn/suggest.hpp"
+#include "kanedyn/symbolic/guard.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -103,9 +104,9 @@ void ModelReader::add_symbol(const YAML::Node& where, const std::string& name, c
 double ModelReader::value_of(const Expr& e) {
   GiNaC::exmap values;
   for (std::size_t i = 0; i < d_.parameters.size(); ++i) values[d_.parameters[i]] = d_.parameter_values[i];
-  GiNaC::ex v = e.value.subs(values).evalf();
-  if (!GiNaC::is_a<GiNaC::numeric>(v)) throw Error(e.where, "\"" + e.text + "\" must evaluate to a number");
-  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+  const double v = symbolic::number_at(e.value, values, e.where, "\"" + e.text + "\"");
+  if (std::isnan(v)) throw Error(e.where, "\"" + e.text + "\" must evaluate to a number");
+  return v;
 }
 
 std::string ModelReader::value_text(const YAML::Node& node, double value) {

@@ -1,5 +1,6 @@
 #include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/model/description.hpp"
+#include "kanedyn/symbolic/guard.hpp"
 
 #include "kanedyn/kane/constraints.hpp"
 #include "kanedyn/linalg.hpp"
@@ -174,7 +175,7 @@ State prepare_state(const System& s, KinematicsWorkspace& ws) {
     if (f.parent.empty() || f.rotation.type != model::Rotation::Type::quaternion) continue;
     double n2 = 0;
     for (const auto& e : f.rotation.quaternion) {
-      const double v = GiNaC::ex_to<GiNaC::numeric>(e.value.subs(values).evalf()).to_double();
+      const double v = symbolic::number_at(e.value, values, e.where, "frame '" + f.name + "' quaternion");
       n2 += v * v;
     }
     if (std::abs(std::sqrt(n2) - 1) > 1e-9) {

@@ -1,6 +1,7 @@
 #include "kanedyn/kane/derivation.hpp"
 
 #include "kanedyn/kane/vec3.hpp"
+#include "kanedyn/symbolic/guard.hpp"
 
 #include <cmath>
 
@@ -86,7 +87,8 @@ class Deriver {
     GiNaC::exmap zero_rates;
     for (const auto& r : rates_) zero_rates[r] = 0;
     for (std::size_t j = 0; j < rates_.size(); ++j)
-      for (int i = 0; i < 3; ++i) out.partial[j][i] = name(v[i].diff(GiNaC::ex_to<GiNaC::symbol>(rates_[j])), hint);
+      for (int i = 0; i < 3; ++i)
+        out.partial[j][i] = name(symbolic::real_derivative(v[i], GiNaC::ex_to<GiNaC::symbol>(rates_[j])), hint);
     for (int i = 0; i < 3; ++i) out.remainder[i] = name(v[i].subs(zero_rates), hint);
   }
 
@@ -151,71 +153,79 @@ class Deriver {
     out_.frames[0].R_NF = identity();
     w_rate_[0].partial.assign(rates_.size(), zero3());
     w_rate_[0].remainder = zero3();
-    for (std::size_t f = 1; f < d_.frames.size(); ++f) {
-      const model::Frame& fr = d_.frames[f];
-      const int p = d_.frame_index(fr.parent);
-      Mat3 R_PF;
-      Vec3 w_PF_P;
-      local_rotation(fr.rotation, R_PF, w_PF_P);
-      const Mat3& R_NP = out_.frames[p].R_NF;
-      Mat3 R_NF = mul(R_NP, R_PF);
-      for (auto& e : R_NF) e = name(e, "R" + fr.name);
-      out_.frames[f].R_NF = R_NF;
-      LinearInSpeeds local;
-      split_rates(w_PF_P, local, "w" + fr.name);
-      LinearInSpeeds& w = w_rate_[f];
-      w.partial.resize(rates_.size());
-      for (std::size_t j = 0; j < rates_.size(); ++j)
-        w.partial[j] = name(add(w_rate_[p].partial[j], mul(R_NP, local.partial[j])), "w" + fr.name);
-      w.remainder = name(add(w_rate_[p].remainder, mul(R_NP, local.remainder)), "w" + fr.name);
-      out_.frames[f].w_PF_P = std::move(local);
-    }
+    for (std::size_t f = 1; f < d_.frames.size(); ++f)
+      symbolic::guarded(d_.frames[f].where, "frame '" + d_.frames[f].name + "' (its rotation and angular velocity)",
+                        [&] { frame(f); });
+  }
+
+  void frame(std::size_t f) {
+    const model::Frame& fr = d_.frames[f];
+    const int p = d_.frame_index(fr.parent);
+    Mat3 R_PF;
+    Vec3 w_PF_P;
+    local_rotation(fr.rotation, R_PF, w_PF_P);
+    const Mat3& R_NP = out_.frames[p].R_NF;
+    Mat3 R_NF = mul(R_NP, R_PF);
+    for (auto& e : R_NF) e = name(e, "R" + fr.name);
+    out_.frames[f].R_NF = R_NF;
+    LinearInSpeeds local;
+    split_rates(w_PF_P, local, "w" + fr.name);
+    LinearInSpeeds& w = w_rate_[f];
+    w.partial.resize(rates_.size());
+    for (std::size_t j = 0; j < rates_.size(); ++j)
+      w.partial[j] = name(add(w_rate_[p].partial[j], mul(R_NP, local.partial[j])), "w" + fr.name);
+    w.remainder = name(add(w_rate_[p].remainder, mul(R_NP, local.remainder)), "w" + fr.name);
+    out_.frames[f].w_PF_P = std::move(local);
   }
 
   void points() {
     out_.points.resize(d_.points.size());
     v_rate_.resize(d_.points.size());
-    for (std::size_t k = 0; k < d_.points.size(); ++k) {
-      const model::Point& pt = d_.points[k];
-      PointKinematics& pk = out_.points[k];
-      LinearInSpeeds& v = v_rate_[k];
-      if (pt.disc_contact) {
-        disc_contact_point(k);
-        continue;
-      }
-      if (pt.from.empty() && pt.position.components[0].value.is_zero() && pt.position.components[1].value.is_zero() &&
-          pt.position.components[2].value.is_zero()) {
-        pk.p_NoP_N = zero3();
-        v.partial.assign(rates_.size(), zero3());
-        v.remainder = zero3();
-        continue;
-      }
-      const int fi = pt.position.frame.empty() ? 0 : d_.frame_index(pt.position.frame);
-      const Mat3& R = out_.frames[fi].R_NF;
-      const Vec3 r_F{pt.position.components[0].value, pt.position.components[1].value, pt.position.components[2].value};
-      const Vec3 r_N = name(mul(R, r_F), "r" + pt.name);
-      Vec3 base = zero3();
-      LinearInSpeeds base_v;
-      base_v.partial.assign(rates_.size(), zero3());
-      base_v.remainder = zero3();
-      if (!pt.from.empty()) {
-        const int o = d_.point_index(pt.from);
-        base = out_.points[o].p_NoP_N;
-        base_v = v_rate_[o];
-      }
-      pk.p_NoP_N = name(add(base, r_N), "p" + pt.name);
-      // v_P = v_O + w_F x r_N + R (dr_F/dt in F): per rate and for the remainder.
-      const LinearInSpeeds& w = w_rate_[fi];
-      v.partial.resize(rates_.size());
-      for (std::size_t j = 0; j < rates_.size(); ++j) {
-        Vec3 dr_F;
-        for (int i = 0; i < 3; ++i) dr_F[i] = g_.diff(r_F[i], d_.coordinates[j]);
-        v.partial[j] = name(add(add(base_v.partial[j], cross(w.partial[j], r_N)), mul(R, dr_F)), "v" + pt.name);
-      }
-      Vec3 dr_t;
-      for (int i = 0; i < 3; ++i) dr_t[i] = g_.diff(r_F[i], d_.time);
-      v.remainder = name(add(add(base_v.remainder, cross(w.remainder, r_N)), mul(R, dr_t)), "v" + pt.name);
+    for (std::size_t k = 0; k < d_.points.size(); ++k)
+      symbolic::guarded(d_.points[k].where, "point '" + d_.points[k].name + "' (its position and velocity)",
+                        [&] { point(k); });
+  }
+
+  void point(std::size_t k) {
+    const model::Point& pt = d_.points[k];
+    PointKinematics& pk = out_.points[k];
+    LinearInSpeeds& v = v_rate_[k];
+    if (pt.disc_contact) {
+      disc_contact_point(k);
+      return;
     }
+    if (pt.from.empty() && pt.position.components[0].value.is_zero() && pt.position.components[1].value.is_zero() &&
+        pt.position.components[2].value.is_zero()) {
+      pk.p_NoP_N = zero3();
+      v.partial.assign(rates_.size(), zero3());
+      v.remainder = zero3();
+      return;
+    }
+    const int fi = pt.position.frame.empty() ? 0 : d_.frame_index(pt.position.frame);
+    const Mat3& R = out_.frames[fi].R_NF;
+    const Vec3 r_F{pt.position.components[0].value, pt.position.components[1].value, pt.position.components[2].value};
+    const Vec3 r_N = name(mul(R, r_F), "r" + pt.name);
+    Vec3 base = zero3();
+    LinearInSpeeds base_v;
+    base_v.partial.assign(rates_.size(), zero3());
+    base_v.remainder = zero3();
+    if (!pt.from.empty()) {
+      const int o = d_.point_index(pt.from);
+      base = out_.points[o].p_NoP_N;
+      base_v = v_rate_[o];
+    }
+    pk.p_NoP_N = name(add(base, r_N), "p" + pt.name);
+    // v_P = v_O + w_F x r_N + R (dr_F/dt in F): per rate and for the remainder.
+    const LinearInSpeeds& w = w_rate_[fi];
+    v.partial.resize(rates_.size());
+    for (std::size_t j = 0; j < rates_.size(); ++j) {
+      Vec3 dr_F;
+      for (int i = 0; i < 3; ++i) dr_F[i] = g_.diff(r_F[i], d_.coordinates[j]);
+      v.partial[j] = name(add(add(base_v.partial[j], cross(w.partial[j], r_N)), mul(R, dr_F)), "v" + pt.name);
+    }
+    Vec3 dr_t;
+    for (int i = 0; i < 3; ++i) dr_t[i] = g_.diff(r_F[i], d_.time);
+    v.remainder = name(add(add(base_v.remainder, cross(w.remainder, r_N)), mul(R, dr_t)), "v" + pt.name);
   }
 
   // A disc's contact point on a plane: from the centre O, r = -radius unit(n - (a.n) a), the

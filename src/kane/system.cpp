@@ -5,6 +5,9 @@
 
 #include "kanedyn/model/description.hpp"
 
+#include <cmath>
+#include <sstream>
+
 namespace kanedyn::kane {
 
 KinematicsWorkspace::KinematicsWorkspace(const System& s)
@@ -82,6 +85,19 @@ Mat3d point_inertia(double m, const Vec3d& d) { return m * (d.squaredNorm() * Ma
 }  // namespace
 
 // Inertias are kept about the sets' mass centers, so no entry is a difference of large terms.
+std::string first_nonfinite_entry(const System& s, const Eigen::MatrixXd& Q) {
+  const auto& names = s.description().speed_names;
+  for (Eigen::Index j = 0; j < Q.cols(); ++j)
+    for (Eigen::Index i = 0; i < Q.rows(); ++i)
+      if (!std::isfinite(Q(i, j))) {
+        std::ostringstream os;
+        os << "Q[" << names[static_cast<std::size_t>(i)] << ", " << names[static_cast<std::size_t>(j)]
+           << "] = " << Q(i, j);
+        return os.str();
+      }
+  return "";
+}
+
 void assemble_mass_matrix_by_composites(const System& s, KinematicsWorkspace& ws) {
   KANEDYN_THROW_UNLESS(!s.composite().order.empty() || (s.particles().empty() && s.bodies().empty()),
                        "the composite-inertia recursion needs a hinge tree that moves some mass");

@@ -1,6 +1,7 @@
 #include "kanedyn/model/validate.hpp"
 
 #include "kanedyn/model/description.hpp"
+#include "kanedyn/symbolic/guard.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -57,10 +58,7 @@ std::string restitution_problem(double e) { return e >= 0 && e <= 1 ? "" : ": re
 std::string mass_properties_problem(const Description& d, const std::vector<double>& parameter_values) {
   GiNaC::exmap values;
   for (std::size_t i = 0; i < d.parameters.size(); ++i) values[d.parameters[i]] = parameter_values[i];
-  auto number = [&](const Expr& e) {
-    const GiNaC::ex v = e.value.subs(values).evalf();
-    return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : NAN;
-  };
+  auto number = [&](const Expr& e) { return symbolic::number_at(e.value, values, e.where, "\"" + e.text + "\""); };
   auto mass = [&](const Expr& e, const std::string& what) {
     const double m = number(e);
     const std::string problem = mass_problem(m);

@@ -2,6 +2,8 @@
 #include "kanedyn/compile/tape_builder.hpp"
 #include "kanedyn/model/description.hpp"
 
+#include "kanedyn/symbolic/graph.hpp"
+#include "kanedyn/symbolic/guard.hpp"
 #include "kanedyn/symbolic/parse.hpp"
 
 namespace kanedyn::sensitivity {
@@ -42,10 +44,12 @@ Objective::Objective(const kane::System& s, const impulse::Problem& p, const std
     throw Error(err.where(),
                 err.message() + " (an objective may use the exit speeds, impulses and energies: " + allowed + ")");
   }
-  compile::TapeBuilder b(inputs, nullptr);
-  b.add_output(e);
-  for (const auto& x : inputs) b.add_output(e.diff(x));
-  tape_ = std::move(b).build();
+  tape_ = symbolic::guarded(ctx.where, "objective '" + text + "'", [&] {
+    compile::TapeBuilder b(inputs, nullptr);
+    b.add_output(e);
+    for (const auto& x : inputs) b.add_output(symbolic::real_derivative(e, x));
+    return std::move(b).build();
+  });
 }
 
 ObjectiveScratch::ObjectiveScratch(const Objective& o)

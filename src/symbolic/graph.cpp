@@ -40,10 +40,26 @@ GiNaC::ex Graph::name(const GiNaC::ex& e, const std::string& hint) {
   return s;
 }
 
+namespace {
+struct DropConjugates : GiNaC::map_function {
+  GiNaC::ex operator()(const GiNaC::ex& e) override {
+    if (GiNaC::is_the_function<GiNaC::conjugate_function_SERIAL>(e)) return (*this)(e.op(0));
+    return e.map(*this);
+  }
+};
+}  // namespace
+
+GiNaC::ex real_derivative(const GiNaC::ex& e, const GiNaC::symbol& x) {
+  GiNaC::ex d = e.diff(x);
+  if (!d.has(GiNaC::conjugate_function(GiNaC::wild()).hold())) return d;
+  DropConjugates drop;
+  return drop(d);
+}
+
 bool Graph::depends_on(const GiNaC::ex& e, const GiNaC::symbol& x) const { return base_symbols(e).count(x) > 0; }
 
 GiNaC::ex Graph::diff(const GiNaC::ex& e, const GiNaC::symbol& x) {
-  GiNaC::ex result = e.diff(x);  // intermediates held fixed
+  GiNaC::ex result = real_derivative(e, x);  // intermediates held fixed
   GiNaC::exset direct;
   collect_symbols(e, direct);
   for (const auto& s : direct) {
@@ -61,7 +77,7 @@ GiNaC::ex Graph::diff(const GiNaC::ex& e, const GiNaC::symbol& x) {
       ds = name(diff(value, x), "d" + GiNaC::ex_to<GiNaC::symbol>(defs_[k].symbol).get_name());
       diff_memo_[k][x] = ds;
     }
-    result += e.diff(GiNaC::ex_to<GiNaC::symbol>(s)) * ds;
+    result += real_derivative(e, GiNaC::ex_to<GiNaC::symbol>(s)) * ds;
   }
   return result;
 }

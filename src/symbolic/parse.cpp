@@ -63,7 +63,11 @@ class Parser {
   // An exact constant power is evaluated exactly by GiNaC: 2^2^2^2^2^2^2 would take minutes and
   // gigabytes. Refuse any constant power beyond the double range, where it could not be used anyway.
   // GiNaC throws for 0^0 and 0^-1 from inside the power it is building, and leaks it: refuse them first.
+  // 0^x with x not a number is 0 where x > 0 and undefined elsewhere, and its derivative builds
+  // 0^(x-1) and log(0), which GiNaC cannot: refuse it too (fuzz_options: `u1/1-0^R-1^  u4`).
   void check_constant_power(std::size_t at, const GiNaC::ex& base, const GiNaC::ex& exponent) const {
+    if (base.is_zero() && !GiNaC::is_a<GiNaC::numeric>(exponent))
+      fail(at, "0 to a power that is not a number: 0^x is 0 where x > 0 and undefined elsewhere; write 0");
     if (!GiNaC::is_a<GiNaC::numeric>(base) || !GiNaC::is_a<GiNaC::numeric>(exponent)) return;
     const auto& b = GiNaC::ex_to<GiNaC::numeric>(base);
     const auto& x = GiNaC::ex_to<GiNaC::numeric>(exponent);

@@ -102,6 +102,13 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"simulate {D}expr_1e400.yaml", "expr_1e400" + kAt + "beyond the double range"},
         // Found by fuzz_expression (ASan's leak check): GiNaC leaked the power whose evaluation threw.
         Case{"simulate {D}fuzz_leak_zero_pow_zero.yaml", "fuzz_leak_zero_pow_zero" + kAt + "0\\^0 is undefined"},
+        // Found by fuzz_options: 0^R in an objective; its derivative threw GiNaC's "power::eval():
+        // division by zero" past every handler. 0 to a power that is not a number is refused.
+        Case{"optimize {E}fourbar.yaml --minimize \"u1/1-0^R-1^  u4\" --over q1=0:0.5",
+             "--minimize.*0 to a power that is not a number"},
+        Case{"simulate {D}zero_pow_symbol.yaml", "zero_pow_symbol" + kAt + "0 to a power that is not a number"},
+        // A position that overflows at the state was reported as a singular mass matrix.
+        Case{"simulate {D}derivative_overflow.yaml", "error: at t = 0 the mass matrix is not finite \\(Q\\[u1, u1\\]"},
         Case{"equations {D}fuzz_internal_divzero.yaml",
              "fuzz_internal_divzero" + kAt + "key 'description' is given twice"},
         Case{"impulse {D}imp_normal_zero.yaml", "imp_normal_zero" + kAt + "impact 'R': the normal is zero"},

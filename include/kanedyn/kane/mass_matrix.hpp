@@ -9,9 +9,15 @@
 
 #include "kanedyn/kane/system.hpp"
 
+#include <string>
+
 namespace kanedyn::kane {
 
 // Q by the composite-inertia recursion into ws.Q; needs system.composite() (a hinge tree).
 void assemble_mass_matrix_by_composites(const System& system, KinematicsWorkspace& ws);
+
+// "Q[u1, u2] = inf" for the first entry of Q that is not finite, "" when all are. A mass matrix
+// that overflowed (a position like q1^1e300) is not "singular": the diagnoses say which it is.
+std::string first_nonfinite_entry(const System& system, const Eigen::MatrixXd& Q);
 
 }  // namespace kanedyn::kane

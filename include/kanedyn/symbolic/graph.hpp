@@ -13,6 +13,11 @@
 
 namespace kanedyn::symbolic {
 
+// de/dx for real quantities. Every quantity of a model is real, but GiNaC's symbols are complex:
+// its derivative of abs(x) is (x + conjugate(x)) / (2 abs(x)), whose own derivative carries
+// D[0](conjugate), which has no compiled form. The conjugates are dropped: abs'(x) = x / abs(x).
+GiNaC::ex real_derivative(const GiNaC::ex& e, const GiNaC::symbol& x);
+
 class Graph {
  public:
   struct Definition {

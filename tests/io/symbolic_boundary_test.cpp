@@ -1,0 +1,104 @@
+// The boundary between kanedyn and GiNaC/CLN (kanedyn/symbolic/guard.hpp): what GiNaC cannot
+// compute reaches the user as a located kanedyn::Error, and abs(), whose derivative GiNaC writes
+// with conjugate() for its complex symbols, differentiates as a real function and compiles.
+#include "kanedyn/kanedyn.hpp"
+#include "kanedyn/symbolic/guard.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <new>
+#include <stdexcept>
+#include <string>
+
+namespace kanedyn {
+namespace {
+
+TEST(SymbolicBoundary, ForeignExceptionsBecomeLocatedErrors) {
+  const Location at{"model.yaml", 12, 7};
+  try {
+    symbolic::guarded(at, "point 'P'", [] { throw std::domain_error("power::eval(): division by zero"); });
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().line, 12);
+    EXPECT_EQ(e.where().column, 7);
+    EXPECT_NE(std::string(e.what()).find("model.yaml:12:7: error: point 'P': GiNaC cannot compute it "
+                                         "(power::eval(): division by zero)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(SymbolicBoundary, KanedynErrorsAndOutOfMemoryPassUnchanged) {
+  const Location at{"model.yaml", 3, 1};
+  try {
+    symbolic::guarded(at, "frame 'A'", [] { throw Error(Location{"other.yaml", 5, 2}, "own message"); });
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().file, "other.yaml");
+    EXPECT_EQ(e.message(), "own message");
+  }
+  EXPECT_THROW(symbolic::guarded(at, "frame 'A'", [] { throw std::bad_alloc(); }), std::bad_alloc);
+  EXPECT_EQ(symbolic::guarded(at, "frame 'A'", [] { return 42; }), 42);
+}
+
+// A particle on a line at x = l |q1|, pushed by a constant force F along x.
+std::string abs_model(const std::string& position) {
+  return R"(kanedyn: 1
+parameters: {l: 0.8, m: 2.0, F: 3.0}
+coordinates: [q1]
+speeds: {u1: q1'}
+frames: {N: inertial}
+points:
+  O: {fixed_in: N}
+  P: {from: O, position: [)" +
+         position + R"(, 0, 0], frame: N}
+particles:
+  P: {mass: m}
+loads:
+  forces: [{point: P, force: [F, 0, 0], frame: N}]
+state:
+  coordinates: {q1: 0.5}
+  speeds: {u1: 0}
+simulate: {duration: 1}
+)";
+}
+
+// v_P = l sign(q1) u1 along x, so Q = m l^2 and F_1 = F l sign(q1), and the remainder vanishes away
+// from q1 = 0 (d sign/dt = 0): u1' = F sign(q1) / (m l). The derivatives are taken for real
+// quantities (symbolic::real_derivative): GiNaC's own carries conjugate(q1), which did not compile.
+TEST(SymbolicBoundary, AbsoluteValuesDifferentiateAsRealFunctions) {
+  const CompiledModel m = loads(abs_model("l*abs(q1)"), "abs.yaml");
+  const dynamics::Equations& eq = m.equations();
+  dynamics::DynamicsWorkspace ws(eq);
+  const double l = 0.8, mass = 2.0, F = 3.0;
+  for (const double q1 : {-0.5, 0.7}) {
+    double y[2] = {q1, 1.5}, yd[2] = {0, 0};
+    dynamics::evaluate_rhs(eq, ws, 0.0, y, yd);
+    // A few floating-point operations on O(1) numbers.
+    EXPECT_NEAR(yd[0], 1.5, 1e-15);
+    EXPECT_NEAR(yd[1], std::copysign(F / (mass * l), q1), 1e-13) << q1;
+  }
+}
+
+Error load_error(const std::string& text) {
+  try {
+    (void)loads(text, "model.yaml");
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return Error("none");
+}
+
+// 0^x for x not a number: its derivative builds 0^(x-1) and log(0), which GiNaC throws for (it was
+// "internal error: power::eval(): division by zero"). Refused at the operator, line 8.
+TEST(SymbolicBoundary, ZeroToASymbolicPowerIsRefusedAtTheOperator) {
+  for (const std::string position : {"0^q1", "(q1 - q1)^q1", "acos(1)^(2*q1)"}) {
+    const Error e = load_error(abs_model(position));
+    EXPECT_EQ(e.where().line, 8) << e.what();
+    EXPECT_NE(e.message().find("0 to a power that is not a number"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace kanedyn
