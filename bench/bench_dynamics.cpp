@@ -3,6 +3,8 @@
 // (relative joint angles, point masses) and for the four-bar under gravity. Baseline in the same
 // run: the kinematic tape plus mass-matrix assembly alone, the part the impulse solver also pays.
 #include "../tests/support/falling_chain.hpp"
+#include "kanedyn/api/symbolic_model.hpp"
+#include "kanedyn/dynamics/compile_equations.hpp"
 #include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/mass_matrix.hpp"
@@ -58,6 +60,25 @@ void rhs(benchmark::State& bs, const std::string& key) {
   bs.counters["tape_ops"] = static_cast<double>(m.eq->tape().num_instructions());
 }
 
+// The same right-hand side with L by the given formulation whatever the compiler's choice: the tape
+// (the formulation before the hinge-tree recursion, BM_ChainRhs's baseline in the same run) or the
+// recursion (for the choice's calibration at small N, compile_equations.cpp).
+void rhs_by(benchmark::State& bs, const std::string& key, dynamics::InertiaForces inertia) {
+  Model& m = model(key);
+  const dynamics::CompiledEquations ce = dynamics::compile_equations(
+      m.compiled.system(), m.compiled.symbolic().derivation, *m.compiled.description().simulate, inertia);
+  dynamics::DynamicsWorkspace ws(ce.equations);
+  ws.state.parameters = m.start.parameters;
+  Eigen::VectorXd y(m.eq->state_size()), yd(m.eq->state_size());
+  y << m.start.q, m.start.u;
+  y.tail(m.eq->nu()).setConstant(0.3);
+  for (auto _ : bs) {
+    dynamics::evaluate_rhs(ce.equations, ws, 0.0, y.data(), yd.data());
+    benchmark::DoNotOptimize(yd.data());
+  }
+  bs.counters["tape_ops"] = static_cast<double>(ce.equations.tape().num_instructions());
+}
+
 void baseline(benchmark::State& bs, const std::string& key) {
   Model& m = model(key);
   kane::KinematicsWorkspace ws(m.compiled.system());
@@ -98,6 +119,10 @@ void BM_FourbarRhs(benchmark::State& s) { rhs(s, "fourbar"); }
 void BM_FourbarBaseline(benchmark::State& s) { baseline(s, "fourbar"); }
 void BM_FourbarSimulate10s(benchmark::State& s) { simulate10(s, "fourbar"); }
 void BM_ChainRhs(benchmark::State& s) { rhs(s, std::to_string(s.range(0))); }
+void BM_ChainRhsTape(benchmark::State& s) { rhs_by(s, std::to_string(s.range(0)), dynamics::InertiaForces::tape); }
+void BM_ChainRhsRecursion(benchmark::State& s) {
+  rhs_by(s, std::to_string(s.range(0)), dynamics::InertiaForces::recursion);
+}
 void BM_ChainBaseline(benchmark::State& s) { baseline(s, std::to_string(s.range(0))); }
 void BM_ChainSimulate10s(benchmark::State& s) { simulate10(s, std::to_string(s.range(0))); }
 void BM_ChainMassMatrix(benchmark::State& s) { mass_matrix(s, std::to_string(s.range(0)), false); }
@@ -131,6 +156,8 @@ BENCHMARK(BM_FourbarRhs);
 BENCHMARK(BM_FourbarSimulate10s)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainBaseline)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainRhs)->RangeMultiplier(2)->Range(2, 64);
+BENCHMARK(BM_ChainRhsTape)->RangeMultiplier(2)->Range(2, 64);
+BENCHMARK(BM_ChainRhsRecursion)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainMassMatrixByPoints)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainMassMatrix)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainSimulate10s)->RangeMultiplier(2)->Range(2, 32)->Unit(benchmark::kMillisecond);

@@ -98,4 +98,29 @@ void DenseLU::solve_columns(const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::R
   for (Eigen::Index j = 0; j < b.cols(); ++j) solve(b.col(j), x.col(j));
 }
 
+void DenseCholesky::compute(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+  if (size() == 0) return;
+  llt_.compute(A);
+}
+
+double DenseCholesky::pivot_ratio() const {
+  if (size() == 0) return 1.0;
+  if (llt_.info() != Eigen::Success) return 0.0;
+  const auto d = llt_.matrixLLT().diagonal().cwiseAbs();
+  const double hi = d.maxCoeff();
+  if (!(hi > 0)) return 0.0;
+  const double r = d.minCoeff() / hi;
+  return r * r;
+}
+
+void DenseCholesky::solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) const {
+  if (size() == 0) return;
+  x = b;
+  llt_.solveInPlace(x);
+}
+
+void DenseCholesky::solve_columns(const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::Ref<Eigen::MatrixXd> x) const {
+  for (Eigen::Index j = 0; j < b.cols(); ++j) solve(b.col(j), x.col(j));
+}
+
 }  // namespace kanedyn

@@ -1,6 +1,7 @@
 // Small dense linear-algebra helpers shared by the stages.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Dense>
 
 #include <variant>
@@ -48,5 +49,33 @@ class DenseLU {
   std::variant<Fixed<1>, Fixed<2>, Fixed<3>, Fixed<4>, Fixed<5>, Fixed<6>, Dynamic> lu_;
   mutable Eigen::VectorXd scratch_;  // n: solve_transpose's intermediate (one thread per workspace)
 };
+
+// Cholesky (LL^T) of an n x n symmetric positive definite matrix whose n is fixed when the
+// workspace is made: half the arithmetic of the LU and no pivot search. Used for the mass matrix
+// when nothing else enters the system (an unconstrained right-hand side, the impulse solve
+// without dependent speeds, the minimal form's N^T Q N) above DenseLU's fixed sizes, where the
+// unrolled LU is faster still (use_cholesky).
+class DenseCholesky {
+ public:
+  explicit DenseCholesky(Eigen::Index n = 0) : n_(n), llt_(n) {}
+
+  Eigen::Index size() const { return n_; }
+  void compute(const Eigen::Ref<const Eigen::MatrixXd>& A);  // reads the lower triangle
+  // (min L_ii / max L_ii)^2, the scale of the LU's pivot ratio on the same matrix (its pivots are
+  // the squares of L's diagonal, up to the row scaling); 0 when A is not positive definite.
+  double pivot_ratio() const;
+
+  // As DenseLU's: nothing is allocated; x must not alias b.
+  void solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) const;
+  void solve_columns(const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::Ref<Eigen::MatrixXd> x) const;
+
+ private:
+  Eigen::Index n_ = 0;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+};
+
+// Whether an n x n system known to be symmetric positive definite is solved by DenseCholesky:
+// above DenseLU's fixed sizes (bench_dynamics BM_ChainRhs, bench_impulse BM_ChainSolve).
+inline bool use_cholesky(Eigen::Index n) { return n > DenseLU::kMaxFixedLU; }
 
 }  // namespace kanedyn

@@ -1,25 +1,69 @@
 #include "kanedyn/dynamics/compile_equations.hpp"
 
 #include "kanedyn/compile/tape_builder.hpp"
+#include "kanedyn/error.hpp"
 #include "kanedyn/impulse/compile_problem.hpp"
 #include "kanedyn/kane/compile_system.hpp"
+#include "kanedyn/model/description.hpp"
 
 namespace kanedyn::dynamics {
 
 using GiNaC::ex;
 
+namespace {
+
+bool is_zero(const kane::Vec3& v) { return v[0].is_zero() && v[1].is_zero() && v[2].is_zero(); }
+
+// Whether the recursion of recursive_forces.hpp gives L: a hinge tree whose mass points and
+// bodies move with no explicit-time terms (the recursion has no velocity or acceleration
+// remainders), so that the pass over the axes and pivots is the whole of each acceleration.
+bool recursion_applies(const kane::System& s, const kane::Derivation& der) {
+  const kane::CompositeLayout& cl = s.composite();
+  if (cl.order.empty()) return false;
+  const GiNaC::symbol& t = s.description().time;
+  for (const kane::CompositeMember& mb : cl.members) {
+    const std::size_t point = mb.body ? s.bodies()[mb.index].point : s.particles()[mb.index].point;
+    const kane::Vec3& p = der.points[point].p_NoP_N;
+    if (!is_zero(der.points[point].v_NP_N.remainder) || der.graph.depends_on(p[0], t) ||
+        der.graph.depends_on(p[1], t) || der.graph.depends_on(p[2], t))
+      return false;
+    if (mb.body && !is_zero(der.bodies[mb.index].w_NB_B.remainder)) return false;
+  }
+  return true;
+}
+
+// Estimated work of the two: the tape's interpreted terms of each mass point's acceleration and
+// weight against its partial velocities (per speed of its support, and of a body's angular
+// support), against the recursion's fixed work per speed, per member and per body's inertia.
+// Calibrated on the chain (bench_dynamics BM_ChainRhsRecursion against BM_ChainRhsTape, CPU
+// time): even at N = 2 (274 against 277 ns), 15 % faster at N = 4, 22 % at N = 8; so the
+// recursion is chosen from about three speeds' support on.
+bool recursion_is_cheaper(const kane::System& s) {
+  constexpr std::size_t kTapePerSpeed = 50, kRecursionPerSpeed = 40, kRecursionPerMember = 40, kRecursionPerBody = 40;
+  std::size_t tape = 0;
+  for (const auto& p : s.particles()) tape += s.points()[p.point].last_speed - s.points()[p.point].first_speed;
+  for (const auto& b : s.bodies())
+    tape += s.points()[b.point].last_speed - s.points()[b.point].first_speed + b.last_speed - b.first_speed;
+  const kane::CompositeLayout& cl = s.composite();
+  const std::size_t recursion = kRecursionPerSpeed * cl.order.size() + kRecursionPerMember * cl.members.size() +
+                                kRecursionPerBody * s.bodies().size();
+  return recursion < kTapePerSpeed * tape;
+}
+
+}  // namespace
+
 struct EquationsCompiler {
   static CompiledEquations run(const kane::System& system, const kane::Derivation& derivation,
-                               const model::SimulateSpec& spec);
+                               const model::SimulateSpec& spec, std::optional<InertiaForces> inertia);
 };
 
 CompiledEquations compile_equations(const kane::System& system, const kane::Derivation& derivation,
-                                    const model::SimulateSpec& spec) {
-  return EquationsCompiler::run(system, derivation, spec);
+                                    const model::SimulateSpec& spec, std::optional<InertiaForces> inertia) {
+  return EquationsCompiler::run(system, derivation, spec, inertia);
 }
 
 CompiledEquations EquationsCompiler::run(const kane::System& system, const kane::Derivation& derivation,
-                                         const model::SimulateSpec& spec) {
+                                         const model::SimulateSpec& spec, std::optional<InertiaForces> inertia) {
   CompiledEquations out{Equations{}, derivation, {}};
   Equations& eq = out.equations;
   eq.system_ = &system;
@@ -63,10 +107,19 @@ CompiledEquations EquationsCompiler::run(const kane::System& system, const kane:
     for (std::size_t r = 0; r < nu; ++r) row += C[r] * d.speeds[r];
     return D(der.graph.name(row, "Cu"));
   };
+  const bool applies = recursion_applies(system, derivation);
+  if (inertia == InertiaForces::recursion && !applies)
+    throw Error("the recursive inertia forces need a tree of hinges none of whose mass moves in explicit time");
+  eq.inertia_forces_ =
+      inertia.value_or(applies && recursion_is_cheaper(system) ? InertiaForces::recursion : InertiaForces::tape);
+  const bool tape_L = eq.inertia_forces_ == InertiaForces::tape;
   compile::Outputs dyn, jump;
-  for (const auto& e : out.forces.F) dyn.place(e);
-  for (const auto& e : out.forces.L) dyn.place(e);
+  for (const auto& e : tape_L ? out.forces.F : out.forces.F_without_gravity) dyn.place(e);
+  if (tape_L)
+    for (const auto& e : out.forces.L) dyn.place(e);
   dyn.place(out.forces.V);
+  if (!tape_L)
+    for (const auto& e : out.forces.g_N) dyn.place(e);
   for (std::size_t i = 0; i < der.C.size(); ++i) dyn.place(g_of(der.C[i], der.c[i]));
   for (const auto& c : spec.contacts)
     for (const auto& e : impulse::unit_normal(d, der, c.normal)) jump.place(e);

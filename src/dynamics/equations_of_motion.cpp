@@ -54,10 +54,15 @@ DynamicsWorkspace::DynamicsWorkspace(const Equations& eq)
       out(Eigen::VectorXd::Zero(idx(eq.tape().num_outputs()))),
       event_slots(eq.event_tape().make_slots()),
       event_out(Eigen::VectorXd::Zero(idx(eq.event_tape().num_outputs()))),
+      recursion(eq.system()),
+      F(Eigen::VectorXd::Zero(idx(eq.nu()))),
+      L(Eigen::VectorXd::Zero(idx(eq.nu()))),
+      F_gravity(Eigen::VectorXd::Zero(idx(eq.nu()))),
       Fnet(Eigen::VectorXd::Zero(idx(eq.nu()))),
       T(Eigen::MatrixXd::Zero(idx(eq.nu()), idx(eq.nu()))),
       rhs(Eigen::VectorXd::Zero(idx(eq.nu()))),
       T_lu(idx(eq.nu())),
+      Q_llt(use_cholesky(idx(eq.nu())) ? idx(eq.nu()) : 0),
       udot(Eigen::VectorXd::Zero(idx(eq.nu()))),
       ydot(Eigen::VectorXd::Zero(idx(eq.state_size()))),
       residual(Eigen::VectorXd::Zero(idx(eq.nu()))) {
@@ -105,11 +110,26 @@ void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const do
   Eigen::Map<Eigen::VectorXd> qdot(ydot, nq);
   qdot = kane::X(s, ws.kin);
   qdot.noalias() += kane::W(s, ws.kin) * u;
-  ws.Fnet = ws.out.segment(idx(eq.F_offset()), nu) - ws.out.segment(idx(eq.L_offset()), nu);
+  ws.F = ws.out.segment(idx(eq.F_offset()), nu);
+  if (eq.inertia_forces() == InertiaForces::tape) {
+    ws.L = ws.out.segment(idx(eq.L_offset()), nu);
+  } else {
+    const Eigen::Vector3d g_N(ws.out.data() + eq.gravity_offset());
+    recursive_inertia_forces(s, ws.kin, u.data(), g_N, ws.recursion, ws.L, ws.F_gravity);
+    ws.F += ws.F_gravity;
+  }
+  ws.Fnet = ws.F - ws.L;
 
   const auto& dep = ws.partition.dependent;
   const auto& ind = ws.partition.independent;
   const Index m0 = idx(s.num_constraints()), m = idx(dep.size());
+  if (m == 0 && use_cholesky(nu)) {  // T = Q
+    ws.Q_llt.compute(ws.kin.Q);
+    if (!(ws.Q_llt.pivot_ratio() > kSingularPivotRatio)) throw Error(singular_mass_matrix(eq, ws, t));
+    ws.Q_llt.solve(ws.Fnet, ws.udot);
+    Eigen::Map<Eigen::VectorXd>(ydot + nq, nu) = ws.udot;
+    return;
+  }
   kane::PartitionScratch& p = ws.constraints;
   if (m > 0) {
     ws.C_all.topRows(m0) = kane::C(s, ws.kin);

@@ -32,9 +32,15 @@ class ForceDeriver {
     out.F.assign(der_.nu, 0);
     out.L.assign(der_.nu, 0);
     out.V = 0;
+    out.g_N = zero3();
+    std::vector<ex> F_gravity(der_.nu, 0);
     inertia(out);
-    loads(out);
-    for (auto& e : out.F) e = g_.name(e, "F");
+    loads(out, F_gravity);
+    out.F_without_gravity = out.F;
+    for (std::size_t r = 0; r < der_.nu; ++r) {
+      out.F[r] = g_.name(out.F[r] + F_gravity[r], "F");
+      out.F_without_gravity[r] = g_.name(out.F_without_gravity[r], "F");
+    }
     for (auto& e : out.L) e = g_.name(e, "L");
     out.V = g_.name(out.V, "V");
     return out;
@@ -126,23 +132,25 @@ class ForceDeriver {
     }
   }
 
-  void add_force(GeneralizedForces& out, const std::string& point, const Vec3& f) {
+  void add_force(std::vector<ex>& F, const std::string& point, const Vec3& f) {
     const kane::LinearInSpeeds& v = velocity(point);
-    for (std::size_t r = 0; r < der_.nu; ++r) out.F[r] += dot(v.partial[r], f);
+    for (std::size_t r = 0; r < der_.nu; ++r) F[r] += dot(v.partial[r], f);
   }
 
-  void loads(GeneralizedForces& out) {
+  // Gravity's generalized forces into F_gravity, the other loads' into out.F.
+  void loads(GeneralizedForces& out, std::vector<ex>& F_gravity) {
     const model::Loads& l = d_.loads;
     if (l.gravity) {
       const Vec3 g = kane::to_inertial(d_, der_, *l.gravity);
+      out.g_N = g;
       auto weight = [&](const std::string& point, const ex& m) {
-        add_force(out, point, {m * g[0], m * g[1], m * g[2]});
+        add_force(F_gravity, point, {m * g[0], m * g[1], m * g[2]});
         out.V -= m * dot(g, der_.points[d_.point_index(point)].p_NoP_N);
       };
       for (const auto& p : d_.particles) weight(p.point, p.mass.value);
       for (const auto& b : d_.bodies) weight(b.mass_center, b.mass.value);
     }
-    for (const auto& f : l.forces) add_force(out, f.point, name(kane::to_inertial(d_, der_, f.force), "f"));
+    for (const auto& f : l.forces) add_force(out.F, f.point, name(kane::to_inertial(d_, der_, f.force), "f"));
     for (const auto& t : l.torques) {
       const Vec3 T = name(kane::to_inertial(d_, der_, t.torque), "T");
       const auto& w = der_.frames[d_.frame_index(d_.bodies[d_.body_index(t.body)].frame)].w_NF_N;
@@ -159,8 +167,8 @@ class ForceDeriver {
       const ex stretch = len - s.length.value;
       // Tension pulls A towards B and B towards A.
       const ex tension = g_.name(s.stiffness.value * stretch + s.damping.value * rate, "tS");
-      add_force(out, s.point_a, {tension * e[0], tension * e[1], tension * e[2]});
-      add_force(out, s.point_b, {-tension * e[0], -tension * e[1], -tension * e[2]});
+      add_force(out.F, s.point_a, {tension * e[0], tension * e[1], tension * e[2]});
+      add_force(out.F, s.point_b, {-tension * e[0], -tension * e[1], -tension * e[2]});
       out.V += s.stiffness.value * stretch * stretch / 2;
     }
   }

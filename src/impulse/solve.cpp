@@ -50,7 +50,9 @@ ImpulseWorkspace::ImpulseWorkspace(const kane::System& s, const Problem& p) : ki
   T = Eigen::MatrixXd::Zero(n_sys, n_sys);
   E0 = Eigen::VectorXd::Zero(n_sys);
   H = Eigen::MatrixXd::Zero(n_sys, k);
-  T_lu = DenseLU(n_sys);
+  const bool spd = p.method() == Method::minimal || m == 0;
+  if (spd && use_cholesky(n_sys)) T_llt = DenseCholesky(n_sys);
+  else T_lu = DenseLU(n_sys);
   TinvH = Eigen::MatrixXd::Zero(n_sys, k);
   S = Eigen::MatrixXd::Zero(k, k);
   TinvE = Eigen::VectorXd::Zero(n_sys);
@@ -220,20 +222,30 @@ std::string mass_diagnosis(const kane::System& s, const ImpulseWorkspace& ws, co
 
 }  // namespace
 
+void solve_T_columns(const ImpulseWorkspace& ws, const Eigen::Ref<const Eigen::MatrixXd>& b,
+                     Eigen::Ref<Eigen::MatrixXd> x) {
+  if (ws.T_llt.size() > 0) ws.T_llt.solve_columns(b, x);
+  else ws.T_lu.solve_columns(b, x);
+}
+
 void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, const Problem& p, Result& res) {
   evaluate_configuration(s, ws, st, p);
   const bool minimal = p.method() == Method::minimal;
   if (minimal) build_minimal(s, ws, st, p);
   else build_nonminimal(s, ws, st, p);
 
-  ws.T_lu.compute(ws.T);
-  if (!(ws.T_lu.pivot_ratio() > kSingularPivotRatio)) throw Error(mass_diagnosis(s, ws, p));
+  const bool cholesky = ws.T_llt.size() > 0;
+  if (cholesky) ws.T_llt.compute(ws.T);
+  else ws.T_lu.compute(ws.T);
+  if (!((cholesky ? ws.T_llt.pivot_ratio() : ws.T_lu.pivot_ratio()) > kSingularPivotRatio))
+    throw Error(mass_diagnosis(s, ws, p));
 
   // Impact magnitudes: restitution rows on u(t2) = T^-1 (E0 + H lambda) [+ mapped through N].
   const Index k = idx(p.impacts().size());
-  ws.T_lu.solve(ws.E0, ws.TinvE);
+  if (cholesky) ws.T_llt.solve(ws.E0, ws.TinvE);
+  else ws.T_lu.solve(ws.E0, ws.TinvE);
   if (k > 0) {
-    ws.T_lu.solve_columns(ws.H, ws.TinvH);
+    solve_T_columns(ws, ws.H, ws.TinvH);
     for (Index c = 0; c < k; ++c) {
       const double e = p.impacts()[static_cast<std::size_t>(c)].restitution;
       const double before = ws.Rr.row(c).dot(st.u) + ws.r0[c];

@@ -425,7 +425,7 @@ void solve_reduced_system(const impulse::Problem& p, const impulse::ImpulseWorks
     ws.momentum_rhs.noalias() -= iw.kin.Q * du2;
     ws.reduced_rhs.noalias() = iw.Nmat.transpose() * ws.momentum_rhs;
     ws.reduced_speeds.resize(ws.reduced_rhs.rows(), z.ncol);
-    iw.T_lu.solve_columns(ws.reduced_rhs, ws.reduced_speeds);
+    impulse::solve_T_columns(iw, ws.reduced_rhs, ws.reduced_speeds);
     du2.noalias() += iw.Nmat * ws.reduced_speeds;
   } else {
     const Eigen::MatrixXd& A = iw.partition.A;
@@ -435,7 +435,7 @@ void solve_reduced_system(const impulse::Problem& p, const impulse::ImpulseWorks
       row = ws.momentum_rhs.row(idx(ind[kk]));
       for (std::size_t i = 0; i < dep.size(); ++i) row += A(idx(i), idx(kk)) * ws.momentum_rhs.row(idx(dep[i]));
     }
-    iw.T_lu.solve_columns(ws.reduced_rhs, ws.speeds_after);
+    impulse::solve_T_columns(iw, ws.reduced_rhs, ws.speeds_after);
   }
 }
 

@@ -6,7 +6,11 @@
 // u' against Q u' = F - L + C^T mu, C u' = -g, and the impulse solve against the momentum balance
 // Q (u2 - u1) = G lambda + C^T mu with that independent Q.
 #include "../support/chain_model.hpp"
+#include "../support/falling_chain.hpp"
 #include "kanedyn/kanedyn.hpp"
+
+#include "kanedyn/api/symbolic_model.hpp"
+#include "kanedyn/dynamics/compile_equations.hpp"
 
 #include "kanedyn/compile/tape_builder.hpp"
 #include "kanedyn/dynamics/equations_of_motion.hpp"
@@ -210,39 +214,74 @@ loads:
   gravity: [0, -g, 0]
 )";
 
+// A hinge hung in a frame that turns in time: a hinge tree for Q, but its mass point has an
+// explicit-time velocity, so the recursive inertia forces do not apply.
+const char* kHingeInTurningFrame = R"(kanedyn: 1
+name: pendulum in a turning frame
+parameters: {m: 1.5, L: 0.8, g: 9.81}
+coordinates: [q1, q2]
+frames:
+  N: inertial
+  F0: {parent: N, rotation: {axis: [1, 0, 0], angle: 0.5*t}}
+  F1: {parent: F0, rotation: {axis: [0, 0, 1], angle: q1}}
+  F2: {parent: F1, rotation: {axis: [0, 0, 1], angle: q2}}
+points:
+  O: {fixed_in: N}
+  P1: {from: O, position: [L, 0, 0], frame: F1}
+  P2: {from: P1, position: [L, 0, 0], frame: F2}
+particles:
+  P1: {mass: m}
+  P2: {mass: m}
+loads:
+  gravity: [0, -g, 0]
+)";
+
 struct Case {
   std::string name;
   std::function<CompiledModel()> load;
   bool hinge_tree;                // the composite-inertia recursion applies
   kane::MassMatrixMethod chosen;  // the assembly the compiler must choose (by estimated work)
+  bool recursion = false;         // the recursive inertia forces apply
+  dynamics::InertiaForces inertia = dynamics::InertiaForces::tape;  // and the compiler's choice
 };
 
 std::vector<Case> cases() {
   const CompileOptions eq{.tangents = false, .equations = true};
   const std::string ex = std::string(KANEDYN_SOURCE_DIR) + "/examples/";
   using M = kane::MassMatrixMethod;
+  using I = dynamics::InertiaForces;
   return {
       {"chain6_relative",
        [=] { return loads(testing_support::chain_model(6, testing_support::ChainAngles::relative), "c.yaml", {}, eq); },
-       true, M::point_sum},
+       true, M::point_sum, true, I::recursion},
       {"chain32_relative",
        [=] {
          return loads(testing_support::chain_model(32, testing_support::ChainAngles::relative), "c.yaml", {}, eq);
        },
-       true, M::composite_inertia},
+       true, M::composite_inertia, true, I::recursion},
+      {"falling_chain16_gravity", [=] { return loads(testing_support::falling_chain_model(16, ""), "f.yaml", {}, eq); },
+       true, M::point_sum, true, I::recursion},
+      {"falling_chain12_damped",
+       [=] { return loads(testing_support::falling_chain_model(12, "", 0.05), "f.yaml", {}, eq); }, true, M::point_sum,
+       true, I::recursion},
+      {"hinge_in_turning_frame", [=] { return loads(kHingeInTurningFrame, "turning.yaml", {}, eq); }, true,
+       M::point_sum, false, I::tape},
       {"chain4_absolute",
        [=] { return loads(testing_support::chain_model(4, testing_support::ChainAngles::absolute), "c.yaml", {}, eq); },
        false, M::point_sum},
       {"fourbar_closed_loop", [=] { return load(ex + "fourbar_gravity.yaml", {}, eq); }, false, M::point_sum},
-      {"hinge_fourbar_closed_loop", [=] { return loads(kHingeFourbar, "hinge4.yaml", {}, eq); }, true, M::point_sum},
+      {"hinge_fourbar_closed_loop", [=] { return loads(kHingeFourbar, "hinge4.yaml", {}, eq); }, true, M::point_sum,
+       true, I::recursion},
       {"quaternion_body", [=] { return load(ex + "spinning_body.yaml", {}, eq); }, false, M::point_sum},
       {"rigid_body_motion_variables", [=] { return load(ex + "rigid_body_ground.yaml", {}, eq); }, false, M::point_sum},
       {"sled_nonholonomic", [=] { return loads(kSled, "sled.yaml", {}, eq); }, false, M::point_sum},
       {"spatial_chain_slider", [=] { return loads(kSpatialChain, "spatial.yaml", {}, eq); }, false, M::point_sum},
-      {"spatial_hinge_tree", [=] { return loads(spatial_tree(false), "tree.yaml", {}, eq); }, true, M::point_sum},
+      {"spatial_hinge_tree", [=] { return loads(spatial_tree(false), "tree.yaml", {}, eq); }, true, M::point_sum, true,
+       I::recursion},
       {"spatial_hinge_tree_nonholonomic", [=] { return loads(spatial_tree(true), "tree.yaml", {}, eq); }, true,
-       M::point_sum},
-      {"double_pendulum_particles", [=] { return load(ex + "double_pendulum_wall.yaml", {}, eq); }, true, M::point_sum},
+       M::point_sum, true, I::recursion},
+      {"double_pendulum_particles", [=] { return load(ex + "double_pendulum_wall.yaml", {}, eq); }, true, M::point_sum,
+       true, I::tape},
   };
 }
 
@@ -254,6 +293,7 @@ TEST_P(Equivalence, RecursiveAccelerationsMassMatrixAndRhsMatchTheWholeVelocityF
   const kane::System& s = m.system();
   EXPECT_EQ(!s.composite().order.empty(), GetParam().hinge_tree);
   EXPECT_EQ(s.mass_matrix_method(), GetParam().chosen);
+  EXPECT_EQ(eq.inertia_forces(), GetParam().inertia);
   kane::KinematicsWorkspace by_composites(s);
   Reference ref = reference(m.description());
   const auto nq = static_cast<Eigen::Index>(s.nq()), nu = static_cast<Eigen::Index>(s.nu());
@@ -272,7 +312,7 @@ TEST_P(Equivalence, RecursiveAccelerationsMassMatrixAndRhsMatchTheWholeVelocityF
                       {out.data(), static_cast<std::size_t>(out.size())});
     const Eigen::VectorXd L_ref = out.head(nu);
     const Eigen::MatrixXd Q_ref = Eigen::Map<const Eigen::MatrixXd>(out.data() + nu, nu, nu);
-    const Eigen::VectorXd L = ws.out.segment(static_cast<Eigen::Index>(eq.L_offset()), nu);
+    const Eigen::VectorXd L = ws.L;
     // Both are the same derivative computed along different routes (different rounding): 1e-11
     // relative to the size of the terms, far below any formulation error (O(1) relative).
     const double scale_L = 1 + L_ref.cwiseAbs().maxCoeff();
@@ -290,7 +330,7 @@ TEST_P(Equivalence, RecursiveAccelerationsMassMatrixAndRhsMatchTheWholeVelocityF
 
     // u' solves Q u' = F - L + C^T mu with C u' = -g: the residual lies in the row space of C.
     const Eigen::VectorXd udot = yd.tail(nu);
-    const Eigen::VectorXd F = ws.out.segment(static_cast<Eigen::Index>(eq.F_offset()), nu);
+    const Eigen::VectorXd F = ws.F;
     Eigen::VectorXd residual = Q_ref * udot - F + L_ref;
     const Eigen::Index mc = static_cast<Eigen::Index>(s.num_constraints());
     if (mc > 0) {
@@ -325,6 +365,55 @@ TEST_P(Equivalence, MassMatrixAssembliesAgree) {
     kane::assemble_mass_matrix_by_points(s, by_points);
     const double scale = 1 + by_points.Q.cwiseAbs().maxCoeff();
     EXPECT_LT((ws.Q - by_points.Q).cwiseAbs().maxCoeff(), 1e-13 * scale) << "trial " << trial;
+  }
+}
+
+// The recursive inertia forces against the tape's (the formulation they replace, compiled from the
+// same derivation) on random states: F (gravity's part by the recursion, the other loads by the
+// tape), L and u', whichever the compiler chose. Where the recursion does not apply, asking for it
+// is an error.
+TEST_P(Equivalence, RecursiveInertiaForcesMatchTheTapeOnes) {
+  const CompiledModel m = GetParam().load();
+  const kane::System& s = m.system();
+  const model::SimulateSpec spec = m.description().simulate ? *m.description().simulate : model::SimulateSpec{};
+  const kane::Derivation& der = m.symbolic().derivation;
+  if (!GetParam().recursion) {
+    try {
+      dynamics::compile_equations(s, der, spec, dynamics::InertiaForces::recursion);
+      ADD_FAILURE() << "the recursion compiled where it does not apply";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("tree of hinges none of whose mass moves in explicit time"),
+                std::string::npos)
+          << e.what();
+    }
+    return;
+  }
+  const dynamics::CompiledEquations by_tape = dynamics::compile_equations(s, der, spec, dynamics::InertiaForces::tape);
+  const dynamics::CompiledEquations by_recursion =
+      dynamics::compile_equations(s, der, spec, dynamics::InertiaForces::recursion);
+  ASSERT_EQ(by_recursion.equations.inertia_forces(), dynamics::InertiaForces::recursion);
+  // The recursion's tape leaves out L and gravity: smaller whenever there is mass to move.
+  EXPECT_LT(by_recursion.equations.tape().num_instructions(), by_tape.equations.tape().num_instructions());
+  dynamics::DynamicsWorkspace wt(by_tape.equations), wr(by_recursion.equations);
+  const auto nq = static_cast<Eigen::Index>(s.nq()), nu = static_cast<Eigen::Index>(s.nu());
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> uni(-1.5, 1.5);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd y(nq + nu), yt(nq + nu), yr(nq + nu);
+    for (Eigen::Index i = 0; i < y.size(); ++i) y[i] = uni(rng);
+    const double t = uni(rng);
+    dynamics::evaluate_rhs(by_tape.equations, wt, t, y.data(), yt.data());
+    dynamics::evaluate_rhs(by_recursion.equations, wr, t, y.data(), yr.data());
+    // The same sums along different routes (moments about N's origin against dot products with
+    // the partials): round-off of the terms' size, 1e-11 relative; a missing term is O(1).
+    const double scale = 1 + wt.F.cwiseAbs().maxCoeff() + wt.L.cwiseAbs().maxCoeff();
+    EXPECT_LT((wr.L - wt.L).cwiseAbs().maxCoeff(), 1e-11 * scale) << "L, trial " << trial;
+    EXPECT_LT((wr.F - wt.F).cwiseAbs().maxCoeff(), 1e-11 * scale) << "F, trial " << trial;
+    EXPECT_GT(wt.L.cwiseAbs().maxCoeff(), 1e-3) << "the state exercises L";
+    // u' through the same factorization of Q or T: the forces' round-off amplified by its
+    // condition (under 1e4 on these states), 1e-8 relative.
+    const double scale_u = 1 + yt.tail(nu).cwiseAbs().maxCoeff();
+    EXPECT_LT((yr - yt).cwiseAbs().maxCoeff(), 1e-8 * scale_u) << "u', trial " << trial;
   }
 }
 

@@ -6,6 +6,8 @@
 #include "kanedyn/dynamics/equations.hpp"
 #include "kanedyn/dynamics/generalized_forces.hpp"
 
+#include <optional>
+
 namespace kanedyn::dynamics {
 
 struct CompiledEquations {
@@ -14,8 +16,13 @@ struct CompiledEquations {
   GeneralizedForces forces;
 };
 
-// system must outlive the result's Equations.
+// system must outlive the result's Equations. `inertia` forces how L is evaluated (for the tests
+// and benchmarks that compare the two in one run); by default the recursion is chosen where it
+// applies (a hinge tree, System::composite(), none of whose mass moves in explicit time) and its
+// estimated work is below the tape's (compile_equations.cpp). Throws kanedyn::Error when the
+// recursion is asked for where it does not apply.
 CompiledEquations compile_equations(const kane::System& system, const kane::Derivation& derivation,
-                                    const model::SimulateSpec& spec);
+                                    const model::SimulateSpec& spec,
+                                    std::optional<InertiaForces> inertia = std::nullopt);
 
 }  // namespace kanedyn::dynamics

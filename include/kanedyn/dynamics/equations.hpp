@@ -32,6 +32,14 @@ struct SwitchRow {
   std::size_t jump_C = 0;  // jump tape: C row (nu), then c, then (holonomic rows) f
 };
 
+// How the inertia remainder L (and with it gravity's part of F) is evaluated, chosen when the
+// equations are compiled (compile_equations.hpp):
+//  - tape: the symbolic L of the derivation's recursive accelerations, compiled into the dynamics
+//    tape (any model; O(N^2) for an N-link chain: every point's acceleration against every partial).
+//  - recursion: a numeric Newton-Euler pass over the hinge tree of System::composite() (recursive_forces.hpp),
+//    O(N), from the kinematic tape's axes, pivots and mass points; the tape keeps the other loads.
+enum class InertiaForces { tape, recursion };
+
 class Equations {
  public:
   const kane::System& system() const { return *system_; }
@@ -43,12 +51,17 @@ class Equations {
   // Inputs of the dynamics and event tapes: [q (nq) | t | parameters | u (nu)].
   std::size_t num_inputs() const { return system_->num_tape_inputs() + nu(); }
 
-  // Dynamics tape outputs: F (nu) | L (nu) | V | g of the model's own rows (m) | switchable rows.
+  InertiaForces inertia_forces() const { return inertia_forces_; }
+
+  // Dynamics tape outputs: F (nu) | L (nu, tape only) | V | g_N (3, recursion only) | g of the
+  // model's own rows (m) | switchable rows. Under the recursion F leaves out gravity's part (the
+  // recursion adds it from g_N, the gravitational acceleration in N components).
   const compile::Tape& tape() const { return tape_; }
   std::size_t F_offset() const { return 0; }
-  std::size_t L_offset() const { return nu(); }
-  std::size_t V_offset() const { return 2 * nu(); }
-  std::size_t g_offset() const { return 2 * nu() + 1; }
+  std::size_t L_offset() const { return nu(); }  // meaningful for InertiaForces::tape only
+  std::size_t V_offset() const { return inertia_forces_ == InertiaForces::tape ? 2 * nu() : nu(); }
+  std::size_t gravity_offset() const { return V_offset() + 1; }  // meaningful for recursion only
+  std::size_t g_offset() const { return V_offset() + 1 + (inertia_forces_ == InertiaForces::recursion ? 3 : 0); }
   const std::vector<SwitchRow>& rows() const { return rows_; }
   bool has_loads() const { return has_loads_; }
 
@@ -66,6 +79,7 @@ class Equations {
   std::shared_ptr<const model::SimulateSpec> spec_;
   std::vector<SwitchRow> rows_;
   bool has_loads_ = false;
+  InertiaForces inertia_forces_ = InertiaForces::tape;
   compile::Tape tape_, event_tape_;
   std::shared_ptr<const compile::Tape> jump_tape_;
 };

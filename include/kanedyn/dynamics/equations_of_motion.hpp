@@ -5,10 +5,14 @@
 // with A1 = [-A I], A2 = [I A^T] from u_D = A u_I + B of the constraints in force. The top block
 // is the differentiated constraint C u + c = 0 divided through by C_D: B' - A1' u = -C_D^-1 g on
 // the constraint manifold, g = C' u + c' compiled symbolically. Solved per evaluation by LU of the
-// nu x nu matrix (never an inverse); nothing is allocated per evaluation.
+// nu x nu matrix (never an inverse); nothing is allocated per evaluation. With no constraint in
+// force T = Q, symmetric positive definite, and above DenseLU's fixed sizes it is solved by
+// Cholesky instead (linalg.hpp use_cholesky). L comes from the tape or from the recursion over a
+// hinge tree (Equations::inertia_forces()).
 #pragma once
 
 #include "kanedyn/dynamics/equations.hpp"
+#include "kanedyn/dynamics/recursive_forces.hpp"
 
 namespace kanedyn::dynamics {
 
@@ -36,10 +40,14 @@ struct DynamicsWorkspace {
   Eigen::MatrixXd C_all;                     // m x nu: constraint rows in force   (evaluate_rhs)
   Eigen::VectorXd c_all, g_all;              // m: c and g = C' u + c'             (evaluate_rhs)
   kane::PartitionScratch constraints;        // A (m x nu-m), LU of C_D        (evaluate_rhs)
+  RecursionScratch recursion;                // the hinge tree's pass (evaluate_rhs, InertiaForces::recursion)
+  Eigen::VectorXd F, L;                      // nu: generalized active forces, inertia remainder (evaluate_rhs)
+  Eigen::VectorXd F_gravity;                 // nu: gravity's part of F (evaluate_rhs, recursion only)
   Eigen::VectorXd Fnet;                      // nu: F - L                          (evaluate_rhs)
   Eigen::MatrixXd T;                         // nu x nu: [A1; A2 Q]                (evaluate_rhs)
   Eigen::VectorXd rhs;                       // nu: [B' - A1' u; A2 (F - L)]       (evaluate_rhs)
   DenseLU T_lu;                              // of T, fixed-size for nu <= 6    (evaluate_rhs)
+  DenseCholesky Q_llt;                       // of Q when T = Q and use_cholesky(nu) (evaluate_rhs)
   Eigen::VectorXd top;                       // m: C_D^-1 g                        (evaluate_rhs)
   Eigen::VectorXd udot;                      // nu: u'                             (evaluate_rhs)
   Eigen::VectorXd ydot;                      // nq + nu: scratch derivative        (evaluate_roots, events, projection)

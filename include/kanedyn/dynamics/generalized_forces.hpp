@@ -16,6 +16,11 @@ struct GeneralizedForces {
   std::vector<GiNaC::ex> F;  // nu: generalized active forces of the loads
   std::vector<GiNaC::ex> L;  // nu: F* = -Q u' - L
   GiNaC::ex V;               // potential energy of gravity and springs (0 without them)
+  // For the recursive inertia forces of a hinge tree (recursive_forces.hpp), which take gravity's
+  // part of F with them: F without it, and the gravitational acceleration (N components, zero
+  // without gravity).
+  std::vector<GiNaC::ex> F_without_gravity;
+  kane::Vec3 g_N;
 };
 
 GeneralizedForces derive_generalized_forces(const model::Description& d, kane::Derivation& derivation);

@@ -3,8 +3,8 @@
 // Nonminimal form, Eq. (29)-(32): T u(t2) = E with T = [A1; A2 Q], A1 = [-A I], A2 = [I A^T],
 // E = [B; A2 (Q u(t1) + I)], I the holonomic generalized impulse. Impact magnitudes lambda are
 // unknowns too: I = I_applied + G lambda, closed by Newton's restitution law per impact. The
-// solve uses the LU of T (never an inverse): u(t2) = T^-1 (E0 + H lambda), then the k x k system
-// for lambda (k impacts).
+// solve uses the LU of T (never an inverse; Cholesky where T is symmetric positive definite): u(t2) = T^-1 (E0 + H
+// lambda), then the k x k system for lambda (k impacts).
 //
 // Minimal form, Eq. (8)-(14), (72): nonholonomic partial velocities v~ = v N (N = [I; A] in
 // independent/dependent order), Q~ = sum m v~^T v~, P~(t2) - P~(t1) = I~ for the independent
@@ -51,6 +51,8 @@ struct ImpulseWorkspace {
   Eigen::VectorXd E0;                // right-hand side without the impact impulses
   Eigen::MatrixXd H;                 // rows of T's system x k: impact impulse columns
   DenseLU T_lu;                      // of T (fixed-size for small systems)
+  DenseCholesky T_llt;               // of T instead, when it is symmetric positive definite (Q with no
+                                     // dependent speeds, or the minimal form's Q~) and use_cholesky(n)
   Eigen::MatrixXd TinvH, S;          // T^-1 H, k x k Schur complement
   Eigen::VectorXd TinvE, s_rhs, lambda;
   DenseLU S_lu;                       // of S
@@ -61,6 +63,11 @@ struct ImpulseWorkspace {
   Eigen::VectorXd momentum_residual;  // nu: Q du - I_applied - G lambda (constraint impulses)
   Eigen::VectorXd r_dep, mu;          // m: its dependent rows; the multipliers
 };
+
+// x = T^-1 b column by column with the factorization of T that the last solve made (LU or
+// Cholesky); nothing is allocated.
+void solve_T_columns(const ImpulseWorkspace& ws, const Eigen::Ref<const Eigen::MatrixXd>& b,
+                     Eigen::Ref<Eigen::MatrixXd> x);
 
 // Solves the problem at `state` (q, t, parameters, and the speeds before the instant, which must
 // satisfy the constraints in force before it). Throws kanedyn::Error on a singular T or on
