@@ -27,6 +27,14 @@ CompiledProblem compile_problem(const kane::System& system, const kane::Derivati
 
   Problem::Parts parts;
   parts.method = spec.method;
+  auto no_remainder = [](const kane::LinearInSpeeds& f) {
+    return f.remainder[0].is_zero() && f.remainder[1].is_zero() && f.remainder[2].is_zero();
+  };
+  parts.energy_from_Q = true;
+  for (const auto& p : system.particles()) parts.energy_from_Q &= no_remainder(der.points[p.point].v_NP_N);
+  for (std::size_t b = 0; b < system.bodies().size(); ++b)
+    parts.energy_from_Q &=
+        no_remainder(der.points[system.bodies()[b].point].v_NP_N) && no_remainder(der.bodies[b].w_NB_B);
   for (const auto& im : spec.impacts) {
     ImpactPair pair;
     pair.name = im.name;

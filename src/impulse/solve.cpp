@@ -64,6 +64,7 @@ ImpulseWorkspace::ImpulseWorkspace(const kane::System& s, const Problem& p) : ki
   Jt = Eigen::MatrixXd::Zero(3, pdof);
   x = Eigen::VectorXd::Zero(n_sys);
   momentum_residual = Eigen::VectorXd::Zero(nu);
+  Qu = Eigen::VectorXd::Zero(nu);
   r_dep = Eigen::VectorXd::Zero(m);
   mu = Eigen::VectorXd::Zero(m);
 }
@@ -312,8 +313,14 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
     res.constraint_impulses = ws.mu.tail(ma);
   }
 
-  res.kinetic_energy_before = kane::kinetic_energy(s, ws.kin, res.u_before);
-  res.kinetic_energy_after = kane::kinetic_energy(s, ws.kin, res.u_after);
+  // u^T Q u / 2 where the velocities are linear in u (O(nu^2), Q at hand), else over the partials.
+  auto energy = [&](const Eigen::VectorXd& u) {
+    if (!p.energy_from_Q()) return kane::kinetic_energy(s, ws.kin, u);
+    ws.Qu.noalias() = ws.kin.Q * u;
+    return 0.5 * u.dot(ws.Qu);
+  };
+  res.kinetic_energy_before = energy(res.u_before);
+  res.kinetic_energy_after = energy(res.u_after);
   // Row by row: (C u + c) as an expression would evaluate the product into a heap temporary.
   res.constraint_residual = 0.0;
   for (Index i = 0; i < ws.C_all.rows(); ++i)

@@ -12,6 +12,7 @@
 
 #include "../support/allocation_counter.hpp"
 #include "../support/chain_model.hpp"
+#include "../support/falling_chain.hpp"
 
 #include <gtest/gtest.h>
 
@@ -109,8 +110,10 @@ INSTANTIATE_TEST_SUITE_P(Examples, NoAllocRhs,
                          ::testing::Values("fourbar_gravity.yaml", "spinning_body.yaml", "rimless_wheel.yaml",
                                            "arm_lock.yaml", "pendulum.yaml"));
 
-// The chains of the benchmarks: T factorized by the fixed-size LU (N = 3, 6) and by the dynamic one
-// (N = 12, 40); Q by composite inertia (N = 40) and by points (the shorter and absolute chains).
+// The chains of the benchmarks: T factorized by the fixed-size LU (N = 3, 6) and Q by Cholesky
+// (N = 12, 40: no constraint in force, nor in the impulse solve); Q by composite inertia (N = 40)
+// and by points (the shorter and absolute chains); L by the hinge-tree recursion (the relative
+// chains) and by the tape (the absolute one).
 class NoAllocChain : public ::testing::TestWithParam<std::pair<int, testing_support::ChainAngles>> {};
 
 TEST_P(NoAllocChain, SolveAndRhsAfterWarmUp) {
@@ -120,6 +123,9 @@ TEST_P(NoAllocChain, SolveAndRhsAfterWarmUp) {
   // The composite-inertia recursion is chosen for the long relative chain (N = 40) only.
   EXPECT_EQ(m.system().mass_matrix_method(),
             n == 40 ? kane::MassMatrixMethod::composite_inertia : kane::MassMatrixMethod::point_sum);
+  EXPECT_EQ(m.equations().inertia_forces(), angles == testing_support::ChainAngles::relative
+                                                ? dynamics::InertiaForces::recursion
+                                                : dynamics::InertiaForces::tape);
   kane::State state = file_state(m);
   impulse::ImpulseWorkspace iws(m.system(), m.impulse());
   impulse::Result result;
@@ -156,6 +162,30 @@ INSTANTIATE_TEST_SUITE_P(Chains, NoAllocChain,
                                            std::pair{12, testing_support::ChainAngles::relative},
                                            std::pair{40, testing_support::ChainAngles::relative},
                                            std::pair{4, testing_support::ChainAngles::absolute}));
+
+// The falling chain of the simulation benchmarks with joint damping: the recursion with gravity's
+// part of F, the damping forces from the tape, and Q by Cholesky.
+TEST(NoAllocFallingChain, RhsAfterWarmUp) {
+  const CompiledModel m = loads(testing_support::falling_chain_model(16, "", 0.05), "chain.yaml");
+  const dynamics::Equations& eq = m.equations();
+  ASSERT_EQ(eq.inertia_forces(), dynamics::InertiaForces::recursion);
+  const kane::State state = file_state(m);
+  dynamics::DynamicsWorkspace ws(eq);
+  ws.state.parameters = state.parameters;
+  Eigen::VectorXd y(state.q.size() + state.u.size()), ydot(y.size());
+  y << state.q, state.u;
+  dynamics::evaluate_rhs(eq, ws, 0.0, y.data(), ydot.data());  // warm-up
+  const Eigen::VectorXd first = ydot;
+  const Counts c = count([&] {
+    for (int i = 0; i < 20; ++i) {
+      y.array() += 1e-3;
+      dynamics::evaluate_rhs(eq, ws, 0.01 * i, y.data(), ydot.data());
+    }
+  });
+  EXPECT_EQ(c.news, 0);
+  EXPECT_EQ(c.mallocs, 0);
+  EXPECT_NE(ydot, first);
+}
 
 }  // namespace
 }  // namespace kanedyn

@@ -442,6 +442,14 @@ TEST_P(Equivalence, ImpulseSolveBalancesMomentumWithTheIndependentMassMatrix) {
   const double scale = 1 + (Q_ref * r.u_before).cwiseAbs().maxCoeff() + r.impulses.cwiseAbs().sum();
   EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-10 * scale);
   EXPECT_GT(r.impulses.cwiseAbs().sum(), 0.0);  // the impact did act
+  // The kinetic energies (u^T Q u / 2 where the velocities are linear in u) against the sum over
+  // the partial velocities and u^T Q_ref u / 2: one quadratic form, round-off only.
+  for (const Eigen::VectorXd* u : {&r.u_before, &r.u_after}) {
+    const double by_partials = kane::kinetic_energy(s, ws.kin, *u);
+    const double e = *u == r.u_before ? r.kinetic_energy_before : r.kinetic_energy_after;
+    EXPECT_NEAR(e, by_partials, 1e-12 * (1 + std::abs(by_partials)));
+    EXPECT_NEAR(e, 0.5 * u->dot(Q_ref * *u), 1e-12 * (1 + std::abs(by_partials)));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Equivalence, ::testing::ValuesIn(cases()),

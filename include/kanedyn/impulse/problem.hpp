@@ -50,6 +50,9 @@ class Problem {
     std::vector<Applied> applied;
     std::vector<ActivatedRow> activated;
     kane::ConstraintPartition after;  // the system's rows, then the activated rows
+    // Every mass point's and body's velocity is linear in the speeds (no explicit-time terms), so
+    // the kinetic energy is u^T Q u / 2 (set by compile_problem; false: summed over the partials).
+    bool energy_from_Q = false;
   };
   explicit Problem(Parts parts) : p_(std::move(parts)) {}
 
@@ -61,6 +64,7 @@ class Problem {
 
   // Constraints in force after the instant: the system's own rows, then the activated rows.
   const kane::ConstraintPartition& after() const { return p_.after; }
+  bool energy_from_Q() const { return p_.energy_from_Q; }
 
   const compile::Tape& tape() const { return *p_.tape; }
 

@@ -61,6 +61,7 @@ struct ImpulseWorkspace {
   Eigen::MatrixXd Jt;                 // 3 x p scratch: v~ of one point (minimal)
   Eigen::VectorXd x;                  // solution of the T system
   Eigen::VectorXd momentum_residual;  // nu: Q du - I_applied - G lambda (constraint impulses)
+  Eigen::VectorXd Qu;                 // nu: Q u for the kinetic energies (Problem::energy_from_Q)
   Eigen::VectorXd r_dep, mu;          // m: its dependent rows; the multipliers
 };
 
