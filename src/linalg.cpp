@@ -1,36 +1,28 @@
 #include "kanedyn/linalg.hpp"
 
+#include <type_traits>
+
 namespace kanedyn {
-
-namespace {
-template <int N>
-using FixedLU = Eigen::PartialPivLU<Eigen::Matrix<double, N, N>>;
-
-// The right-hand side as the factorization's own vector type: fixed-size triangular solves on a
-// dynamic vector take Eigen's general path, which allocates.
-template <class LU>
-using VectorOf = Eigen::Matrix<double, LU::MatrixType::RowsAtCompileTime, 1>;
-}  // namespace
 
 DenseLU::DenseLU(Eigen::Index n) : n_(n), lu_(Dynamic(n)), scratch_(Eigen::VectorXd::Zero(n)) {
   switch (n) {
     case 1:
-      lu_.emplace<FixedLU<1>>();
+      lu_.emplace<UnrolledLU<1>>();
       break;
     case 2:
-      lu_.emplace<FixedLU<2>>();
+      lu_.emplace<UnrolledLU<2>>();
       break;
     case 3:
-      lu_.emplace<FixedLU<3>>();
+      lu_.emplace<UnrolledLU<3>>();
       break;
     case 4:
-      lu_.emplace<FixedLU<4>>();
+      lu_.emplace<UnrolledLU<4>>();
       break;
     case 5:
-      lu_.emplace<FixedLU<5>>();
+      lu_.emplace<UnrolledLU<5>>();
       break;
     case 6:
-      lu_.emplace<FixedLU<6>>();
+      lu_.emplace<UnrolledLU<6>>();
       break;
     default:
       break;
@@ -46,9 +38,8 @@ double DenseLU::pivot_ratio() const {
   if (n_ == 0) return 1.0;
   return std::visit(
       [](const auto& lu) {
-        const auto d = lu.matrixLU().diagonal().cwiseAbs();
-        const double hi = d.maxCoeff();
-        return hi > 0 ? d.minCoeff() / hi : 0.0;
+        if constexpr (std::is_same_v<std::decay_t<decltype(lu)>, Dynamic>) return kanedyn::pivot_ratio(lu);
+        else return lu.pivot_ratio();
       },
       lu_);
 }
@@ -57,38 +48,27 @@ void DenseLU::solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen
   if (n_ == 0) return;
   std::visit(
       [&](const auto& lu) {
-        using LU = std::decay_t<decltype(lu)>;
-        if constexpr (LU::MatrixType::RowsAtCompileTime == Eigen::Dynamic) {
-          x.noalias() = lu.solve(b);
-        } else {
-          const VectorOf<LU> y = b;
-          const VectorOf<LU> z = lu.solve(y);
-          x = z;
-        }
+        if constexpr (std::is_same_v<std::decay_t<decltype(lu)>, Dynamic>) x.noalias() = lu.solve(b);
+        else lu.solve(b.data(), x.data());
       },
       lu_);
 }
 
 void DenseLU::solve_transpose(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) const {
   if (n_ == 0) return;
-  // P A = L U, so A^T x = b is U^T L^T (P x) = b: two triangular solves in place, then P^T. By
-  // hand: Eigen's transposed solve permutes in place, which allocates a mask for dynamic sizes.
   std::visit(
       [&](const auto& lu) {
-        using LU = std::decay_t<decltype(lu)>;
-        auto run = [&](auto& y) {
-          const auto& LUm = lu.matrixLU();
-          LUm.template triangularView<Eigen::Upper>().transpose().solveInPlace(y);
-          LUm.template triangularView<Eigen::UnitLower>().transpose().solveInPlace(y);
-          const auto& perm = lu.permutationP().indices();
-          for (Eigen::Index i = 0; i < n_; ++i) x[i] = y[perm[i]];
-        };
-        if constexpr (LU::MatrixType::RowsAtCompileTime == Eigen::Dynamic) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(lu)>, Dynamic>) {
+          // P A = L U, so A^T x = b is U^T L^T (P x) = b: two triangular solves in place, then
+          // P^T. By hand: Eigen's transposed solve permutes in place, which allocates a mask.
           scratch_ = b;
-          run(scratch_);
+          const auto& LUm = lu.matrixLU();
+          LUm.template triangularView<Eigen::Upper>().transpose().solveInPlace(scratch_);
+          LUm.template triangularView<Eigen::UnitLower>().transpose().solveInPlace(scratch_);
+          const auto& perm = lu.permutationP().indices();
+          for (Eigen::Index i = 0; i < n_; ++i) x[i] = scratch_[perm[i]];
         } else {
-          VectorOf<LU> y = b;
-          run(y);
+          lu.solve_transpose(b.data(), x.data());
         }
       },
       lu_);

@@ -3,6 +3,9 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
 #include <variant>
 
 namespace kanedyn {
@@ -20,11 +23,76 @@ inline double pivot_ratio(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
 // many orders above, an exact dependence at round-off (1e-16) below.
 constexpr double kSingularPivotRatio = 1e-12;
 
+// LU with partial pivoting of an N x N matrix, N fixed at compile time: every loop has a
+// compile-time bound, so the compiler unrolls the factorization and the triangular solves into
+// straight-line code. Eigen's fixed-size PartialPivLU runs its general unblocked loops with
+// run-time bounds (about 400 instructions for 4 x 4, where this takes about a third). The same
+// algorithm as Eigen's (largest pivot in the column, the first on a tie; a zero pivot is left
+// undivided), so the two agree to round-off (tests/kane/dense_lu_test.cpp).
+template <int N>
+class UnrolledLU {
+ public:
+  void compute(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+    for (int c = 0; c < N; ++c)
+      for (int r = 0; r < N; ++r) lu_[c * N + r] = A(r, c);
+    for (int i = 0; i < N; ++i) perm_[i] = i;
+    for (int k = 0; k < N; ++k) {
+      int p = k;
+      double best = std::abs(lu_[k * N + k]);
+      for (int r = k + 1; r < N; ++r)
+        if (std::abs(lu_[k * N + r]) > best) best = std::abs(lu_[k * N + r]), p = r;
+      if (p != k) {
+        for (int c = 0; c < N; ++c) std::swap(lu_[c * N + k], lu_[c * N + p]);
+        std::swap(perm_[k], perm_[p]);
+      }
+      const double pivot = lu_[k * N + k];
+      if (pivot != 0.0)
+        for (int r = k + 1; r < N; ++r) lu_[k * N + r] /= pivot;
+      for (int c = k + 1; c < N; ++c)
+        for (int r = k + 1; r < N; ++r) lu_[c * N + r] -= lu_[k * N + r] * lu_[c * N + k];
+    }
+  }
+  double pivot_ratio() const {
+    double lo = std::abs(lu_[0]), hi = lo;
+    for (int i = 1; i < N; ++i) lo = std::min(lo, std::abs(lu_[i * N + i])), hi = std::max(hi, std::abs(lu_[i * N + i]));
+    return hi > 0 ? lo / hi : 0.0;
+  }
+  // P A = L U: L y = P b, then U x = y. b and x may alias.
+  void solve(const double* b, double* x) const {
+    double y[N];
+    for (int i = 0; i < N; ++i) y[i] = b[perm_[i]];
+    for (int i = 1; i < N; ++i)
+      for (int j = 0; j < i; ++j) y[i] -= lu_[j * N + i] * y[j];
+    for (int i = N - 1; i >= 0; --i) {
+      for (int j = i + 1; j < N; ++j) y[i] -= lu_[j * N + i] * y[j];
+      y[i] /= lu_[i * N + i];
+    }
+    for (int i = 0; i < N; ++i) x[i] = y[i];
+  }
+  // A^T x = b is U^T L^T (P x) = b: U^T w = b, L^T z = w, x = P^T z. b and x may alias.
+  void solve_transpose(const double* b, double* x) const {
+    double z[N];
+    for (int i = 0; i < N; ++i) {
+      z[i] = b[i];
+      for (int j = 0; j < i; ++j) z[i] -= lu_[i * N + j] * z[j];
+      z[i] /= lu_[i * N + i];
+    }
+    for (int i = N - 2; i >= 0; --i)
+      for (int j = i + 1; j < N; ++j) z[i] -= lu_[i * N + j] * z[j];
+    double out[N];
+    for (int i = 0; i < N; ++i) out[perm_[i]] = z[i];
+    for (int i = 0; i < N; ++i) x[i] = out[i];
+  }
+
+ private:
+  double lu_[N * N] = {};  // column-major: L below the diagonal (unit diagonal implied), U on and above
+  int perm_[N] = {};       // row i of P A is row perm_[i] of A
+};
+
 // LU with partial pivoting of an n x n matrix whose n is fixed when the workspace is made (a
-// model's sizes do not change between evaluations). For n <= kMaxFixedLU it is Eigen's
-// fixed-size factorization, chosen once at construction: loops of compile-time length that the
-// compiler unrolls, no blocking and no size logic per call, which is most of the cost of Eigen's
-// dynamic LU on the 1x1 to 6x6 systems of small mechanisms. Above, Eigen's dynamic one.
+// model's sizes do not change between evaluations). For n <= kMaxFixedLU it is UnrolledLU<n>,
+// chosen once at construction: no blocking and no size logic per call, which is most of the cost
+// of Eigen's LU on the 1x1 to 6x6 systems of small mechanisms. Above, Eigen's dynamic one.
 class DenseLU {
  public:
   static constexpr int kMaxFixedLU = 6;
@@ -41,11 +109,9 @@ class DenseLU {
   void solve_columns(const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::Ref<Eigen::MatrixXd> x) const;
 
  private:
-  template <int N>
-  using Fixed = Eigen::PartialPivLU<Eigen::Matrix<double, N, N>>;
   using Dynamic = Eigen::PartialPivLU<Eigen::MatrixXd>;
   Eigen::Index n_ = 0;
-  std::variant<Fixed<1>, Fixed<2>, Fixed<3>, Fixed<4>, Fixed<5>, Fixed<6>, Dynamic> lu_;
+  std::variant<UnrolledLU<1>, UnrolledLU<2>, UnrolledLU<3>, UnrolledLU<4>, UnrolledLU<5>, UnrolledLU<6>, Dynamic> lu_;
   mutable Eigen::VectorXd scratch_;  // n: solve_transpose's intermediate (one thread per workspace)
 };
 

@@ -7,10 +7,23 @@
 namespace kanedyn::compile {
 
 void Tape::evaluate(std::span<const double> inputs, std::span<double> slots, std::span<double> outputs) const {
+  run(inputs, slots, outputs.size());
+  const double* s = slots.data();
+  for (std::size_t i = 0; i < outputs_.size(); ++i) outputs[i] = s[outputs_[i]];
+}
+
+void Tape::evaluate_varying(std::span<const double> inputs, std::span<double> slots,
+                            std::span<double> outputs) const {
+  run(inputs, slots, outputs.size());
+  const double* s = slots.data();
+  for (const Varying& v : varying_) outputs[static_cast<std::size_t>(v.output)] = s[v.slot];
+}
+
+void Tape::run(std::span<const double> inputs, std::span<double> slots, std::size_t num_outputs) const {
   KANEDYN_THROW_UNLESS(
-      inputs.size() == num_inputs_ && slots.size() == initial_slots_.size() && outputs.size() == outputs_.size(),
+      inputs.size() == num_inputs_ && slots.size() == initial_slots_.size() && num_outputs == outputs_.size(),
       "inputs ", inputs.size(), "/", num_inputs_, ", slots ", slots.size(), "/", initial_slots_.size(), ", outputs ",
-      outputs.size(), "/", outputs_.size());
+      num_outputs, "/", outputs_.size());
   double* s = slots.data();
   for (std::size_t i = 0; i < num_inputs_; ++i) s[i] = inputs[i];
   double* out = s + first_code_slot_;
@@ -105,7 +118,6 @@ void Tape::evaluate(std::span<const double> inputs, std::span<double> slots, std
     }
     *out++ = r;
   }
-  for (std::size_t i = 0; i < outputs_.size(); ++i) outputs[i] = s[outputs_[i]];
 }
 
 }  // namespace kanedyn::compile

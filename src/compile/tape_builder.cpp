@@ -161,7 +161,12 @@ Tape TapeBuilder::build() && {
                         in.op == Op::pow || in.op == Op::atan2;
     if (binary) in.b = relocate(in.b);
   }
-  for (std::int32_t s : output_slots_) tape.outputs_.push_back(relocate(s));
+  for (std::int32_t s : output_slots_) {
+    const std::int32_t slot = relocate(s);
+    if (slot < nin || slot >= nin + nconst)
+      tape.varying_.push_back({static_cast<std::int32_t>(tape.outputs_.size()), slot});
+    tape.outputs_.push_back(slot);
+  }
   return tape;
 }
 

@@ -39,6 +39,9 @@ ImpulseWorkspace::ImpulseWorkspace(const kane::System& s, const Problem& p) : ki
   const Index nu = idx(s.nu()), m = idx(p.after().dependent.size()), k = idx(p.impacts().size());
   const Index pdof = nu - m;
   out = Eigen::VectorXd::Zero(idx(p.tape().num_outputs()));
+  // The constant outputs, once (evaluate_configuration writes the varying ones).
+  p.tape().evaluate({kin.inputs.data(), static_cast<std::size_t>(kin.inputs.size())}, slots,
+                    {out.data(), static_cast<std::size_t>(out.size())});
   C_all = Eigen::MatrixXd::Zero(m, nu);
   c_all = Eigen::VectorXd::Zero(m);
   partition.resize(m, nu);
@@ -49,6 +52,7 @@ ImpulseWorkspace::ImpulseWorkspace(const kane::System& s, const Problem& p) : ki
   const Index n_sys = p.method() == Method::minimal ? pdof : nu;
   T = Eigen::MatrixXd::Zero(n_sys, n_sys);
   E0 = Eigen::VectorXd::Zero(n_sys);
+  QuI = Eigen::VectorXd::Zero(nu);
   H = Eigen::MatrixXd::Zero(n_sys, k);
   T_lu = DenseLU(n_sys);
   TinvH = Eigen::MatrixXd::Zero(n_sys, k);
@@ -72,8 +76,8 @@ namespace {
 void evaluate_configuration(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, const Problem& p) {
   kane::evaluate_kinematics(s, ws.kin, st);
   kane::assemble_mass_matrix(s, ws.kin);
-  p.tape().evaluate({ws.kin.inputs.data(), static_cast<std::size_t>(ws.kin.inputs.size())}, ws.slots,
-                    {ws.out.data(), static_cast<std::size_t>(ws.out.size())});
+  p.tape().evaluate_varying({ws.kin.inputs.data(), static_cast<std::size_t>(ws.kin.inputs.size())}, ws.slots,
+                            {ws.out.data(), static_cast<std::size_t>(ws.out.size())});
   const Index m0 = idx(s.num_constraints()), nu = idx(s.nu());
   ws.C_all.topRows(m0) = kane::C(s, ws.kin);
   ws.c_all.head(m0) = kane::c(s, ws.kin);
@@ -109,43 +113,64 @@ void evaluate_configuration(const kane::System& s, ImpulseWorkspace& ws, const k
   }
   for (std::size_t c = 0; c < p.impacts().size(); ++c) {
     const ImpactPair& im = p.impacts()[c];
-    // n points from B towards A: A receives +lambda n, B receives -lambda n.
-    Eigen::Map<const Eigen::Vector3d> n(ws.out.data() + im.normal);
-    ws.G.col(idx(c)).noalias() = kane::J(s, ws.kin, im.point_a).transpose() * n;
-    ws.G.col(idx(c)).noalias() -= kane::J(s, ws.kin, im.point_b).transpose() * n;
+    // n points from B towards A: A receives +lambda n, B receives -lambda n. Scalar loops over
+    // each point's speed support: Eigen's products of these thin dynamic maps cost more in size
+    // logic than in arithmetic on a small mechanism.
+    const double* n = ws.out.data() + im.normal;
+    const double* kin = ws.kin.kin.data();
+    double* Gc = ws.G.col(idx(c)).data();
+    for (Index r = 0; r < ws.G.rows(); ++r) Gc[r] = 0.0;
+    auto add = [&](std::size_t point, double sign) {
+      const kane::PointLayout& pl = s.points()[point];
+      for (std::size_t r = pl.first_speed; r < pl.last_speed; ++r) {
+        const double* Jr = kin + pl.J + 3 * r;
+        Gc[r] += sign * (Jr[0] * n[0] + Jr[1] * n[1] + Jr[2] * n[2]);
+      }
+      const double* vt = kin + pl.v_t;
+      return sign * (vt[0] * n[0] + vt[1] * n[1] + vt[2] * n[2]);
+    };
     // Separation speed of A from B along n (negative while approaching): Rr u + r0.
-    ws.Rr.row(idx(c)).noalias() = ws.G.col(idx(c)).transpose();
-    ws.r0[idx(c)] = n.dot(kane::v_t(s, ws.kin, im.point_a) - kane::v_t(s, ws.kin, im.point_b));
+    ws.r0[idx(c)] = add(im.point_a, 1.0) + add(im.point_b, -1.0);
+    for (Index r = 0; r < ws.G.rows(); ++r) ws.Rr(idx(c), r) = Gc[r];
   }
 }
 
 // Nonminimal: T = [A1; A2 Q] in (dependent rows, then independent rows) order, columns in the
 // user's speed order; E0 = [B; A2 (Q u1 + I_applied)]; H = [0; A2 G].
 void build_nonminimal(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, const Problem& p) {
+  // Scalar loops: on a small mechanism Eigen's row expressions over dynamic, column-major
+  // matrices cost several times their arithmetic. Q is symmetric, so its rows are read as
+  // (contiguous) columns.
   const auto& dep = p.after().dependent;
   const auto& ind = p.after().independent;
-  const Index m = idx(dep.size());
+  const Index m = idx(dep.size()), nu = idx(s.nu()), k = ws.H.cols();
   const auto& A = ws.partition.A;
-  ws.T.setZero();
+  const auto& Q = ws.kin.Q;
+  for (Index r = 0; r < nu; ++r) {
+    double e = ws.I_applied[r];
+    for (Index c = 0; c < nu; ++c) e += Q(c, r) * st.u[c];
+    ws.QuI[r] = e;  // Q u1 + I_applied
+  }
   for (Index i = 0; i < m; ++i) {
-    for (std::size_t k = 0; k < ind.size(); ++k) ws.T(i, idx(ind[k])) = 0.0 - A(i, idx(k));  // no -0 in reports
+    for (Index c = 0; c < nu; ++c) ws.T(i, c) = 0.0;
+    for (std::size_t j = 0; j < ind.size(); ++j) ws.T(i, idx(ind[j])) = 0.0 - A(i, idx(j));  // no -0 in reports
     ws.T(i, idx(dep[i])) = 1.0;
     ws.E0[i] = ws.partition.B[i];
-    ws.H.row(i).setZero();
+    for (Index c = 0; c < k; ++c) ws.H(i, c) = 0.0;
   }
-  const auto& Q = ws.kin.Q;
-  for (std::size_t k = 0; k < ind.size(); ++k) {
-    const Index row = m + idx(k);
-    // Row k of A2 = [I A^T]: e_k + sum_i A(i, k) e_dep(i).
-    ws.T.row(row) = Q.row(idx(ind[k]));
-    double e = Q.row(idx(ind[k])).dot(st.u) + ws.I_applied[idx(ind[k])];
-    ws.H.row(row) = ws.G.row(idx(ind[k]));
+  for (std::size_t j = 0; j < ind.size(); ++j) {
+    const Index row = m + idx(j), r = idx(ind[j]);
+    // Row j of A2 = [I A^T]: e_j + sum_i A(i, j) e_dep(i).
+    for (Index c = 0; c < nu; ++c) ws.T(row, c) = Q(c, r);
+    double e = ws.QuI[r];
+    for (Index c = 0; c < k; ++c) ws.H(row, c) = ws.G(r, c);
     for (Index i = 0; i < m; ++i) {
-      const double a = A(i, idx(k));
+      const double a = A(i, idx(j));
       if (a == 0.0) continue;
-      ws.T.row(row) += a * Q.row(idx(dep[i]));
-      e += a * (Q.row(idx(dep[i])).dot(st.u) + ws.I_applied[idx(dep[i])]);
-      ws.H.row(row) += a * ws.G.row(idx(dep[i]));
+      const Index d = idx(dep[i]);
+      for (Index c = 0; c < nu; ++c) ws.T(row, c) += a * Q(c, d);
+      e += a * ws.QuI[d];
+      for (Index c = 0; c < k; ++c) ws.H(row, c) += a * ws.G(d, c);
     }
     ws.E0[row] = e;
   }
@@ -248,8 +273,14 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
           ws.S(c, j) = v;
         }
       } else {
-        ws.S.row(c).noalias() = ws.Rr.row(c) * ws.TinvH;
-        ws.s_rhs[c] = -e * before - ws.r0[c] - ws.Rr.row(c).dot(ws.TinvE);
+        double rhs = -e * before - ws.r0[c];
+        for (Index r = 0; r < ws.Rr.cols(); ++r) rhs -= ws.Rr(c, r) * ws.TinvE[r];
+        ws.s_rhs[c] = rhs;
+        for (Index j = 0; j < k; ++j) {
+          double v = 0;
+          for (Index r = 0; r < ws.Rr.cols(); ++r) v += ws.Rr(c, r) * ws.TinvH(r, j);
+          ws.S(c, j) = v;
+        }
       }
     }
     ws.S_lu.compute(ws.S);
@@ -265,8 +296,11 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
       throw Error(where_in_file(s.description(), p.impacts().front().name), os.str());
     }
     ws.S_lu.solve(ws.s_rhs, ws.lambda);
-    ws.x = ws.TinvE;
-    ws.x.noalias() += ws.TinvH * ws.lambda;
+    for (Index r = 0; r < ws.x.size(); ++r) {
+      double v = ws.TinvE[r];
+      for (Index j = 0; j < k; ++j) v += ws.TinvH(r, j) * ws.lambda[j];
+      ws.x[r] = v;
+    }
   } else {
     ws.x = ws.TinvE;
   }
@@ -282,7 +316,8 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
   res.impulses = ws.lambda;
   res.T = ws.T;
   res.E = ws.E0;
-  if (k > 0) res.E.noalias() += ws.H * ws.lambda;
+  for (Index r = 0; r < res.E.size(); ++r)
+    for (Index j = 0; j < k; ++j) res.E[r] += ws.H(r, j) * ws.lambda[j];
 
   // Constraint impulses of the activated rows: Q du - I_applied - G lambda = C_all^T mu; the rows
   // of the dependent speeds determine mu through C_D^T.
@@ -300,8 +335,8 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
     res.constraint_impulses = ws.mu.tail(ma);
   }
 
-  res.kinetic_energy_before = kane::kinetic_energy(s, ws.kin, res.u_before);
-  res.kinetic_energy_after = kane::kinetic_energy(s, ws.kin, res.u_after);
+  res.kinetic_energy_before = kane::kinetic_energy_with_mass_matrix(s, ws.kin, res.u_before);
+  res.kinetic_energy_after = kane::kinetic_energy_with_mass_matrix(s, ws.kin, res.u_after);
   // Row by row: (C u + c) as an expression would evaluate the product into a heap temporary.
   res.constraint_residual = 0.0;
   for (Index i = 0; i < ws.C_all.rows(); ++i)

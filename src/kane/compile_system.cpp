@@ -264,6 +264,14 @@ CompiledSystem SystemCompiler::run(std::shared_ptr<const model::Description> des
     std::tie(bl.first_speed, bl.last_speed) = speed_support(der.bodies[k].w_NB_B.partial);
     sys.bodies_.push_back(bl);
   }
+  auto vanishes = [](const Vec3& v) { return v[0].is_zero() && v[1].is_zero() && v[2].is_zero(); };
+  sys.quadratic_kinetic_energy_ = true;
+  for (const auto& p : sys.particles_)
+    sys.quadratic_kinetic_energy_ = sys.quadratic_kinetic_energy_ && vanishes(der.points[p.point].v_NP_N.remainder);
+  for (std::size_t k = 0; k < d.bodies.size(); ++k)
+    sys.quadratic_kinetic_energy_ = sys.quadratic_kinetic_energy_ &&
+                                    vanishes(der.points[sys.bodies_[k].point].v_NP_N.remainder) &&
+                                    vanishes(der.bodies[k].w_NB_B.remainder);
   if (std::optional<Tree> tree = hinge_tree(d, der)) {
     CompositeLayout& cl = tree->layout;
     // Estimated work (calibrated on the chain's bench_dynamics BM_ChainMassMatrix*): the point

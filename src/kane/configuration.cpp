@@ -22,8 +22,8 @@ void evaluate_holonomic(const System& s, KinematicsWorkspace& ws, const Eigen::V
   ws.inputs.head(nq) = q;
   ws.inputs[nq] = st.t;
   ws.inputs.tail(st.parameters.size()) = st.parameters;
-  s.holonomic_tape().evaluate({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.hol_slots,
-                              {ws.hol.data(), static_cast<std::size_t>(ws.hol.size())});
+  s.holonomic_tape().evaluate_varying({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.hol_slots,
+                                      {ws.hol.data(), static_cast<std::size_t>(ws.hol.size())});
 }
 
 // max_i |f_i| / (1 + sum_j |df_i/dq_j q_j|): the residual relative to the size of the constraint's

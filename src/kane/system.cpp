@@ -23,6 +23,10 @@ KinematicsWorkspace::KinematicsWorkspace(const System& s)
       set_center(Eigen::Matrix3Xd::Zero(3, s.nu())),
       set_inertia(Eigen::MatrixXd::Zero(3, 3 * s.nu())) {
   constraints.resize(static_cast<Eigen::Index>(s.num_constraints()), static_cast<Eigen::Index>(s.nu()));
+  // The tapes' constant outputs, once: evaluations then write only the varying ones.
+  const std::span<const double> in{inputs.data(), static_cast<std::size_t>(inputs.size())};
+  s.kinematic_tape().evaluate(in, kin_slots, {kin.data(), static_cast<std::size_t>(kin.size())});
+  s.holonomic_tape().evaluate(in, hol_slots, {hol.data(), static_cast<std::size_t>(hol.size())});
 }
 
 void PartitionScratch::resize(Eigen::Index m, Eigen::Index nu) {
@@ -42,8 +46,8 @@ void load_inputs(const System& s, KinematicsWorkspace& ws, const State& st) {
 
 void evaluate_kinematics(const System& s, KinematicsWorkspace& ws, const State& st) {
   load_inputs(s, ws, st);
-  s.kinematic_tape().evaluate({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.kin_slots,
-                              {ws.kin.data(), static_cast<std::size_t>(ws.kin.size())});
+  s.kinematic_tape().evaluate_varying({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.kin_slots,
+                                      {ws.kin.data(), static_cast<std::size_t>(ws.kin.size())});
 }
 
 using Eigen::Index;
@@ -198,6 +202,19 @@ double kinetic_energy(const System& s, const KinematicsWorkspace& ws, const Eige
     Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Wb(ws.kin.data() + b.Wb + 3 * b.first_speed, 3, n);
     const Eigen::Vector3d w = Wb * u.segment(first, n) + Eigen::Map<const Eigen::Vector3d>(ws.kin.data() + b.w_t);
     T += 0.5 * ws.kin[static_cast<Index>(b.mass)] * v.squaredNorm() + 0.5 * w.dot(I * w);
+  }
+  return T;
+}
+
+double kinetic_energy_with_mass_matrix(const System& s, const KinematicsWorkspace& ws, const Eigen::VectorXd& u) {
+  if (!s.quadratic_kinetic_energy()) return kinetic_energy(s, ws, u);
+  // Q is symmetric: the diagonal plus twice the strict lower triangle.
+  double T = 0;
+  const Index nu = static_cast<Index>(s.nu());
+  for (Index c = 0; c < nu; ++c) {
+    double col = 0.5 * ws.Q(c, c) * u[c];
+    for (Index r = c + 1; r < nu; ++r) col += ws.Q(r, c) * u[r];
+    T += col * u[c];
   }
   return T;
 }

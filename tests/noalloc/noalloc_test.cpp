@@ -62,7 +62,9 @@ TEST_P(NoAllocSolve, AfterWarmUp) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, NoAllocSolve,
-                         ::testing::Values(std::pair{"double_pendulum_wall.yaml", impulse::Method::nonminimal},
+                         ::testing::Values(std::pair{"fourbar.yaml", impulse::Method::nonminimal},
+                                           std::pair{"fourbar.yaml", impulse::Method::minimal},
+                                           std::pair{"double_pendulum_wall.yaml", impulse::Method::nonminimal},
                                            std::pair{"double_pendulum_wall.yaml", impulse::Method::minimal},
                                            std::pair{"slider_crank.yaml", impulse::Method::nonminimal},
                                            std::pair{"slider_crank.yaml", impulse::Method::minimal},
@@ -71,6 +73,29 @@ INSTANTIATE_TEST_SUITE_P(Examples, NoAllocSolve,
                                            std::pair{"joint_lock.yaml", impulse::Method::nonminimal},
                                            std::pair{"sled_knife_edge.yaml", impulse::Method::nonminimal},
                                            std::pair{"sled_knife_edge.yaml", impulse::Method::minimal}));
+
+// A new crank angle of the four-bar (bench_impulse's BM_FourbarNewQ1): Newton for the solved
+// coordinates from the previous assembly, then the whole impulse solve.
+TEST(NoAlloc, FourbarNewCrankAngleNewtonAndSolve) {
+  const CompiledModel m = load(std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar.yaml");
+  const kane::System& system = m.system();
+  kane::State state = file_state(m);
+  impulse::ImpulseWorkspace ws(system, m.impulse());
+  impulse::Result result;
+  const std::vector<std::size_t> solve = {1, 2};  // q2, q3
+  impulse::solve(system, ws, state, m.impulse(), result);
+  const Eigen::VectorXd first = result.u_after;
+  const Counts c = count([&] {
+    for (int i = 1; i <= 20; ++i) {
+      state.q[0] = 0.2 + 1e-3 * i;
+      kane::solve_configuration(system, ws.kin, state, solve);
+      impulse::solve(system, ws, state, m.impulse(), result);
+    }
+  });
+  EXPECT_EQ(c.news, 0);
+  EXPECT_EQ(c.mallocs, 0);
+  EXPECT_NE(result.u_after, first);
+}
 
 // The right-hand side in the mode a run starts in (the model's rows and simulate: active:): a
 // closed loop (four-bar), a quaternion body (spinning body), switchable holonomic and

@@ -12,11 +12,13 @@
 #include "kanedyn/dynamics/equations_of_motion.hpp"
 #include "kanedyn/dynamics/generalized_forces.hpp"
 #include "kanedyn/kane/compile_system.hpp"
+#include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/kane/derivation.hpp"
 #include "kanedyn/kane/mass_matrix.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <random>
 
@@ -353,6 +355,51 @@ TEST_P(Equivalence, ImpulseSolveBalancesMomentumWithTheIndependentMassMatrix) {
   const double scale = 1 + (Q_ref * r.u_before).cwiseAbs().maxCoeff() + r.impulses.cwiseAbs().sum();
   EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-10 * scale);
   EXPECT_GT(r.impulses.cwiseAbs().sum(), 0.0);  // the impact did act
+}
+
+// The kinematics a workspace evaluates (the tapes' constant outputs written once, when it is made,
+// then only the varying ones) against a full evaluation of the same tapes, after evaluations at
+// other states; and the kinetic energy from Q (u^T Q u / 2 where the System finds no velocity
+// remainder) against the sum over the mass fields, on random states.
+TEST_P(Equivalence, VaryingOutputsAndKineticEnergyFromQMatchTheFullEvaluation) {
+  const CompiledModel m = GetParam().load();
+  const kane::System& s = m.system();
+  kane::KinematicsWorkspace ws(s);
+  kane::State st = kane::make_state(s);
+  std::vector<double> kin_slots = s.kinematic_tape().make_slots(), hol_slots = s.holonomic_tape().make_slots();
+  Eigen::VectorXd kin(ws.kin.size()), hol(ws.hol.size());
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> uni(-2.0, 2.0);
+  // Only the spatial chain's slider moves with time (a velocity remainder).
+  const bool quadratic = GetParam().name != "spatial_chain_slider";
+  EXPECT_EQ(s.quadratic_kinetic_energy(), quadratic);
+  if (GetParam().name == "fourbar_closed_loop") {  // mostly structural zeros: the skip has work to do
+    EXPECT_LT(2 * s.kinematic_tape().num_varying_outputs(), s.kinematic_tape().num_outputs());
+  }
+  for (int trial = 0; trial < 5; ++trial) {
+    for (Eigen::Index i = 0; i < st.q.size(); ++i) st.q[i] = uni(rng);
+    for (Eigen::Index i = 0; i < st.u.size(); ++i) st.u[i] = uni(rng);
+    st.t = uni(rng);
+    kane::evaluate_kinematics(s, ws, st);
+    kane::holonomic_residual(s, ws, st);
+    const std::span<const double> in{ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())};
+    s.kinematic_tape().evaluate(in, kin_slots, {kin.data(), static_cast<std::size_t>(kin.size())});
+    s.holonomic_tape().evaluate(in, hol_slots, {hol.data(), static_cast<std::size_t>(hol.size())});
+    // The same instructions on the same inputs: equal bit for bit (NaN where a square root of a
+    // negative is taken at a random state, in both).
+    for (Eigen::Index i = 0; i < kin.size(); ++i)
+      EXPECT_TRUE(ws.kin[i] == kin[i] || (std::isnan(ws.kin[i]) && std::isnan(kin[i]))) << "kin " << i;
+    for (Eigen::Index i = 0; i < hol.size(); ++i)
+      EXPECT_TRUE(ws.hol[i] == hol[i] || (std::isnan(ws.hol[i]) && std::isnan(hol[i]))) << "hol " << i;
+
+    if (!ws.kin.allFinite()) continue;
+    kane::assemble_mass_matrix(s, ws);
+    const double T = kane::kinetic_energy(s, ws, st.u), half_uQu = 0.5 * st.u.dot(ws.Q * st.u);
+    // The same products summed in another order: 1e-13 relative.
+    EXPECT_NEAR(kane::kinetic_energy_with_mass_matrix(s, ws, st.u), T, 1e-13 * (1 + T)) << "trial " << trial;
+    if (quadratic) EXPECT_NEAR(half_uQu, T, 1e-13 * (1 + T)) << "trial " << trial;
+    else EXPECT_GT(std::abs(half_uQu - T), 1e-6) << "the remainder must count, trial " << trial;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Equivalence, ::testing::ValuesIn(cases()),

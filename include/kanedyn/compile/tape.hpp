@@ -58,13 +58,25 @@ class Tape {
   // outputs: num_outputs() values.
   void evaluate(std::span<const double> inputs, std::span<double> slots, std::span<double> outputs) const;
 
+  // The same, writing only the outputs that are not constants of the tape (num_varying_outputs());
+  // the constant ones keep what the buffer holds. For a workspace whose output buffer no one else
+  // writes: evaluate() once when it is made, then this (a small mechanism's kinematic outputs are
+  // mostly structural zeros and ones, and copying them was most of the cost of an evaluation).
+  void evaluate_varying(std::span<const double> inputs, std::span<double> slots, std::span<double> outputs) const;
+  std::size_t num_varying_outputs() const { return varying_.size(); }
+
  private:
   friend class TapeBuilder;
+  void run(std::span<const double> inputs, std::span<double> slots, std::size_t num_outputs) const;
   std::size_t num_inputs_ = 0;
   std::vector<Instruction> code_;  // instruction k writes slot first_code_slot_ + k
   std::int32_t first_code_slot_ = 0;
   std::vector<double> initial_slots_;
   std::vector<std::int32_t> outputs_;
+  struct Varying {
+    std::int32_t output, slot;
+  };
+  std::vector<Varying> varying_;  // the outputs whose slot is an input or an instruction's result
 };
 
 }  // namespace kanedyn::compile

@@ -39,7 +39,7 @@ struct ImpulseWorkspace {
 
   kane::KinematicsWorkspace kin;  // kinematics, Q                     (evaluate_kinematics, assemble_mass_matrix)
   std::vector<double> slots;      // problem tape registers
-  Eigen::VectorXd out;            // problem tape outputs
+  Eigen::VectorXd out;            // problem tape outputs; constants written once, when made
   Eigen::MatrixXd C_all;          // (m + m_a) x nu, rows after the instant
   Eigen::VectorXd c_all;
   kane::PartitionScratch partition;  // A, B of the constraints after the instant
@@ -49,6 +49,7 @@ struct ImpulseWorkspace {
   Eigen::VectorXd I_applied;         // nu: generalized impulse of the applied impulses
   Eigen::MatrixXd T;                 // nu x nu (nonminimal) or p x p (minimal)
   Eigen::VectorXd E0;                // right-hand side without the impact impulses
+  Eigen::VectorXd QuI;               // nu: Q u(t1) + I_applied (nonminimal)
   Eigen::MatrixXd H;                 // rows of T's system x k: impact impulse columns
   DenseLU T_lu;                      // of T (fixed-size for small systems)
   Eigen::MatrixXd TinvH, S;          // T^-1 H, k x k Schur complement

@@ -106,6 +106,9 @@ class System {
   std::size_t kinematic_size() const { return kinematic_size_; }
 
   MassMatrixMethod mass_matrix_method() const { return mass_matrix_method_; }
+  // Whether the kinetic energy is the quadratic form u^T Q u / 2: no velocity remainder (explicit
+  // time, X) in any particle's or mass center's velocity or any body's angular velocity.
+  bool quadratic_kinetic_energy() const { return quadratic_kinetic_energy_; }
   // The recursion's layout on a hinge tree, whichever method was chosen (order empty otherwise).
   const CompositeLayout& composite() const { return composite_; }
 
@@ -121,6 +124,7 @@ class System {
   std::vector<ParticleLayout> particles_;
   std::size_t kinematic_size_ = 0;
   MassMatrixMethod mass_matrix_method_ = MassMatrixMethod::point_sum;
+  bool quadratic_kinetic_energy_ = false;
   CompositeLayout composite_;
 };
 
@@ -140,7 +144,9 @@ struct PartitionScratch {
   void resize(Eigen::Index m, Eigen::Index nu);
 };
 
-// Scratch for one thread's evaluations of a System. Fields are filled by the stage named.
+// Scratch for one thread's evaluations of a System. Fields are filled by the stage named. kin and
+// hol get the tapes' constant outputs when the workspace is made and only the varying ones after
+// (Tape::evaluate_varying): nothing else may write them.
 struct KinematicsWorkspace {
   explicit KinematicsWorkspace(const System& system);
 
@@ -185,6 +191,11 @@ void assemble_mass_matrix_by_points(const System& system, KinematicsWorkspace& w
 
 // Kinetic energy at speeds u from the evaluated kinematics (includes explicit-time terms).
 double kinetic_energy(const System& system, const KinematicsWorkspace& ws, const Eigen::VectorXd& u);
+
+// The same once ws.Q is assembled at ws.kin: u^T Q u / 2 where the System's kinetic energy is
+// quadratic (nu^2 products instead of a pass over every mass field), kinetic_energy otherwise.
+double kinetic_energy_with_mass_matrix(const System& system, const KinematicsWorkspace& ws,
+                                       const Eigen::VectorXd& u);
 
 State make_state(const System& system);  // zeros, default parameters
 
