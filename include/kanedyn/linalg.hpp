@@ -54,7 +54,8 @@ class UnrolledLU {
   }
   double pivot_ratio() const {
     double lo = std::abs(lu_[0]), hi = lo;
-    for (int i = 1; i < N; ++i) lo = std::min(lo, std::abs(lu_[i * N + i])), hi = std::max(hi, std::abs(lu_[i * N + i]));
+    for (int i = 1; i < N; ++i)
+      lo = std::min(lo, std::abs(lu_[i * N + i])), hi = std::max(hi, std::abs(lu_[i * N + i]));
     return hi > 0 ? lo / hi : 0.0;
   }
   // P A = L U: L y = P b, then U x = y. b and x may alias.

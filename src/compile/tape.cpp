@@ -12,8 +12,7 @@ void Tape::evaluate(std::span<const double> inputs, std::span<double> slots, std
   for (std::size_t i = 0; i < outputs_.size(); ++i) outputs[i] = s[outputs_[i]];
 }
 
-void Tape::evaluate_varying(std::span<const double> inputs, std::span<double> slots,
-                            std::span<double> outputs) const {
+void Tape::evaluate_varying(std::span<const double> inputs, std::span<double> slots, std::span<double> outputs) const {
   run(inputs, slots, outputs.size());
   const double* s = slots.data();
   for (const Varying& v : varying_) outputs[static_cast<std::size_t>(v.output)] = s[v.slot];

@@ -94,8 +94,12 @@ NewtonReport solve_configuration(const System& s, KinematicsWorkspace& ws, State
   evaluate_holonomic(s, ws, st.q, st);
   double r = max_abs_f(s, ws);
   bool at_round_off = false;
+  bool converged = false;  // then ws.hol is at st.q (the last evaluation was the accepted step)
   for (report.iterations = 0; report.iterations < opt.max_iterations; ++report.iterations) {
-    if (relative_residual(s, ws, st.q) <= opt.tolerance) break;
+    if (relative_residual(s, ws, st.q) <= opt.tolerance) {
+      converged = true;
+      break;
+    }
     for (Index i = 0; i < m; ++i) {
       ws.f[i] = ws.hol[i];
       for (Index k = 0; k < m; ++k) ws.F_s(i, k) = ws.hol[m + static_cast<Index>(solve[k]) * m + i];
@@ -124,7 +128,7 @@ NewtonReport solve_configuration(const System& s, KinematicsWorkspace& ws, State
     st.q.head(nq) = ws.q_trial;
     r = trial;
   }
-  evaluate_holonomic(s, ws, st.q, st);
+  if (!converged) evaluate_holonomic(s, ws, st.q, st);
   const double relative = relative_residual(s, ws, st.q);
   report.residual = r;
   if (!(relative <= opt.tolerance) && !(at_round_off && relative <= kRoundOffResidual)) {

@@ -194,8 +194,7 @@ double kinetic_energy(const System& system, const KinematicsWorkspace& ws, const
 
 // The same once ws.Q is assembled at ws.kin: u^T Q u / 2 where the System's kinetic energy is
 // quadratic (nu^2 products instead of a pass over every mass field), kinetic_energy otherwise.
-double kinetic_energy_with_mass_matrix(const System& system, const KinematicsWorkspace& ws,
-                                       const Eigen::VectorXd& u);
+double kinetic_energy_with_mass_matrix(const System& system, const KinematicsWorkspace& ws, const Eigen::VectorXd& u);
 
 State make_state(const System& system);  // zeros, default parameters
 
