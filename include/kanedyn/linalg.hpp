@@ -1,6 +1,8 @@
 // Small dense linear-algebra helpers shared by the stages.
 #pragma once
 
+#include "kanedyn/error.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 
@@ -16,6 +18,7 @@ namespace kanedyn {
 inline double pivot_ratio(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
   const auto d = lu.matrixLU().diagonal().cwiseAbs();
   if (d.size() == 0) return 1.0;
+  if (!d.allFinite()) return 0.0;  // minCoeff and maxCoeff would pass over a NaN
   const double hi = d.maxCoeff();
   return hi > 0 ? d.minCoeff() / hi : 0.0;
 }
@@ -34,6 +37,8 @@ template <int N>
 class UnrolledLU {
  public:
   void compute(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+    KANEDYN_THROW_UNLESS(A.rows() == N && A.cols() == N, "UnrolledLU<", N, "> of a ", A.rows(), " x ", A.cols(),
+                         " matrix");
     for (int c = 0; c < N; ++c)
       for (int r = 0; r < N; ++r) lu_[c * N + r] = A(r, c);
     for (int i = 0; i < N; ++i) perm_[i] = i;
@@ -53,10 +58,14 @@ class UnrolledLU {
         for (int r = k + 1; r < N; ++r) lu_[c * N + r] -= lu_[k * N + r] * lu_[c * N + k];
     }
   }
+  // 0 (singular) when a pivot is not finite: min and max would pass over a NaN.
   double pivot_ratio() const {
     double lo = std::abs(lu_[0]), hi = lo;
-    for (int i = 1; i < N; ++i)
-      lo = std::min(lo, std::abs(lu_[i * N + i])), hi = std::max(hi, std::abs(lu_[i * N + i]));
+    for (int i = 0; i < N; ++i) {
+      const double d = std::abs(lu_[i * N + i]);
+      if (!std::isfinite(d)) return 0.0;
+      lo = std::min(lo, d), hi = std::max(hi, d);
+    }
     return hi > 0 ? lo / hi : 0.0;
   }
   // P A = L U: L y = P b, then U x = y. b and x may alias.

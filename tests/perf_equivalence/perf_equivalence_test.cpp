@@ -450,7 +450,9 @@ TEST_P(Equivalence, ImpulseSolveBalancesMomentumWithTheIndependentMassMatrix) {
     const double by_partials = kane::kinetic_energy(s, ws.kin, *u);
     const double e = *u == r.u_before ? r.kinetic_energy_before : r.kinetic_energy_after;
     EXPECT_NEAR(e, by_partials, 1e-12 * (1 + std::abs(by_partials)));
-    EXPECT_NEAR(e, 0.5 * u->dot(Q_ref * *u), 1e-12 * (1 + std::abs(by_partials)));
+    if (s.quadratic_kinetic_energy()) {
+      EXPECT_NEAR(e, 0.5 * u->dot(Q_ref * *u), 1e-12 * (1 + std::abs(by_partials)));
+    }
   }
 }
 
@@ -467,8 +469,9 @@ TEST_P(Equivalence, VaryingOutputsAndKineticEnergyFromQMatchTheFullEvaluation) {
   Eigen::VectorXd kin(ws.kin.size()), hol(ws.hol.size());
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> uni(-2.0, 2.0);
-  // Only the spatial chain's slider moves with time (a velocity remainder).
-  const bool quadratic = GetParam().name != "spatial_chain_slider";
+  // Two models move with time (a velocity remainder): the spatial chain's slider, and the hinge tree
+  // in a frame that turns with time.
+  const bool quadratic = GetParam().name != "spatial_chain_slider" && GetParam().name != "hinge_in_turning_frame";
   EXPECT_EQ(s.quadratic_kinetic_energy(), quadratic);
   if (GetParam().name == "fourbar_closed_loop") {  // mostly structural zeros: the skip has work to do
     EXPECT_LT(2 * s.kinematic_tape().num_varying_outputs(), s.kinematic_tape().num_outputs());
