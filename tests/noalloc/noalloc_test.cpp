@@ -12,6 +12,7 @@
 
 #include "../support/allocation_counter.hpp"
 #include "../support/chain_model.hpp"
+#include "../support/falling_chain.hpp"
 
 #include <gtest/gtest.h>
 
@@ -62,7 +63,9 @@ TEST_P(NoAllocSolve, AfterWarmUp) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, NoAllocSolve,
-                         ::testing::Values(std::pair{"double_pendulum_wall.yaml", impulse::Method::nonminimal},
+                         ::testing::Values(std::pair{"fourbar.yaml", impulse::Method::nonminimal},
+                                           std::pair{"fourbar.yaml", impulse::Method::minimal},
+                                           std::pair{"double_pendulum_wall.yaml", impulse::Method::nonminimal},
                                            std::pair{"double_pendulum_wall.yaml", impulse::Method::minimal},
                                            std::pair{"slider_crank.yaml", impulse::Method::nonminimal},
                                            std::pair{"slider_crank.yaml", impulse::Method::minimal},
@@ -71,6 +74,29 @@ INSTANTIATE_TEST_SUITE_P(Examples, NoAllocSolve,
                                            std::pair{"joint_lock.yaml", impulse::Method::nonminimal},
                                            std::pair{"sled_knife_edge.yaml", impulse::Method::nonminimal},
                                            std::pair{"sled_knife_edge.yaml", impulse::Method::minimal}));
+
+// A new crank angle of the four-bar (bench_impulse's BM_FourbarNewQ1): Newton for the solved
+// coordinates from the previous assembly, then the whole impulse solve.
+TEST(NoAlloc, FourbarNewCrankAngleNewtonAndSolve) {
+  const CompiledModel m = load(std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar.yaml");
+  const kane::System& system = m.system();
+  kane::State state = file_state(m);
+  impulse::ImpulseWorkspace ws(system, m.impulse());
+  impulse::Result result;
+  const std::vector<std::size_t> solve = {1, 2};  // q2, q3
+  impulse::solve(system, ws, state, m.impulse(), result);
+  const Eigen::VectorXd first = result.u_after;
+  const Counts c = count([&] {
+    for (int i = 1; i <= 20; ++i) {
+      state.q[0] = 0.2 + 1e-3 * i;
+      kane::solve_configuration(system, ws.kin, state, solve);
+      impulse::solve(system, ws, state, m.impulse(), result);
+    }
+  });
+  EXPECT_EQ(c.news, 0);
+  EXPECT_EQ(c.mallocs, 0);
+  EXPECT_NE(result.u_after, first);
+}
 
 // The right-hand side in the mode a run starts in (the model's rows and simulate: active:): a
 // closed loop (four-bar), a quaternion body (spinning body), switchable holonomic and
@@ -109,8 +135,10 @@ INSTANTIATE_TEST_SUITE_P(Examples, NoAllocRhs,
                          ::testing::Values("fourbar_gravity.yaml", "spinning_body.yaml", "rimless_wheel.yaml",
                                            "arm_lock.yaml", "pendulum.yaml"));
 
-// The chains of the benchmarks: T factorized by the fixed-size LU (N = 3, 6) and by the dynamic one
-// (N = 12, 40); Q by composite inertia (N = 40) and by points (the shorter and absolute chains).
+// The chains of the benchmarks: T factorized by the fixed-size LU (N = 3, 6) and Q by Cholesky
+// (N = 12, 40: no constraint in force, nor in the impulse solve); Q by composite inertia (N = 40)
+// and by points (the shorter and absolute chains); L by the hinge-tree recursion (the relative
+// chains) and by the tape (the absolute one).
 class NoAllocChain : public ::testing::TestWithParam<std::pair<int, testing_support::ChainAngles>> {};
 
 TEST_P(NoAllocChain, SolveAndRhsAfterWarmUp) {
@@ -120,6 +148,9 @@ TEST_P(NoAllocChain, SolveAndRhsAfterWarmUp) {
   // The composite-inertia recursion is chosen for the long relative chain (N = 40) only.
   EXPECT_EQ(m.system().mass_matrix_method(),
             n == 40 ? kane::MassMatrixMethod::composite_inertia : kane::MassMatrixMethod::point_sum);
+  EXPECT_EQ(m.equations().inertia_forces(), angles == testing_support::ChainAngles::relative
+                                                ? dynamics::InertiaForces::recursion
+                                                : dynamics::InertiaForces::tape);
   kane::State state = file_state(m);
   impulse::ImpulseWorkspace iws(m.system(), m.impulse());
   impulse::Result result;
@@ -156,6 +187,30 @@ INSTANTIATE_TEST_SUITE_P(Chains, NoAllocChain,
                                            std::pair{12, testing_support::ChainAngles::relative},
                                            std::pair{40, testing_support::ChainAngles::relative},
                                            std::pair{4, testing_support::ChainAngles::absolute}));
+
+// The falling chain of the simulation benchmarks with joint damping: the recursion with gravity's
+// part of F, the damping forces from the tape, and Q by Cholesky.
+TEST(NoAllocFallingChain, RhsAfterWarmUp) {
+  const CompiledModel m = loads(testing_support::falling_chain_model(16, "", 0.05), "chain.yaml");
+  const dynamics::Equations& eq = m.equations();
+  ASSERT_EQ(eq.inertia_forces(), dynamics::InertiaForces::recursion);
+  const kane::State state = file_state(m);
+  dynamics::DynamicsWorkspace ws(eq);
+  ws.state.parameters = state.parameters;
+  Eigen::VectorXd y(state.q.size() + state.u.size()), ydot(y.size());
+  y << state.q, state.u;
+  dynamics::evaluate_rhs(eq, ws, 0.0, y.data(), ydot.data());  // warm-up
+  const Eigen::VectorXd first = ydot;
+  const Counts c = count([&] {
+    for (int i = 0; i < 20; ++i) {
+      y.array() += 1e-3;
+      dynamics::evaluate_rhs(eq, ws, 0.01 * i, y.data(), ydot.data());
+    }
+  });
+  EXPECT_EQ(c.news, 0);
+  EXPECT_EQ(c.mallocs, 0);
+  EXPECT_NE(ydot, first);
+}
 
 }  // namespace
 }  // namespace kanedyn
