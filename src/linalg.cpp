@@ -87,6 +87,7 @@ double DenseCholesky::pivot_ratio() const {
   if (size() == 0) return 1.0;
   if (llt_.info() != Eigen::Success) return 0.0;
   const auto d = llt_.matrixLLT().diagonal().cwiseAbs();
+  if (!d.allFinite()) return 0.0;  // LLT takes a NaN pivot; minCoeff and maxCoeff pass over it
   const double hi = d.maxCoeff();
   if (!(hi > 0)) return 0.0;
   const double r = d.minCoeff() / hi;

@@ -133,7 +133,9 @@ class DenseLU {
 // unrolled LU is faster still (use_cholesky).
 class DenseCholesky {
  public:
-  explicit DenseCholesky(Eigen::Index n = 0) : n_(n), llt_(n) {}
+  // Factorizes the identity once, so that the LLT's status is set before the workspace holding it
+  // is copied (Eigen's LLT(size) leaves it uninitialized: UBSan's invalid enum load).
+  explicit DenseCholesky(Eigen::Index n = 0) : n_(n), llt_(Eigen::MatrixXd::Identity(n, n)) {}
 
   Eigen::Index size() const { return n_; }
   void compute(const Eigen::Ref<const Eigen::MatrixXd>& A);  // reads the lower triangle

@@ -69,6 +69,9 @@ TEST(DenseLU, NonFiniteEntriesReadAsSingular) {
     DenseLU lu(n);
     lu.compute(A);
     EXPECT_EQ(lu.pivot_ratio(), 0.0) << n;
+    DenseCholesky llt(n);
+    llt.compute(A);
+    EXPECT_EQ(llt.pivot_ratio(), 0.0) << n;
   }
 }
 
