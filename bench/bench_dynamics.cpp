@@ -60,13 +60,14 @@ void rhs(benchmark::State& bs, const std::string& key) {
   bs.counters["tape_ops"] = static_cast<double>(m.eq->tape().num_instructions());
 }
 
-// The same right-hand side with L by the given formulation whatever the compiler's choice: the tape
-// (the formulation before the hinge-tree recursion, BM_ChainRhs's baseline in the same run) or the
-// recursion (for the choice's calibration at small N, compile_equations.cpp).
-void rhs_by(benchmark::State& bs, const std::string& key, dynamics::InertiaForces inertia) {
+// The same right-hand side by the given formulation whatever the compiler's choice: L by the tape
+// (the formulation before the hinge-tree recursion, BM_ChainRhs's baseline in the same run), L by
+// the recursion with Q factored, or the articulated-body pass (for the choices' calibration at
+// small N, compile_equations.cpp).
+void rhs_by(benchmark::State& bs, const std::string& key, const dynamics::Formulation& formulation) {
   Model& m = model(key);
   const dynamics::CompiledEquations ce = dynamics::compile_equations(
-      m.compiled.system(), m.compiled.symbolic().derivation, *m.compiled.description().simulate, inertia);
+      m.compiled.system(), m.compiled.symbolic().derivation, *m.compiled.description().simulate, formulation);
   dynamics::DynamicsWorkspace ws(ce.equations);
   ws.state.parameters = m.start.parameters;
   Eigen::VectorXd y(m.eq->state_size()), yd(m.eq->state_size());
@@ -119,9 +120,14 @@ void BM_FourbarRhs(benchmark::State& s) { rhs(s, "fourbar"); }
 void BM_FourbarBaseline(benchmark::State& s) { baseline(s, "fourbar"); }
 void BM_FourbarSimulate10s(benchmark::State& s) { simulate10(s, "fourbar"); }
 void BM_ChainRhs(benchmark::State& s) { rhs(s, std::to_string(s.range(0))); }
-void BM_ChainRhsTape(benchmark::State& s) { rhs_by(s, std::to_string(s.range(0)), dynamics::InertiaForces::tape); }
+void BM_ChainRhsTape(benchmark::State& s) { rhs_by(s, std::to_string(s.range(0)), {dynamics::InertiaForces::tape, std::nullopt}); }
 void BM_ChainRhsRecursion(benchmark::State& s) {
-  rhs_by(s, std::to_string(s.range(0)), dynamics::InertiaForces::recursion);
+  rhs_by(s, std::to_string(s.range(0)),
+         {dynamics::InertiaForces::recursion, dynamics::Accelerations::factorization});
+}
+void BM_ChainRhsArticulated(benchmark::State& s) {
+  rhs_by(s, std::to_string(s.range(0)),
+         {dynamics::InertiaForces::recursion, dynamics::Accelerations::articulated_body});
 }
 void BM_ChainBaseline(benchmark::State& s) { baseline(s, std::to_string(s.range(0))); }
 void BM_ChainSimulate10s(benchmark::State& s) { simulate10(s, std::to_string(s.range(0))); }
@@ -158,6 +164,7 @@ BENCHMARK(BM_ChainBaseline)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainRhs)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainRhsTape)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainRhsRecursion)->RangeMultiplier(2)->Range(2, 64);
+BENCHMARK(BM_ChainRhsArticulated)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainMassMatrixByPoints)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainMassMatrix)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainSimulate10s)->RangeMultiplier(2)->Range(2, 32)->Unit(benchmark::kMillisecond);

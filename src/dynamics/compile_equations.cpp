@@ -4,6 +4,7 @@
 #include "kanedyn/error.hpp"
 #include "kanedyn/impulse/compile_problem.hpp"
 #include "kanedyn/kane/compile_system.hpp"
+#include "kanedyn/linalg.hpp"
 #include "kanedyn/model/description.hpp"
 
 namespace kanedyn::dynamics {
@@ -50,20 +51,26 @@ bool recursion_is_cheaper(const kane::System& s) {
   return recursion < kTapePerSpeed * tape;
 }
 
+// The articulated-body pass against assembling Q and factoring it, calibrated on the chain
+// (bench_dynamics BM_ChainRhsArticulated against BM_ChainRhsRecursion, CPU time; docs/performance.md):
+// the unrolled LU of DenseLU's fixed sizes is faster (N = 4: 521 against 640 ns), Cholesky above
+// them is slower (N = 16: 3.46 against 3.18 µs, N = 32: 12.0 against 8.1 µs).
+bool articulated_is_cheaper(const kane::System& s) { return use_cholesky(Eigen::Index(s.nu())); }
+
 }  // namespace
 
 struct EquationsCompiler {
   static CompiledEquations run(const kane::System& system, const kane::Derivation& derivation,
-                               const model::SimulateSpec& spec, std::optional<InertiaForces> inertia);
+                               const model::SimulateSpec& spec, const Formulation& formulation);
 };
 
 CompiledEquations compile_equations(const kane::System& system, const kane::Derivation& derivation,
-                                    const model::SimulateSpec& spec, std::optional<InertiaForces> inertia) {
-  return EquationsCompiler::run(system, derivation, spec, inertia);
+                                    const model::SimulateSpec& spec, const Formulation& formulation) {
+  return EquationsCompiler::run(system, derivation, spec, formulation);
 }
 
 CompiledEquations EquationsCompiler::run(const kane::System& system, const kane::Derivation& derivation,
-                                         const model::SimulateSpec& spec, std::optional<InertiaForces> inertia) {
+                                         const model::SimulateSpec& spec, const Formulation& formulation) {
   CompiledEquations out{Equations{}, derivation, {}};
   Equations& eq = out.equations;
   eq.system_ = &system;
@@ -108,10 +115,16 @@ CompiledEquations EquationsCompiler::run(const kane::System& system, const kane:
     return D(der.graph.name(row, "Cu"));
   };
   const bool applies = recursion_applies(system, derivation);
-  if (inertia == InertiaForces::recursion && !applies)
+  if (formulation.inertia == InertiaForces::recursion && !applies)
     throw Error("the recursive inertia forces need a tree of hinges none of whose mass moves in explicit time");
-  eq.inertia_forces_ =
-      inertia.value_or(applies && recursion_is_cheaper(system) ? InertiaForces::recursion : InertiaForces::tape);
+  eq.inertia_forces_ = formulation.inertia.value_or(applies && recursion_is_cheaper(system) ? InertiaForces::recursion
+                                                                                           : InertiaForces::tape);
+  const bool articulated_applies = eq.inertia_forces_ == InertiaForces::recursion && system.num_constraints() == 0;
+  if (formulation.accelerations == Accelerations::articulated_body && !articulated_applies)
+    throw Error("the articulated-body accelerations need the recursive inertia forces and a model with no constraint");
+  eq.accelerations_ = formulation.accelerations.value_or(articulated_applies && articulated_is_cheaper(system)
+                                                             ? Accelerations::articulated_body
+                                                             : Accelerations::factorization);
   const bool tape_L = eq.inertia_forces_ == InertiaForces::tape;
   compile::Outputs dyn, jump;
   for (const auto& e : tape_L ? out.forces.F : out.forces.F_without_gravity) dyn.place(e);

@@ -63,6 +63,7 @@ DynamicsWorkspace::DynamicsWorkspace(const Equations& eq)
       event_slots(eq.event_tape().make_slots()),
       event_out(Eigen::VectorXd::Zero(idx(eq.event_tape().num_outputs()))),
       recursion(eq.system()),
+      articulated(eq.system()),
       F(Eigen::VectorXd::Zero(idx(eq.nu()))),
       L(Eigen::VectorXd::Zero(idx(eq.nu()))),
       F_gravity(Eigen::VectorXd::Zero(idx(eq.nu()))),
@@ -70,7 +71,7 @@ DynamicsWorkspace::DynamicsWorkspace(const Equations& eq)
       T(Eigen::MatrixXd::Zero(idx(eq.nu()), idx(eq.nu()))),
       rhs(Eigen::VectorXd::Zero(idx(eq.nu()))),
       T_lu(idx(eq.nu())),
-      Q_llt(use_cholesky(idx(eq.nu())) ? idx(eq.nu()) : 0),
+      Q_llt(use_cholesky(idx(eq.nu())) && eq.accelerations() == Accelerations::factorization ? idx(eq.nu()) : 0),
       udot(Eigen::VectorXd::Zero(idx(eq.nu()))),
       ydot(Eigen::VectorXd::Zero(idx(eq.state_size()))),
       residual(Eigen::VectorXd::Zero(idx(eq.nu()))) {
@@ -105,7 +106,6 @@ void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const do
   ws.state.q = Eigen::Map<const Eigen::VectorXd>(y, nq);
   ws.state.t = t;
   kane::evaluate_kinematics(s, ws.kin, ws.state);
-  kane::assemble_mass_matrix(s, ws.kin);
   const Eigen::Map<const Eigen::VectorXd> u(y + nq, nu);
   const Index n0 = ws.kin.inputs.size();
   ws.inputs.head(n0) = ws.kin.inputs;
@@ -118,6 +118,19 @@ void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const do
   Eigen::Map<Eigen::VectorXd> qdot(ydot, nq);
   qdot = kane::X(s, ws.kin);
   qdot.noalias() += kane::W(s, ws.kin) * u;
+  const auto& dep = ws.partition.dependent;
+  if (eq.accelerations() == Accelerations::articulated_body && dep.empty()) {
+    const Eigen::Vector3d g_N(ws.out.data() + eq.gravity_offset());
+    const double ratio = articulated_body_accelerations(s, ws.kin, u.data(), g_N, ws.out.data() + eq.F_offset(),
+                                                        ws.articulated, ws.udot);
+    if (!(ratio > kSingularPivotRatio)) {  // Q for the diagnosis only
+      kane::assemble_mass_matrix(s, ws.kin);
+      throw Error(singular_mass_matrix(eq, ws, t));
+    }
+    Eigen::Map<Eigen::VectorXd>(ydot + nq, nu) = ws.udot;
+    return;
+  }
+  kane::assemble_mass_matrix(s, ws.kin);
   ws.F = ws.out.segment(idx(eq.F_offset()), nu);
   if (eq.inertia_forces() == InertiaForces::tape) {
     ws.L = ws.out.segment(idx(eq.L_offset()), nu);
@@ -128,7 +141,6 @@ void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const do
   }
   ws.Fnet = ws.F - ws.L;
 
-  const auto& dep = ws.partition.dependent;
   const auto& ind = ws.partition.independent;
   const Index m0 = idx(s.num_constraints()), m = idx(dep.size());
   if (m == 0 && use_cholesky(nu)) {  // T = Q

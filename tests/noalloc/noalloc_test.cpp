@@ -4,6 +4,8 @@
 // to count allocations; Eigen allocates with malloc, not new, so malloc and its relatives are
 // interposed too (forwarding to glibc's __libc_* entry points). This file is alone in its test
 // program so the replacement affects no other test.
+#include "kanedyn/api/symbolic_model.hpp"
+#include "kanedyn/dynamics/compile_equations.hpp"
 #include "kanedyn/dynamics/equations_of_motion.hpp"
 #include "kanedyn/impulse/solve.hpp"
 #include "kanedyn/io/model_loader.hpp"
@@ -135,10 +137,10 @@ INSTANTIATE_TEST_SUITE_P(Examples, NoAllocRhs,
                          ::testing::Values("fourbar_gravity.yaml", "spinning_body.yaml", "rimless_wheel.yaml",
                                            "arm_lock.yaml", "pendulum.yaml"));
 
-// The chains of the benchmarks: T factorized by the fixed-size LU (N = 3, 6) and Q by Cholesky
-// (N = 12, 40: no constraint in force, nor in the impulse solve); Q by composite inertia (N = 40)
-// and by points (the shorter and absolute chains); L by the hinge-tree recursion (the relative
-// chains) and by the tape (the absolute one).
+// The chains of the benchmarks: in the impulse solve T factorized by the fixed-size LU (N = 3, 6)
+// and Q by Cholesky (N = 12, 40); Q by composite inertia (N = 40) and by points (the shorter and
+// absolute chains); in the right-hand side the fixed-size LU (N = 3, 6 relative with L by the
+// recursion, the absolute chain with L by the tape) and the articulated-body pass (N = 12, 40).
 class NoAllocChain : public ::testing::TestWithParam<std::pair<int, testing_support::ChainAngles>> {};
 
 TEST_P(NoAllocChain, SolveAndRhsAfterWarmUp) {
@@ -151,6 +153,8 @@ TEST_P(NoAllocChain, SolveAndRhsAfterWarmUp) {
   EXPECT_EQ(m.equations().inertia_forces(), angles == testing_support::ChainAngles::relative
                                                 ? dynamics::InertiaForces::recursion
                                                 : dynamics::InertiaForces::tape);
+  EXPECT_EQ(m.equations().accelerations(),
+            n > 6 ? dynamics::Accelerations::articulated_body : dynamics::Accelerations::factorization);
   kane::State state = file_state(m);
   impulse::ImpulseWorkspace iws(m.system(), m.impulse());
   impulse::Result result;
@@ -189,11 +193,17 @@ INSTANTIATE_TEST_SUITE_P(Chains, NoAllocChain,
                                            std::pair{4, testing_support::ChainAngles::absolute}));
 
 // The falling chain of the simulation benchmarks with joint damping: the recursion with gravity's
-// part of F, the damping forces from the tape, and Q by Cholesky.
-TEST(NoAllocFallingChain, RhsAfterWarmUp) {
+// part of F and the damping forces from the tape, then u' by the articulated-body pass (the
+// compiler's choice) and by Cholesky of Q.
+class NoAllocFallingChain : public ::testing::TestWithParam<dynamics::Accelerations> {};
+
+TEST_P(NoAllocFallingChain, RhsAfterWarmUp) {
   const CompiledModel m = loads(testing_support::falling_chain_model(16, "", 0.05), "chain.yaml");
-  const dynamics::Equations& eq = m.equations();
-  ASSERT_EQ(eq.inertia_forces(), dynamics::InertiaForces::recursion);
+  ASSERT_EQ(m.equations().accelerations(), dynamics::Accelerations::articulated_body);
+  const dynamics::CompiledEquations ce =
+      dynamics::compile_equations(m.system(), m.symbolic().derivation, *m.description().simulate,
+                                  {dynamics::InertiaForces::recursion, GetParam()});
+  const dynamics::Equations& eq = ce.equations;
   const kane::State state = file_state(m);
   dynamics::DynamicsWorkspace ws(eq);
   ws.state.parameters = state.parameters;
@@ -211,6 +221,10 @@ TEST(NoAllocFallingChain, RhsAfterWarmUp) {
   EXPECT_EQ(c.mallocs, 0);
   EXPECT_NE(ydot, first);
 }
+
+INSTANTIATE_TEST_SUITE_P(Accelerations, NoAllocFallingChain,
+                         ::testing::Values(dynamics::Accelerations::articulated_body,
+                                           dynamics::Accelerations::factorization));
 
 }  // namespace
 }  // namespace kanedyn

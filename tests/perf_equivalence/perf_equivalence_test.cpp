@@ -245,6 +245,7 @@ struct Case {
   kane::MassMatrixMethod chosen;  // the assembly the compiler must choose (by estimated work)
   bool recursion = false;         // the recursive inertia forces apply
   dynamics::InertiaForces inertia = dynamics::InertiaForces::tape;  // and the compiler's choice
+  dynamics::Accelerations accelerations = dynamics::Accelerations::factorization;  // the compiler's choice
 };
 
 std::vector<Case> cases() {
@@ -252,6 +253,7 @@ std::vector<Case> cases() {
   const std::string ex = std::string(KANEDYN_SOURCE_DIR) + "/examples/";
   using M = kane::MassMatrixMethod;
   using I = dynamics::InertiaForces;
+  using A = dynamics::Accelerations;
   return {
       {"chain6_relative",
        [=] { return loads(testing_support::chain_model(6, testing_support::ChainAngles::relative), "c.yaml", {}, eq); },
@@ -260,12 +262,12 @@ std::vector<Case> cases() {
        [=] {
          return loads(testing_support::chain_model(32, testing_support::ChainAngles::relative), "c.yaml", {}, eq);
        },
-       true, M::composite_inertia, true, I::recursion},
+       true, M::composite_inertia, true, I::recursion, A::articulated_body},
       {"falling_chain16_gravity", [=] { return loads(testing_support::falling_chain_model(16, ""), "f.yaml", {}, eq); },
-       true, M::point_sum, true, I::recursion},
+       true, M::point_sum, true, I::recursion, A::articulated_body},
       {"falling_chain12_damped",
        [=] { return loads(testing_support::falling_chain_model(12, "", 0.05), "f.yaml", {}, eq); }, true, M::point_sum,
-       true, I::recursion},
+       true, I::recursion, A::articulated_body},
       {"hinge_in_turning_frame", [=] { return loads(kHingeInTurningFrame, "turning.yaml", {}, eq); }, true,
        M::point_sum, false, I::tape},
       {"chain4_absolute",
@@ -291,22 +293,30 @@ class Equivalence : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Equivalence, RecursiveAccelerationsMassMatrixAndRhsMatchTheWholeVelocityFormulation) {
   const CompiledModel m = GetParam().load();
-  const dynamics::Equations& eq = m.equations();
+  const dynamics::Equations& chosen = m.equations();
   const kane::System& s = m.system();
   EXPECT_EQ(!s.composite().order.empty(), GetParam().hinge_tree);
   EXPECT_EQ(s.mass_matrix_method(), GetParam().chosen);
-  EXPECT_EQ(eq.inertia_forces(), GetParam().inertia);
+  EXPECT_EQ(chosen.inertia_forces(), GetParam().inertia);
+  EXPECT_EQ(chosen.accelerations(), GetParam().accelerations);
+  // Q, L and F are the factorization's (the articulated-body pass forms none of them): read them
+  // from the same formulation of L with Q factored, and check the chosen u' against both.
+  const model::SimulateSpec spec = m.description().simulate ? *m.description().simulate : model::SimulateSpec{};
+  const dynamics::CompiledEquations factored = dynamics::compile_equations(
+      s, m.symbolic().derivation, spec, {chosen.inertia_forces(), dynamics::Accelerations::factorization});
+  const dynamics::Equations& eq = factored.equations;
   kane::KinematicsWorkspace by_composites(s);
   Reference ref = reference(m.description());
   const auto nq = static_cast<Eigen::Index>(s.nq()), nu = static_cast<Eigen::Index>(s.nu());
-  dynamics::DynamicsWorkspace ws(eq);
+  dynamics::DynamicsWorkspace ws(eq), wc(chosen);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   for (int trial = 0; trial < 5; ++trial) {
-    Eigen::VectorXd y(nq + nu), yd(nq + nu);
+    Eigen::VectorXd y(nq + nu), yd(nq + nu), yc(nq + nu);
     for (Eigen::Index i = 0; i < y.size(); ++i) y[i] = uni(rng);
     const double t = uni(rng);
     dynamics::evaluate_rhs(eq, ws, t, y.data(), yd.data());
+    dynamics::evaluate_rhs(chosen, wc, t, y.data(), yc.data());
 
     Eigen::VectorXd in(ws.inputs.size()), out(static_cast<Eigen::Index>(ref.tape.num_outputs()));
     in = ws.inputs;  // q, t, parameters, u: the same input order as the reference tape
@@ -331,21 +341,88 @@ TEST_P(Equivalence, RecursiveAccelerationsMassMatrixAndRhsMatchTheWholeVelocityF
     }
 
     // u' solves Q u' = F - L + C^T mu with C u' = -g: the residual lies in the row space of C.
-    const Eigen::VectorXd udot = yd.tail(nu);
     const Eigen::VectorXd F = ws.F;
-    Eigen::VectorXd residual = Q_ref * udot - F + L_ref;
     const Eigen::Index mc = static_cast<Eigen::Index>(s.num_constraints());
-    if (mc > 0) {
-      const Eigen::MatrixXd C = kane::C(s, ws.kin);
-      const Eigen::VectorXd g = ws.out.segment(static_cast<Eigen::Index>(eq.g_offset()), mc);
-      EXPECT_LT((C * udot + g).cwiseAbs().maxCoeff(), 1e-10 * (1 + g.cwiseAbs().maxCoeff())) << "C u' + g";
-      const Eigen::VectorXd mu = C.transpose().colPivHouseholderQr().solve(residual);
-      residual -= C.transpose() * mu;
-    }
-    // The LU of T (condition well under 1e4 on these states) loses a few digits: 1e-9 relative.
-    const double scale = 1 + F.cwiseAbs().maxCoeff() + L_ref.cwiseAbs().maxCoeff();
-    EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-9 * scale) << "equations of motion, trial " << trial;
+    auto check = [&](const Eigen::VectorXd& udot, const char* which) {
+      Eigen::VectorXd residual = Q_ref * udot - F + L_ref;
+      if (mc > 0) {
+        const Eigen::MatrixXd C = kane::C(s, ws.kin);
+        const Eigen::VectorXd g = ws.out.segment(static_cast<Eigen::Index>(eq.g_offset()), mc);
+        EXPECT_LT((C * udot + g).cwiseAbs().maxCoeff(), 1e-10 * (1 + g.cwiseAbs().maxCoeff())) << which << ": C u' + g";
+        const Eigen::VectorXd mu = C.transpose().colPivHouseholderQr().solve(residual);
+        residual -= C.transpose() * mu;
+      }
+      // The LU of T or the articulated-body pass (condition well under 1e4 on these states) loses
+      // a few digits: 1e-9 relative.
+      const double scale = 1 + F.cwiseAbs().maxCoeff() + L_ref.cwiseAbs().maxCoeff();
+      EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-9 * scale) << which << ": equations of motion, trial " << trial;
+    };
+    check(yd.tail(nu), "factorization");
+    check(yc.tail(nu), "the compiler's choice");
+    EXPECT_EQ(yc.head(nq), yd.head(nq)) << "q' of the same kinematics";
   }
+}
+
+// The articulated-body pass against the factorization of Q with the same L (both by the recursion,
+// from one derivation) on random states, and on a state whose mass vanishes, where both must give
+// the same diagnosis. Where the pass does not apply, asking for it is an error.
+TEST_P(Equivalence, ArticulatedBodyAccelerationsMatchTheFactorization) {
+  const CompiledModel m = GetParam().load();
+  const kane::System& s = m.system();
+  const model::SimulateSpec spec = m.description().simulate ? *m.description().simulate : model::SimulateSpec{};
+  const kane::Derivation& der = m.symbolic().derivation;
+  using A = dynamics::Accelerations;
+  if (!GetParam().recursion || s.num_constraints() > 0) {
+    try {
+      dynamics::compile_equations(s, der, spec, {dynamics::InertiaForces::recursion, A::articulated_body});
+      ADD_FAILURE() << "the articulated-body pass compiled where it does not apply";
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      EXPECT_TRUE(what.find("need the recursive inertia forces and a model with no constraint") != std::string::npos ||
+                  what.find("tree of hinges none of whose mass moves in explicit time") != std::string::npos)
+          << what;
+    }
+    return;
+  }
+  const dynamics::CompiledEquations factored =
+      dynamics::compile_equations(s, der, spec, {dynamics::InertiaForces::recursion, A::factorization});
+  const dynamics::CompiledEquations articulated =
+      dynamics::compile_equations(s, der, spec, {dynamics::InertiaForces::recursion, A::articulated_body});
+  ASSERT_EQ(articulated.equations.accelerations(), A::articulated_body);
+  dynamics::DynamicsWorkspace wf(factored.equations), wa(articulated.equations);
+  const auto nq = static_cast<Eigen::Index>(s.nq()), nu = static_cast<Eigen::Index>(s.nu());
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> uni(-1.5, 1.5);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd y(nq + nu), yf(nq + nu), ya(nq + nu);
+    for (Eigen::Index i = 0; i < y.size(); ++i) y[i] = uni(rng);
+    const double t = uni(rng);
+    dynamics::evaluate_rhs(factored.equations, wf, t, y.data(), yf.data());
+    dynamics::evaluate_rhs(articulated.equations, wa, t, y.data(), ya.data());
+    // Two solutions of Q u' = F - L, by a factorization of Q and by the tree's recursion, each
+    // backward stable: their difference is round-off amplified by Q's condition (under 1e4 on
+    // these states), 1e-8 relative; a missing coupling term is O(1).
+    const double scale = 1 + yf.tail(nu).cwiseAbs().maxCoeff();
+    EXPECT_LT((ya - yf).cwiseAbs().maxCoeff(), 1e-8 * scale) << "u', trial " << trial;
+    EXPECT_GT(yf.tail(nu).cwiseAbs().maxCoeff(), 1e-3) << "the state accelerates";
+  }
+  // Every parameter zero: the chains lose all mass (Q = 0), and the pass must report what the
+  // factorization reports; the spatial tree keeps its bodies' literal inertias and stays regular.
+  auto diagnosis = [&](const dynamics::Equations& eq, dynamics::DynamicsWorkspace& ws) {
+    ws.state.parameters.setZero();
+    Eigen::VectorXd y = Eigen::VectorXd::Constant(nq + nu, 0.2), yd(nq + nu);
+    try {
+      dynamics::evaluate_rhs(eq, ws, 0.0, y.data(), yd.data());
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string by_factorization = diagnosis(factored.equations, wf);
+  if (s.bodies().empty()) {
+    EXPECT_NE(by_factorization.find("the mass matrix is singular"), std::string::npos) << by_factorization;
+  }
+  EXPECT_EQ(diagnosis(articulated.equations, wa), by_factorization);
 }
 
 // Composite inertia against the point sum in the same System, on random configurations: the two
@@ -381,7 +458,7 @@ TEST_P(Equivalence, RecursiveInertiaForcesMatchTheTapeOnes) {
   const kane::Derivation& der = m.symbolic().derivation;
   if (!GetParam().recursion) {
     try {
-      dynamics::compile_equations(s, der, spec, dynamics::InertiaForces::recursion);
+      dynamics::compile_equations(s, der, spec, {dynamics::InertiaForces::recursion, std::nullopt});
       ADD_FAILURE() << "the recursion compiled where it does not apply";
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find("tree of hinges none of whose mass moves in explicit time"),
@@ -390,9 +467,10 @@ TEST_P(Equivalence, RecursiveInertiaForcesMatchTheTapeOnes) {
     }
     return;
   }
-  const dynamics::CompiledEquations by_tape = dynamics::compile_equations(s, der, spec, dynamics::InertiaForces::tape);
-  const dynamics::CompiledEquations by_recursion =
-      dynamics::compile_equations(s, der, spec, dynamics::InertiaForces::recursion);
+  // Q factored in both, so that the workspaces hold F and L.
+  const dynamics::CompiledEquations by_tape = dynamics::compile_equations(s, der, spec, {dynamics::InertiaForces::tape, std::nullopt});
+  const dynamics::CompiledEquations by_recursion = dynamics::compile_equations(
+      s, der, spec, {dynamics::InertiaForces::recursion, dynamics::Accelerations::factorization});
   ASSERT_EQ(by_recursion.equations.inertia_forces(), dynamics::InertiaForces::recursion);
   // The recursion's tape leaves out L and gravity: smaller whenever there is mass to move.
   EXPECT_LT(by_recursion.equations.tape().num_instructions(), by_tape.equations.tape().num_instructions());

@@ -16,13 +16,20 @@ struct CompiledEquations {
   GeneralizedForces forces;
 };
 
-// system must outlive the result's Equations. `inertia` forces how L is evaluated (for the tests
-// and benchmarks that compare the two in one run); by default the recursion is chosen where it
-// applies (a hinge tree, System::composite(), none of whose mass moves in explicit time) and its
-// estimated work is below the tape's (compile_equations.cpp). Throws kanedyn::Error when the
-// recursion is asked for where it does not apply.
+// How L and u' are evaluated; unset, compile_equations chooses (for the tests and benchmarks that
+// compare the ways in one run).
+struct Formulation {
+  std::optional<InertiaForces> inertia;
+  std::optional<Accelerations> accelerations;
+};
+
+// system must outlive the result's Equations. By default the recursion is chosen where it applies
+// (a hinge tree, System::composite(), none of whose mass moves in explicit time) and its estimated
+// work is below the tape's, and with it the articulated-body pass where the model has no
+// constraint and more speeds than DenseLU's fixed sizes (compile_equations.cpp). Throws
+// kanedyn::Error when the recursion or the articulated-body pass is asked for where it does not
+// apply.
 CompiledEquations compile_equations(const kane::System& system, const kane::Derivation& derivation,
-                                    const model::SimulateSpec& spec,
-                                    std::optional<InertiaForces> inertia = std::nullopt);
+                                    const model::SimulateSpec& spec, const Formulation& formulation = {});
 
 }  // namespace kanedyn::dynamics

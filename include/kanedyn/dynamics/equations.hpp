@@ -40,6 +40,13 @@ struct SwitchRow {
 //    O(N), from the kinematic tape's axes, pivots and mass points; the tape keeps the other loads.
 enum class InertiaForces { tape, recursion };
 
+// How u' is found with no constraint in force, chosen when the equations are compiled:
+//  - factorization: Q (and L) assembled, T = Q factored (equations_of_motion.hpp); any model.
+//  - articulated_body: Featherstone's articulated-body pass over the hinge tree (articulated_body.hpp),
+//    O(N), without Q, L or a factorization; where the recursion gives L and the model has no
+//    constraint of its own. Rows switched on by events or contacts fall back to the factorization.
+enum class Accelerations { factorization, articulated_body };
+
 class Equations {
  public:
   const kane::System& system() const { return *system_; }
@@ -52,6 +59,7 @@ class Equations {
   std::size_t num_inputs() const { return system_->num_tape_inputs() + nu(); }
 
   InertiaForces inertia_forces() const { return inertia_forces_; }
+  Accelerations accelerations() const { return accelerations_; }
 
   // Dynamics tape outputs: F (nu) | L (nu, tape only) | V | g_N (3, recursion only) | g of the
   // model's own rows (m) | switchable rows. Under the recursion F leaves out gravity's part (the
@@ -80,6 +88,7 @@ class Equations {
   std::vector<SwitchRow> rows_;
   bool has_loads_ = false;
   InertiaForces inertia_forces_ = InertiaForces::tape;
+  Accelerations accelerations_ = Accelerations::factorization;
   compile::Tape tape_, event_tape_;
   std::shared_ptr<const compile::Tape> jump_tape_;
 };

@@ -8,9 +8,11 @@
 // nu x nu matrix (never an inverse); nothing is allocated per evaluation. With no constraint in
 // force T = Q, symmetric positive definite, and above DenseLU's fixed sizes it is solved by
 // Cholesky instead (linalg.hpp use_cholesky). L comes from the tape or from the recursion over a
-// hinge tree (Equations::inertia_forces()).
+// hinge tree (Equations::inertia_forces()). An unconstrained hinge tree may instead take u' from
+// the articulated-body pass (Equations::accelerations()), which forms neither Q nor L.
 #pragma once
 
+#include "kanedyn/dynamics/articulated_body.hpp"
 #include "kanedyn/dynamics/equations.hpp"
 #include "kanedyn/dynamics/recursive_forces.hpp"
 
@@ -24,10 +26,13 @@ struct Mode {
 };
 
 // Scratch for one thread's evaluations. m = rows of the model's own constraints + active rows.
+// "(evaluate_rhs)" marks fields an evaluation fills; those marked "factorization" it leaves as they
+// were when the articulated-body pass gives u' (Accelerations::articulated_body, no row in force):
+// a caller that needs Q then calls kane::assemble_mass_matrix(system, ws.kin).
 struct DynamicsWorkspace {
   explicit DynamicsWorkspace(const Equations& eq);
 
-  kane::KinematicsWorkspace kin;    // W, X, C, c, partials; Q          (evaluate_rhs: kinematics, mass matrix)
+  kane::KinematicsWorkspace kin;    // W, X, C, c, partials; Q          (evaluate_rhs: kinematics; Q: factorization)
   kane::State state;                // q, t, parameters of the evaluation (evaluate_rhs; parameters: caller)
   Eigen::VectorXd inputs;           // [q | t | parameters | u]          (evaluate_rhs, evaluate_roots)
   std::vector<double> slots;        // dynamics tape registers            (evaluate_rhs)
@@ -41,11 +46,12 @@ struct DynamicsWorkspace {
   Eigen::VectorXd c_all, g_all;              // m: c and g = C' u + c'             (evaluate_rhs)
   kane::PartitionScratch constraints;        // A (m x nu-m), LU of C_D        (evaluate_rhs)
   RecursionScratch recursion;                // the hinge tree's pass (evaluate_rhs, InertiaForces::recursion)
-  Eigen::VectorXd F, L;                      // nu: generalized active forces, inertia remainder (evaluate_rhs)
-  Eigen::VectorXd F_gravity;                 // nu: gravity's part of F (evaluate_rhs, recursion only)
-  Eigen::VectorXd Fnet;                      // nu: F - L                          (evaluate_rhs)
-  Eigen::MatrixXd T;                         // nu x nu: [A1; A2 Q]                (evaluate_rhs)
-  Eigen::VectorXd rhs;                       // nu: [B' - A1' u; A2 (F - L)]       (evaluate_rhs)
+  ArticulatedScratch articulated;            // the articulated-body pass (evaluate_rhs, Accelerations::articulated_body)
+  Eigen::VectorXd F, L;                      // nu: generalized active forces, inertia remainder (evaluate_rhs, factorization)
+  Eigen::VectorXd F_gravity;                 // nu: gravity's part of F (evaluate_rhs, factorization, recursion only)
+  Eigen::VectorXd Fnet;                      // nu: F - L                          (evaluate_rhs, factorization)
+  Eigen::MatrixXd T;                         // nu x nu: [A1; A2 Q]                (evaluate_rhs, factorization)
+  Eigen::VectorXd rhs;                       // nu: [B' - A1' u; A2 (F - L)]       (evaluate_rhs, factorization)
   DenseLU T_lu;                              // of T, fixed-size for nu <= 6    (evaluate_rhs)
   DenseCholesky Q_llt;                       // of Q when T = Q and use_cholesky(nu) (evaluate_rhs)
   Eigen::VectorXd top;                       // m: C_D^-1 g                        (evaluate_rhs)
