@@ -157,6 +157,25 @@ void BM_ChainSimulate10sMethod(benchmark::State& bs) {
   bs.SetLabel(method.empty() ? std::string("default: ") + used[static_cast<int>(r.method)] : method);
 }
 
+// The default method's 10 s run with u' by factoring Q (L by the recursion), whatever the compiler
+// chose: BM_ChainSimulate10sMethod/N/2's baseline in the same run (the articulated-body pass
+// from N = 7 on).
+void BM_ChainSimulate10sFactorization(benchmark::State& bs) {
+  const CompiledModel cm = compile_model(io::load_model_from_string(
+      testing_support::falling_chain_model(static_cast<int>(bs.range(0)), "{rtol: 1e-8, atol: 1e-10}"), "chain.yaml"));
+  const dynamics::CompiledEquations ce =
+      dynamics::compile_equations(cm.system(), cm.symbolic().derivation, *cm.description().simulate,
+                                  {dynamics::InertiaForces::recursion, dynamics::Accelerations::factorization});
+  dynamics::DynamicsWorkspace ws(ce.equations);
+  const kane::State start = dynamics::initial_state(ce.equations, ws);
+  dynamics::Result r;
+  for (auto _ : bs) {
+    r = dynamics::simulate(ce.equations, start);
+    benchmark::DoNotOptimize(r.final.q.data());
+  }
+  bs.counters["steps"] = static_cast<double>(r.steps);
+}
+
 BENCHMARK(BM_FourbarBaseline);
 BENCHMARK(BM_FourbarRhs);
 BENCHMARK(BM_FourbarSimulate10s)->Unit(benchmark::kMillisecond);
@@ -169,6 +188,7 @@ BENCHMARK(BM_ChainMassMatrixByPoints)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainMassMatrix)->RangeMultiplier(2)->Range(2, 64);
 BENCHMARK(BM_ChainSimulate10s)->RangeMultiplier(2)->Range(2, 32)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainSimulate10sMethod)->ArgsProduct({{2, 4, 8, 16, 32}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ChainSimulate10sFactorization)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

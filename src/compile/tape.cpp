@@ -114,6 +114,15 @@ void Tape::run(std::span<const double> inputs, std::span<double> slots, std::siz
       case Op::abs:
         r = std::fabs(x);
         break;
+      case Op::sin_and_cos:
+        ::sincos(x, &r, &s[in.b]);
+        break;
+      case Op::cos_and_sin:
+        ::sincos(x, &s[in.b], &r);
+        break;
+      case Op::computed:
+        r = *out;
+        break;
     }
     *out++ = r;
   }

@@ -3,6 +3,7 @@
 #include "kanedyn/error.hpp"
 
 #include <cmath>
+#include <unordered_map>
 
 namespace kanedyn::compile {
 
@@ -160,6 +161,19 @@ Tape TapeBuilder::build() && {
     const bool binary = in.op == Op::add || in.op == Op::sub || in.op == Op::mul || in.op == Op::div ||
                         in.op == Op::pow || in.op == Op::atan2;
     if (binary) in.b = relocate(in.b);
+  }
+  // sin and cos of one operand (every rotation has both) in one sincos call (Op::sin_and_cos).
+  std::unordered_map<std::int32_t, std::size_t> first_of_operand;
+  for (std::size_t k = 0; k < tape.code_.size(); ++k) {
+    Instruction& in = tape.code_[k];
+    if (in.op != Op::sin && in.op != Op::cos) continue;
+    const auto [it, fresh] = first_of_operand.emplace(in.a, k);
+    if (fresh) continue;
+    Instruction& first = tape.code_[it->second];
+    if (first.op != (in.op == Op::sin ? Op::cos : Op::sin)) continue;  // already fused, or a repeat
+    first.op = first.op == Op::sin ? Op::sin_and_cos : Op::cos_and_sin;
+    first.b = tape.first_code_slot_ + static_cast<std::int32_t>(k);
+    in.op = Op::computed;
   }
   for (std::int32_t s : output_slots_) {
     const std::int32_t slot = relocate(s);

@@ -35,7 +35,13 @@ enum class Op : std::uint8_t {
   tanh,
   exp,
   log,
-  abs
+  abs,
+  // Fused by TapeBuilder where sin and cos of one operand both occur: the first of the two becomes
+  // sin_and_cos (or cos_and_sin), which also writes the other into slot b, and the other becomes
+  // computed, which keeps what its slot holds. One sincos call costs little more than either.
+  sin_and_cos,
+  cos_and_sin,
+  computed
 };
 
 struct Instruction {
