@@ -120,10 +120,11 @@ void BM_FourbarRhs(benchmark::State& s) { rhs(s, "fourbar"); }
 void BM_FourbarBaseline(benchmark::State& s) { baseline(s, "fourbar"); }
 void BM_FourbarSimulate10s(benchmark::State& s) { simulate10(s, "fourbar"); }
 void BM_ChainRhs(benchmark::State& s) { rhs(s, std::to_string(s.range(0))); }
-void BM_ChainRhsTape(benchmark::State& s) { rhs_by(s, std::to_string(s.range(0)), {dynamics::InertiaForces::tape, std::nullopt}); }
+void BM_ChainRhsTape(benchmark::State& s) {
+  rhs_by(s, std::to_string(s.range(0)), {dynamics::InertiaForces::tape, std::nullopt});
+}
 void BM_ChainRhsRecursion(benchmark::State& s) {
-  rhs_by(s, std::to_string(s.range(0)),
-         {dynamics::InertiaForces::recursion, dynamics::Accelerations::factorization});
+  rhs_by(s, std::to_string(s.range(0)), {dynamics::InertiaForces::recursion, dynamics::Accelerations::factorization});
 }
 void BM_ChainRhsArticulated(benchmark::State& s) {
   rhs_by(s, std::to_string(s.range(0)),

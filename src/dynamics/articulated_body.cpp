@@ -8,6 +8,8 @@ namespace kanedyn::dynamics {
 using Eigen::Index;
 using Vec3d = Eigen::Vector3d;
 using Mat3d = Eigen::Matrix3d;
+using Vector6d = ArticulatedScratch::Vector6d;
+using Matrix6d = ArticulatedScratch::Matrix6d;
 
 namespace {
 
@@ -46,9 +48,9 @@ ArticulatedScratch::ArticulatedScratch(const kane::System& system)
       e(system.nu(), 0.0),
       A(system.nu(), Vector6d::Zero()) {}
 
-double articulated_body_accelerations(const kane::System& sys, const kane::KinematicsWorkspace& kin,
-                                      const double* u, const Vec3d& g_N, const double* tau,
-                                      ArticulatedScratch& ws, Eigen::Ref<Eigen::VectorXd> udot) {
+double articulated_body_accelerations(const kane::System& sys, const kane::KinematicsWorkspace& kin, const double* u,
+                                      const Vec3d& g_N, const double* tau, ArticulatedScratch& ws,
+                                      Eigen::Ref<Eigen::VectorXd> udot) {
   const kane::CompositeLayout& cl = sys.composite();
   const double* k = kin.kin.data();
   auto vec = [&](std::size_t at) { return Eigen::Map<const Vec3d>(k + at); };

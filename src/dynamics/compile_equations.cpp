@@ -118,7 +118,7 @@ CompiledEquations EquationsCompiler::run(const kane::System& system, const kane:
   if (formulation.inertia == InertiaForces::recursion && !applies)
     throw Error("the recursive inertia forces need a tree of hinges none of whose mass moves in explicit time");
   eq.inertia_forces_ = formulation.inertia.value_or(applies && recursion_is_cheaper(system) ? InertiaForces::recursion
-                                                                                           : InertiaForces::tape);
+                                                                                            : InertiaForces::tape);
   const bool articulated_applies = eq.inertia_forces_ == InertiaForces::recursion && system.num_constraints() == 0;
   if (formulation.accelerations == Accelerations::articulated_body && !articulated_applies)
     throw Error("the articulated-body accelerations need the recursive inertia forces and a model with no constraint");

@@ -17,6 +17,9 @@ Index idx(std::size_t i) { return static_cast<Index>(i); }
 // C_D counts as singular when its LU pivots span more than this ratio: far below any usable choice
 // of dependent speeds, far above round-off of an exact dependence.
 constexpr double kSingularPivotRatio = 1e-13;
+// The articulated-body pass's pivots (min D / max D) come in another order than the
+// factorization's: near a singularity the factorization decides, so both routes give one verdict.
+constexpr double kArticulatedPivotRatio = 1e-8;
 
 // [A1; A2 Q] is singular when the mass matrix vanishes along a motion the constraints in force
 // allow: name the speeds of that motion (the null vector of N^T Q N, N = [I; A] on the independent
@@ -71,7 +74,7 @@ DynamicsWorkspace::DynamicsWorkspace(const Equations& eq)
       T(Eigen::MatrixXd::Zero(idx(eq.nu()), idx(eq.nu()))),
       rhs(Eigen::VectorXd::Zero(idx(eq.nu()))),
       T_lu(idx(eq.nu())),
-      Q_llt(use_cholesky(idx(eq.nu())) && eq.accelerations() == Accelerations::factorization ? idx(eq.nu()) : 0),
+      Q_llt(use_cholesky(idx(eq.nu())) ? idx(eq.nu()) : 0),
       udot(Eigen::VectorXd::Zero(idx(eq.nu()))),
       ydot(Eigen::VectorXd::Zero(idx(eq.state_size()))),
       residual(Eigen::VectorXd::Zero(idx(eq.nu()))) {
@@ -123,12 +126,10 @@ void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const do
     const Eigen::Vector3d g_N(ws.out.data() + eq.gravity_offset());
     const double ratio = articulated_body_accelerations(s, ws.kin, u.data(), g_N, ws.out.data() + eq.F_offset(),
                                                         ws.articulated, ws.udot);
-    if (!(ratio > kSingularPivotRatio)) {  // Q for the diagnosis only
-      kane::assemble_mass_matrix(s, ws.kin);
-      throw Error(singular_mass_matrix(eq, ws, t));
+    if (ratio > kArticulatedPivotRatio) {
+      Eigen::Map<Eigen::VectorXd>(ydot + nq, nu) = ws.udot;
+      return;
     }
-    Eigen::Map<Eigen::VectorXd>(ydot + nq, nu) = ws.udot;
-    return;
   }
   kane::assemble_mass_matrix(s, ws.kin);
   ws.F = ws.out.segment(idx(eq.F_offset()), nu);

@@ -127,7 +127,7 @@ LinearModel linearize(const dynamics::Equations& eq, const Linearization& lin, L
   y << state.q, state.u;
   dynamics::evaluate_rhs(eq, ws.dyn, state.t, y.data(), ws.ydot.data());
   dynamics::constraint_multipliers(eq, ws.dyn);
-  if (eq.accelerations() == dynamics::Accelerations::articulated_body) kane::assemble_mass_matrix(s, ws.dyn.kin);
+  kane::assemble_mass_matrix(s, ws.dyn.kin);  // the articulated-body pass forms none
   const Index n0 = idx(s.num_tape_inputs());
   ws.inputs.head(n0) = ws.dyn.kin.inputs;
   ws.inputs.segment(n0, idx(nu)) = state.u;

@@ -5,9 +5,15 @@
 // c = 1e-3 N m s (a decay time of the whipping modes below a second, the slow swing lightly
 // damped) the motion is no longer chaotic and two correct methods must agree at t = 10 s.
 #include "../support/falling_chain.hpp"
+#include "kanedyn/api/symbolic_model.hpp"
+#include "kanedyn/dynamics/compile_equations.hpp"
+#include "kanedyn/dynamics/simulate.hpp"
 #include "kanedyn/kanedyn.hpp"
 
 #include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
 
 namespace {
 
@@ -43,3 +49,35 @@ TEST(ChainMethods, TheDefaultAgreesWithBdfAfterTenSeconds) {
 }
 
 }  // namespace
+
+// The articulated-body pass (the compiler's choice for this 8-link chain) hands over to the
+// factorization while a switched-on row is in force: at t = 0.3 s a brake stops joint 2
+// (u2 = 0, an impulsive activation), and the chain swings on with 7 speeds under the row. The same
+// run with u' by the factorization throughout must give the same motion.
+TEST(ChainMethods, ArticulatedBodyHandsOverToTheFactorizationWhileARowIsInForce) {
+  std::string yaml = testing_support::falling_chain_model(8, "{method: adams, rtol: 1e-10, atol: 1e-12}", 1e-3);
+  const std::string end = "}\n";
+  yaml.replace(yaml.rfind(end), end.size(),
+               ", events: [{name: brake, when: t - 0.3, direction: rising, "
+               "activate: {nonholonomic: [{name: stop, expr: u2}], dependent: [u2]}}]}\n");
+  const CompiledModel m = loads(yaml, "chain.yaml");
+  ASSERT_EQ(m.equations().accelerations(), dynamics::Accelerations::articulated_body);
+  const dynamics::CompiledEquations factored =
+      dynamics::compile_equations(m.system(), m.symbolic().derivation, *m.description().simulate,
+                                  {dynamics::InertiaForces::recursion, dynamics::Accelerations::factorization});
+  dynamics::DynamicsWorkspace ws(m.equations());
+  const kane::State start = dynamics::initial_state(m.equations(), ws);
+  const auto duration = std::optional<double>(1.0);
+  const dynamics::Result by_pass = dynamics::simulate(m.equations(), start, {.duration = duration});
+  const dynamics::Result by_factorization = dynamics::simulate(factored.equations, start, {.duration = duration});
+  ASSERT_EQ(by_pass.events.size(), 1u);
+  EXPECT_EQ(by_pass.events[0].kind, "activate");
+  EXPECT_NEAR(by_pass.events[0].time, 0.3, 1e-9);
+  EXPECT_EQ(by_pass.final.u[1], 0.0) << "u2 is the row's dependent speed";
+  EXPECT_GT(std::abs(by_pass.events[0].u_before[1]), 0.1) << "the brake takes a speed";
+  // The two routes differ by round-off, which 1 s of the damped chain amplifies far less than
+  // the tolerance: 1e-7 allows 1e4 steps of rtol 1e-10 accumulated; a wrong u' under the row
+  // (the pass ignoring it) would differ by O(1).
+  EXPECT_LT((by_pass.final.q - by_factorization.final.q).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_LT((by_pass.final.u - by_factorization.final.u).cwiseAbs().maxCoeff(), 1e-7);
+}

@@ -200,9 +200,8 @@ class NoAllocFallingChain : public ::testing::TestWithParam<dynamics::Accelerati
 TEST_P(NoAllocFallingChain, RhsAfterWarmUp) {
   const CompiledModel m = loads(testing_support::falling_chain_model(16, "", 0.05), "chain.yaml");
   ASSERT_EQ(m.equations().accelerations(), dynamics::Accelerations::articulated_body);
-  const dynamics::CompiledEquations ce =
-      dynamics::compile_equations(m.system(), m.symbolic().derivation, *m.description().simulate,
-                                  {dynamics::InertiaForces::recursion, GetParam()});
+  const dynamics::CompiledEquations ce = dynamics::compile_equations(
+      m.system(), m.symbolic().derivation, *m.description().simulate, {dynamics::InertiaForces::recursion, GetParam()});
   const dynamics::Equations& eq = ce.equations;
   const kane::State state = file_state(m);
   dynamics::DynamicsWorkspace ws(eq);

@@ -244,7 +244,7 @@ struct Case {
   bool hinge_tree;                // the composite-inertia recursion applies
   kane::MassMatrixMethod chosen;  // the assembly the compiler must choose (by estimated work)
   bool recursion = false;         // the recursive inertia forces apply
-  dynamics::InertiaForces inertia = dynamics::InertiaForces::tape;  // and the compiler's choice
+  dynamics::InertiaForces inertia = dynamics::InertiaForces::tape;                 // and the compiler's choice
   dynamics::Accelerations accelerations = dynamics::Accelerations::factorization;  // the compiler's choice
 };
 
@@ -468,7 +468,8 @@ TEST_P(Equivalence, RecursiveInertiaForcesMatchTheTapeOnes) {
     return;
   }
   // Q factored in both, so that the workspaces hold F and L.
-  const dynamics::CompiledEquations by_tape = dynamics::compile_equations(s, der, spec, {dynamics::InertiaForces::tape, std::nullopt});
+  const dynamics::CompiledEquations by_tape =
+      dynamics::compile_equations(s, der, spec, {dynamics::InertiaForces::tape, std::nullopt});
   const dynamics::CompiledEquations by_recursion = dynamics::compile_equations(
       s, der, spec, {dynamics::InertiaForces::recursion, dynamics::Accelerations::factorization});
   ASSERT_EQ(by_recursion.equations.inertia_forces(), dynamics::InertiaForces::recursion);

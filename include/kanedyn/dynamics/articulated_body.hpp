@@ -14,8 +14,8 @@
 //   outwards:  A' = A_p + c_r,  u'_r = (e_r - U_r^T A') / D_r,  A_r = A' + s_r u'_r
 // with A = (0; -g) at the roots, which is uniform gravity on every mass (I A_0 = -(S x g; m g)),
 // and tau the generalized forces of the other loads. D_r are the pivots of Q's factorization
-// along the tree (Q = K^T D K, K unit triangular in tree order), so min D / max D plays the part
-// of the LU's pivot ratio. Valid where recursive_forces.hpp is, with no constraint in force.
+// along the tree (Q = K^T D K, K unit triangular in tree order), so min D / max D measures how
+// near singular Q is. Valid where recursive_forces.hpp is, with no constraint in force.
 #pragma once
 
 #include "kanedyn/kane/system.hpp"
@@ -26,12 +26,11 @@
 
 namespace kanedyn::dynamics {
 
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-
 // Per speed of the hinge tree (indexed by speed; only the speeds of composite().order are
 // written), N components about N's origin; filled by articulated_body_accelerations.
 struct ArticulatedScratch {
+  using Vector6d = Eigen::Matrix<double, 6, 1>;
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
   explicit ArticulatedScratch(const kane::System& system);
   std::vector<Vector6d> s;   // motion per unit u_r: (w_r; c_r x w_r)
   std::vector<Vector6d> V;   // the set's spatial velocity
@@ -49,8 +48,8 @@ struct ArticulatedScratch {
 // min D_r / max D_r over the speeds, 0 when some speed moves no mass or a D_r is not positive (or
 // NaN); the caller reads a ratio not above its singularity bound as a singular mass matrix, and
 // udot is then meaningless.
-double articulated_body_accelerations(const kane::System& system, const kane::KinematicsWorkspace& kin,
-                                      const double* u, const Eigen::Vector3d& g_N, const double* tau,
-                                      ArticulatedScratch& ws, Eigen::Ref<Eigen::VectorXd> udot);
+double articulated_body_accelerations(const kane::System& system, const kane::KinematicsWorkspace& kin, const double* u,
+                                      const Eigen::Vector3d& g_N, const double* tau, ArticulatedScratch& ws,
+                                      Eigen::Ref<Eigen::VectorXd> udot);
 
 }  // namespace kanedyn::dynamics

@@ -9,7 +9,9 @@
 // force T = Q, symmetric positive definite, and above DenseLU's fixed sizes it is solved by
 // Cholesky instead (linalg.hpp use_cholesky). L comes from the tape or from the recursion over a
 // hinge tree (Equations::inertia_forces()). An unconstrained hinge tree may instead take u' from
-// the articulated-body pass (Equations::accelerations()), which forms neither Q nor L.
+// the articulated-body pass (Equations::accelerations()), which forms neither Q nor L; where its
+// pivots come near singular (min D / max D <= 1e-8) the evaluation takes the factorization, whose
+// test and diagnosis decide.
 #pragma once
 
 #include "kanedyn/dynamics/articulated_body.hpp"
@@ -26,13 +28,13 @@ struct Mode {
 };
 
 // Scratch for one thread's evaluations. m = rows of the model's own constraints + active rows.
-// "(evaluate_rhs)" marks fields an evaluation fills; those marked "factorization" it leaves as they
-// were when the articulated-body pass gives u' (Accelerations::articulated_body, no row in force):
+// Fields marked "factorization" evaluate_rhs leaves as they were when the articulated-body pass
+// gives u' (Accelerations::articulated_body, no row in force, its pivots well away from singular);
 // a caller that needs Q then calls kane::assemble_mass_matrix(system, ws.kin).
 struct DynamicsWorkspace {
   explicit DynamicsWorkspace(const Equations& eq);
 
-  kane::KinematicsWorkspace kin;    // W, X, C, c, partials; Q          (evaluate_rhs: kinematics; Q: factorization)
+  kane::KinematicsWorkspace kin;    // W, X, C, c, partials; Q          (evaluate_rhs; Q: factorization)
   kane::State state;                // q, t, parameters of the evaluation (evaluate_rhs; parameters: caller)
   Eigen::VectorXd inputs;           // [q | t | parameters | u]          (evaluate_rhs, evaluate_roots)
   std::vector<double> slots;        // dynamics tape registers            (evaluate_rhs)
@@ -41,20 +43,20 @@ struct DynamicsWorkspace {
   Eigen::VectorXd event_out;        // event tape outputs                 (evaluate_roots)
 
   Mode mode;                                 // constraints in force               (set_mode)
-  kane::ConstraintPartition partition;       // dependent / independent speeds (set_mode)
+  kane::ConstraintPartition partition;       // dependent / independent speeds     (set_mode)
   Eigen::MatrixXd C_all;                     // m x nu: constraint rows in force   (evaluate_rhs)
   Eigen::VectorXd c_all, g_all;              // m: c and g = C' u + c'             (evaluate_rhs)
-  kane::PartitionScratch constraints;        // A (m x nu-m), LU of C_D        (evaluate_rhs)
-  RecursionScratch recursion;                // the hinge tree's pass (evaluate_rhs, InertiaForces::recursion)
-  ArticulatedScratch articulated;            // the articulated-body pass (evaluate_rhs, Accelerations::articulated_body)
-  Eigen::VectorXd F, L;                      // nu: generalized active forces, inertia remainder (evaluate_rhs, factorization)
-  Eigen::VectorXd F_gravity;                 // nu: gravity's part of F (evaluate_rhs, factorization, recursion only)
+  kane::PartitionScratch constraints;        // A (m x nu-m), LU of C_D            (evaluate_rhs)
+  RecursionScratch recursion;                // InertiaForces::recursion's pass    (evaluate_rhs, factorization)
+  ArticulatedScratch articulated;            // the articulated-body pass          (evaluate_rhs)
+  Eigen::VectorXd F, L;                      // nu: active forces, inertia remainder (evaluate_rhs, factorization)
+  Eigen::VectorXd F_gravity;                 // nu: gravity's part of F, recursion (evaluate_rhs, factorization)
   Eigen::VectorXd Fnet;                      // nu: F - L                          (evaluate_rhs, factorization)
   Eigen::MatrixXd T;                         // nu x nu: [A1; A2 Q]                (evaluate_rhs, factorization)
   Eigen::VectorXd rhs;                       // nu: [B' - A1' u; A2 (F - L)]       (evaluate_rhs, factorization)
-  DenseLU T_lu;                              // of T, fixed-size for nu <= 6    (evaluate_rhs)
-  DenseCholesky Q_llt;                       // of Q when T = Q and use_cholesky(nu) (evaluate_rhs)
-  Eigen::VectorXd top;                       // m: C_D^-1 g                        (evaluate_rhs)
+  DenseLU T_lu;                              // of T, fixed-size for nu <= 6       (evaluate_rhs, factorization)
+  DenseCholesky Q_llt;                       // of Q = T when use_cholesky(nu)     (evaluate_rhs, factorization)
+  Eigen::VectorXd top;                       // m: C_D^-1 g                        (evaluate_rhs, factorization)
   Eigen::VectorXd udot;                      // nu: u'                             (evaluate_rhs)
   Eigen::VectorXd ydot;                      // nq + nu: scratch derivative        (evaluate_roots, events, projection)
   Eigen::VectorXd residual, residual_D, mu;  // nu, m, m: Q u' - F + L, its dependent rows,
