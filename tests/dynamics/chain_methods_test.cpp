@@ -12,7 +12,6 @@
 
 #include <gtest/gtest.h>
 
-#include <optional>
 #include <string>
 
 namespace {
@@ -67,9 +66,10 @@ TEST(ChainMethods, ArticulatedBodyHandsOverToTheFactorizationWhileARowIsInForce)
                                   {dynamics::InertiaForces::recursion, dynamics::Accelerations::factorization});
   dynamics::DynamicsWorkspace ws(m.equations());
   const kane::State start = dynamics::initial_state(m.equations(), ws);
-  const auto duration = std::optional<double>(1.0);
-  const dynamics::Result by_pass = dynamics::simulate(m.equations(), start, {.duration = duration});
-  const dynamics::Result by_factorization = dynamics::simulate(factored.equations, start, {.duration = duration});
+  dynamics::Options one_second;
+  one_second.duration = 1.0;
+  const dynamics::Result by_pass = dynamics::simulate(m.equations(), start, one_second);
+  const dynamics::Result by_factorization = dynamics::simulate(factored.equations, start, one_second);
   ASSERT_EQ(by_pass.events.size(), 1u);
   EXPECT_EQ(by_pass.events[0].kind, "activate");
   EXPECT_NEAR(by_pass.events[0].time, 0.3, 1e-9);
