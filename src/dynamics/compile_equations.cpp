@@ -52,9 +52,9 @@ bool recursion_is_cheaper(const kane::System& s) {
 }
 
 // The articulated-body pass against assembling Q and factoring it, calibrated on the chain
-// (bench_dynamics BM_ChainRhsArticulated against BM_ChainRhsRecursion, CPU time; docs/performance.md):
-// the unrolled LU of DenseLU's fixed sizes is faster (N = 4: 521 against 640 ns), Cholesky above
-// them is slower (N = 16: 3.46 against 3.18 µs, N = 32: 12.0 against 8.1 µs).
+// (bench_dynamics, CPU time; docs/performance.md "Articulated-body accelerations"): the unrolled
+// LU of DenseLU's fixed sizes beats the pass (N = 4: factored 522 ns, pass 620 ns), they are even at
+// N = 8, and Cholesky above is slower (N = 16: 3.63 against 3.07 µs, N = 32: 12.2 against 7.9 µs).
 bool articulated_is_cheaper(const kane::System& s) { return use_cholesky(Eigen::Index(s.nu())); }
 
 }  // namespace

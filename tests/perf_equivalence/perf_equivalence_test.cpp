@@ -248,6 +248,9 @@ struct Case {
   dynamics::Accelerations accelerations = dynamics::Accelerations::factorization;  // the compiler's choice
 };
 
+// Test names and failure messages show the case's name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 std::vector<Case> cases() {
   const CompileOptions eq{.tangents = false, .equations = true};
   const std::string ex = std::string(KANEDYN_SOURCE_DIR) + "/examples/";
