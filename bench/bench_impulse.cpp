@@ -47,8 +47,12 @@ BENCHMARK(BM_FourbarSolve);
 // Baseline: the Note's solution written out by hand for this one mechanism.
 void BM_FourbarClosedFormBaseline(benchmark::State& bs) {
   double q1 = 0.2, q2 = -1.9331973485199516, q3 = -1.585164979324054;
-  benchmark::DoNotOptimize(q1);
   for (auto _ : bs) {
+    // The configuration may change between iterations, so that none of it is hoisted out of the loop
+    // (with the barrier outside it the loop measured 0.3 ns).
+    benchmark::DoNotOptimize(q1);
+    benchmark::DoNotOptimize(q2);
+    benchmark::DoNotOptimize(q3);
     const double c = std::cos(q1), s = std::sin(q1), d = q2 - c;
     const double X = d / std::sqrt(9 - d * d);
     const double k = (c - X * s) / (q2 - X * q3);
