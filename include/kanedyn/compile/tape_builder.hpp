@@ -9,6 +9,7 @@
 #include <ginac/ginac.h>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace kanedyn::compile {
@@ -38,6 +39,20 @@ class TapeBuilder {
 
   // A tape of `outputs`, in order.
   static Tape from(std::vector<GiNaC::symbol> inputs, const symbolic::Graph* graph, const Outputs& outputs);
+
+  // A built tape's program, for code generators (kanedyn codegen): slots [0, num_inputs) hold the
+  // inputs, [num_inputs, first_code_slot) constants (their values in initial_slots), and
+  // instruction k writes slot first_code_slot + k; output i is slot outputs[i].
+  struct Program {
+    std::size_t num_inputs;
+    std::span<const Instruction> code;
+    std::int32_t first_code_slot;
+    std::span<const double> initial_slots;
+    std::span<const std::int32_t> outputs;
+  };
+  static Program program(const Tape& tape) {
+    return {tape.num_inputs_, tape.code_, tape.first_code_slot_, tape.initial_slots_, tape.outputs_};
+  }
 
  private:
   std::int32_t compile(const GiNaC::ex& e);
