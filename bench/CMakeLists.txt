@@ -19,6 +19,17 @@ foreach(src ${KANEDYN_BENCH_SOURCES})
   target_compile_definitions(${name} PRIVATE KANEDYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
+# bench_impulse times `kanedyn codegen`'s four-bar against the library solve: the header is made
+# by the CLI at build time.
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/fourbar_impulse.hpp
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+                   COMMAND kanedyn_cli codegen ${CMAKE_SOURCE_DIR}/examples/fourbar.yaml --name gen_fourbar
+                           -o ${CMAKE_CURRENT_BINARY_DIR}/generated/fourbar_impulse.hpp
+                   DEPENDS kanedyn_cli ${CMAKE_SOURCE_DIR}/examples/fourbar.yaml
+                   COMMENT "kanedyn codegen examples/fourbar.yaml" VERBATIM)
+add_custom_target(bench_codegen_headers DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/generated/fourbar_impulse.hpp)
+add_dependencies(bench_impulse bench_codegen_headers)
+target_include_directories(bench_impulse PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 if(TARGET bench_mujoco)
   target_include_directories(bench_mujoco SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
   target_link_libraries(bench_mujoco PRIVATE ${MUJOCO_LIBRARY})

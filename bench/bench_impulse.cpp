@@ -7,6 +7,8 @@
 #include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/kanedyn.hpp"
 
+#include "fourbar_impulse.hpp"  // kanedyn codegen examples/fourbar.yaml, made at build time
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -81,6 +83,36 @@ void BM_FourbarNewQ1(benchmark::State& bs) {
   }
 }
 BENCHMARK(BM_FourbarNewQ1);
+
+// The same two through `kanedyn codegen`'s header: the tapes inlined as straight-line code, every
+// size a constant.
+void BM_FourbarSolveGenerated(benchmark::State& bs) {
+  Prepared p(io::load_model(kFourbar));
+  double u_after[4], impulse[1];
+  for (auto _ : bs) {
+    benchmark::DoNotOptimize(p.state.q.data());  // the state may change between iterations
+    const auto status = gen_fourbar::solve_impulse(p.state.q.data(), p.state.u.data(), p.state.t,
+                                                   p.state.parameters.data(), u_after, impulse);
+    benchmark::DoNotOptimize(status);
+    benchmark::DoNotOptimize(u_after);
+  }
+}
+BENCHMARK(BM_FourbarSolveGenerated);
+
+void BM_FourbarNewQ1Generated(benchmark::State& bs) {
+  Prepared p(io::load_model(kFourbar));
+  double u_after[4], impulse[1];
+  int k = 0;
+  for (auto _ : bs) {
+    p.state.q[0] = 0.2 + 1e-3 * (k++ & 7);
+    benchmark::DoNotOptimize(gen_fourbar::assemble(p.state.q.data(), p.state.t, p.state.parameters.data()));
+    const auto status = gen_fourbar::solve_impulse(p.state.q.data(), p.state.u.data(), p.state.t,
+                                                   p.state.parameters.data(), u_after, impulse);
+    benchmark::DoNotOptimize(status);
+    benchmark::DoNotOptimize(u_after);
+  }
+}
+BENCHMARK(BM_FourbarNewQ1Generated);
 
 void BM_ChainDerive(benchmark::State& bs) {
   const int n = static_cast<int>(bs.range(0));

@@ -38,6 +38,36 @@ foreach(dir ${KANEDYN_TEST_DIRS})
   endif()
 endforeach()
 
+# The headers of `kanedyn codegen` that tests/codegen (and the four-bar's in tests/noalloc)
+# compile, made by the CLI at build time.
+if(TARGET test_codegen)
+  set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  set(cli $<TARGET_FILE:kanedyn_cli>)
+  if(KANEDYN_SANITIZE)
+    set(cli ${CMAKE_COMMAND} -E env ${KANEDYN_TEST_ENVIRONMENT} $<TARGET_FILE:kanedyn_cli>)
+  endif()
+  set(headers "")
+  foreach(model examples/fourbar examples/slider_crank examples/double_pendulum_wall examples/rigid_body_ground
+                examples/sled_knife_edge examples/joint_lock tests/data/sensitivity_sled
+                tests/data/codegen_struck_body)
+    get_filename_component(name ${model} NAME)
+    add_custom_command(OUTPUT ${generated}/${name}_impulse.hpp
+                       COMMAND ${CMAKE_COMMAND} -E make_directory ${generated}
+                       COMMAND ${cli} codegen ${CMAKE_SOURCE_DIR}/${model}.yaml --name gen_${name}
+                               -o ${generated}/${name}_impulse.hpp
+                       DEPENDS kanedyn_cli ${CMAKE_SOURCE_DIR}/${model}.yaml
+                       COMMENT "kanedyn codegen ${model}.yaml" VERBATIM)
+    list(APPEND headers ${generated}/${name}_impulse.hpp)
+  endforeach()
+  add_custom_target(codegen_test_headers DEPENDS ${headers})
+  foreach(target test_codegen test_noalloc)
+    if(TARGET ${target})
+      add_dependencies(${target} codegen_test_headers)
+      target_include_directories(${target} PRIVATE ${generated})
+    endif()
+  endforeach()
+endif()
+
 # The installed package seen from outside: install into a fresh prefix, then build and run a tiny
 # consumer project (tests/install/consumer) that solves the four-bar through find_package(kanedyn).
 add_test(NAME install.consumer

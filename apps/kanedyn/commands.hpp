@@ -14,5 +14,6 @@ void add_sweep_command(CLI::App& app);
 void add_optimize_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_linearize_command(CLI::App& app);
+void add_codegen_command(CLI::App& app);
 
 }  // namespace kanedyn::app

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   kanedyn::app::add_optimize_command(app);
   kanedyn::app::add_simulate_command(app);
   kanedyn::app::add_linearize_command(app);
+  kanedyn::app::add_codegen_command(app);
   try {
     app.parse(argc, argv);
     std::cout.flush();  // a full device or a closed pipe fails only once the buffer is written

@@ -22,7 +22,7 @@ file(REMOVE_RECURSE ${WORK_DIR})
 run(${CMAKE_COMMAND} --install ${KANEDYN_BUILD_DIR} --prefix ${prefix})
 
 set(configure_args -S ${CONSUMER_DIR} -B ${WORK_DIR}/build -G ${GENERATOR} -DCMAKE_PREFIX_PATH=${prefix}
-    -DCMAKE_CXX_COMPILER=${CXX_COMPILER})
+    -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DFOURBAR_MODEL=${MODEL})
 if(CXX_LAUNCHER)
   list(APPEND configure_args -DCMAKE_CXX_COMPILER_LAUNCHER=${CXX_LAUNCHER})
 endif()
@@ -32,3 +32,4 @@ endif()
 run(${CMAKE_COMMAND} ${configure_args})
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/fourbar_consumer ${MODEL})
+run(${WORK_DIR}/build/fourbar_generated ${MODEL})

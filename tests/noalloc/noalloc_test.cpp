@@ -16,6 +16,8 @@
 #include "../support/chain_model.hpp"
 #include "../support/falling_chain.hpp"
 
+#include "fourbar_impulse.hpp"  // kanedyn codegen examples/fourbar.yaml, made at build time
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -76,6 +78,26 @@ INSTANTIATE_TEST_SUITE_P(Examples, NoAllocSolve,
                                            std::pair{"joint_lock.yaml", impulse::Method::nonminimal},
                                            std::pair{"sled_knife_edge.yaml", impulse::Method::nonminimal},
                                            std::pair{"sled_knife_edge.yaml", impulse::Method::minimal}));
+
+// The same through `kanedyn codegen`'s header (tests/CMakeLists.txt makes it): stack arrays only.
+TEST(NoAlloc, GeneratedFourbarNewCrankAngleAssembleAndSolve) {
+  const CompiledModel m = load(std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar.yaml");
+  kane::State state = file_state(m);
+  double u_after[4] = {}, impulse[1] = {};
+  int failures = 0;
+  const Counts c = count([&] {
+    for (int i = 1; i <= 20; ++i) {
+      state.q[0] = 0.2 + 1e-3 * i;
+      failures += gen_fourbar::assemble(state.q.data(), state.t, state.parameters.data()) != codegen::Status::ok;
+      failures += gen_fourbar::solve_impulse(state.q.data(), state.u.data(), state.t, state.parameters.data(), u_after,
+                                             impulse) != codegen::Status::ok;
+    }
+  });
+  EXPECT_EQ(c.news, 0);
+  EXPECT_EQ(c.mallocs, 0);
+  EXPECT_EQ(failures, 0);
+  EXPECT_GT(impulse[0], 0);  // the striker pushes P1 up
+}
 
 // A new crank angle of the four-bar (bench_impulse's BM_FourbarNewQ1): Newton for the solved
 // coordinates from the previous assembly, then the whole impulse solve.
