@@ -130,7 +130,6 @@ CompiledEquations EquationsCompiler::run(const kane::System& system, const kane:
   for (const auto& e : tape_L ? out.forces.F : out.forces.F_without_gravity) dyn.place(e);
   if (tape_L)
     for (const auto& e : out.forces.L) dyn.place(e);
-  dyn.place(out.forces.V);
   if (!tape_L)
     for (const auto& e : out.forces.g_N) dyn.place(e);
   for (std::size_t i = 0; i < der.C.size(); ++i) dyn.place(g_of(der.C[i], der.c[i]));
@@ -157,6 +156,9 @@ CompiledEquations EquationsCompiler::run(const kane::System& system, const kane:
     }
   }
   eq.tape_ = compile::TapeBuilder::from(inputs, &der.graph, dyn);
+  compile::Outputs energy;
+  energy.place(out.forces.V);
+  eq.energy_tape_ = compile::TapeBuilder::from(inputs, &der.graph, energy);
 
   compile::Outputs roots;
   for (const auto& e : spec.events) roots.place(e.when.value);

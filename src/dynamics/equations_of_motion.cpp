@@ -65,6 +65,8 @@ DynamicsWorkspace::DynamicsWorkspace(const Equations& eq)
       out(Eigen::VectorXd::Zero(idx(eq.tape().num_outputs()))),
       event_slots(eq.event_tape().make_slots()),
       event_out(Eigen::VectorXd::Zero(idx(eq.event_tape().num_outputs()))),
+      energy_slots(eq.energy_tape().make_slots()),
+      energy_out(Eigen::VectorXd::Zero(idx(eq.energy_tape().num_outputs()))),
       recursion(eq.system()),
       articulated(eq.system()),
       F(Eigen::VectorXd::Zero(idx(eq.nu()))),
@@ -210,8 +212,10 @@ void constraint_multipliers(const Equations& eq, DynamicsWorkspace& ws) {
   ws.constraints.lu.solve_transpose(ws.residual_D, ws.mu);
 }
 
-double energy(const Equations& eq, const DynamicsWorkspace& ws, const Eigen::VectorXd& u) {
-  return kane::kinetic_energy(eq.system(), ws.kin, u) + ws.out[idx(eq.V_offset())];
+double energy(const Equations& eq, DynamicsWorkspace& ws, const Eigen::VectorXd& u) {
+  eq.energy_tape().evaluate({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.energy_slots,
+                            {ws.energy_out.data(), static_cast<std::size_t>(ws.energy_out.size())});
+  return kane::kinetic_energy(eq.system(), ws.kin, u) + ws.energy_out[0];
 }
 
 }  // namespace kanedyn::dynamics

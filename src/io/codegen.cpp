@@ -17,13 +17,14 @@ namespace {
 using compile::Op;
 
 // Exact: a hexadecimal literal keeps every bit of the tape's constant.
+// Negative values (-0 too) in parentheses, so that an operator before them stays an operator.
 std::string literal(double v) {
   if (std::isnan(v)) return "std::numeric_limits<double>::quiet_NaN()";
   if (std::isinf(v))
-    return v > 0 ? "std::numeric_limits<double>::infinity()" : "-std::numeric_limits<double>::infinity()";
+    return v > 0 ? "std::numeric_limits<double>::infinity()" : "(-std::numeric_limits<double>::infinity())";
   char buf[64];
   std::snprintf(buf, sizeof buf, "%a", v);
-  return v < 0 ? std::string("(") + buf + ")" : buf;
+  return std::signbit(v) ? std::string("(") + buf + ")" : buf;
 }
 
 // One tape as `static void NAME(const double* in, double* out)`: one const local per instruction.
@@ -157,6 +158,26 @@ bool is_identifier(const std::string& s) {
                      [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
+// C++20's keywords and alternative tokens, and the namespaces the header itself uses.
+bool is_reserved(const std::string& s) {
+  static const char* const words[] = {
+      "alignas",     "alignof",   "and",        "and_eq",    "asm",      "auto",         "bitand",
+      "bitor",       "bool",      "break",      "case",      "catch",    "char",         "char8_t",
+      "char16_t",    "char32_t",  "class",      "compl",     "concept",  "const",        "consteval",
+      "constexpr",   "constinit", "const_cast", "continue",  "co_await", "co_return",    "co_yield",
+      "decltype",    "default",   "delete",     "do",        "double",   "dynamic_cast", "else",
+      "enum",        "explicit",  "export",     "extern",    "false",    "float",        "for",
+      "friend",      "goto",      "if",         "inline",    "int",      "long",         "mutable",
+      "namespace",   "new",       "noexcept",   "not",       "not_eq",   "nullptr",      "operator",
+      "or",          "or_eq",     "private",    "protected", "public",   "register",     "reinterpret_cast",
+      "requires",    "return",    "short",      "signed",    "sizeof",   "static",       "static_assert",
+      "static_cast", "struct",    "switch",     "template",  "this",     "thread_local", "throw",
+      "true",        "try",       "typedef",    "typeid",    "typename", "union",        "unsigned",
+      "using",       "virtual",   "void",       "volatile",  "wchar_t",  "while",        "xor",
+      "xor_eq",      "std",       "kanedyn",    "Eigen"};
+  return std::find(std::begin(words), std::end(words), s) != std::end(words);
+}
+
 }  // namespace
 
 std::string generate_impulse_header(const CompiledModel& model, const CodegenOptions& options) {
@@ -164,6 +185,10 @@ std::string generate_impulse_header(const CompiledModel& model, const CodegenOpt
     throw Error("--name '" + options.name +
                 "': the namespace of the generated code must be a C++ identifier "
                 "(letters, digits and _, not starting with a digit)");
+  if (is_reserved(options.name))
+    throw Error("--name '" + options.name +
+                "': the namespace of the generated code cannot be a C++ keyword or std, kanedyn or Eigen; give "
+                "another with --name");
   if (!model.has_impulse())
     throw Error(options.source +
                 ": the model has no impulse: section; codegen writes the impulse solve, so add one "

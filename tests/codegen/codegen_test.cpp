@@ -1,8 +1,10 @@
 // `kanedyn codegen`'s headers (made by the CLI at build time, tests/CMakeLists.txt) against the
 // library: the generated solve_impulse and assemble must give the library's exit speeds, impulses
-// and assembled coordinates on random states of models that cover every part of the generated
-// algorithm (closed loops, bodies with rotations, impacts, activated holonomic and nonholonomic
-// constraints, applied linear and angular impulses).
+// and assembled coordinates on random states of models that between them reach each term of the
+// generated algorithm (closed loops, bodies with rotations, one and two impacts, impact points and
+// constraints with explicit-time terms, the model's own constraints with activated ones, activated
+// holonomic and nonholonomic constraints, applied linear and angular impulses), and each failure
+// must be a Status where the library throws.
 #include "../support/run_cli.hpp"
 #include "kanedyn/kanedyn.hpp"
 
@@ -11,6 +13,8 @@
 #include "kanedyn/kane/constraints.hpp"
 #include "kanedyn/model/description.hpp"
 
+#include "codegen_fourbar_striker_stops_impulse.hpp"
+#include "codegen_rod_on_rising_platform_impulse.hpp"
 #include "codegen_struck_body_impulse.hpp"
 #include "double_pendulum_wall_impulse.hpp"
 #include "fourbar_impulse.hpp"
@@ -23,7 +27,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 
 namespace kanedyn {
@@ -108,6 +114,14 @@ TEST(Codegen, RigidBodyStrikingTheGroundMatchesTheLibrary) {
 TEST(Codegen, ActivatedNonholonomicConstraintMatchesTheLibrary) {
   check_model("examples/sled_knife_edge.yaml", {gen_sled_knife_edge::solve_impulse, nullptr});
 }
+TEST(Codegen, TwoImpactsOnAMovingPlatformWithADrivenConstraintMatchTheLibrary) {
+  check_model("tests/data/codegen_rod_on_rising_platform.yaml",
+              {gen_codegen_rod_on_rising_platform::solve_impulse, nullptr});
+}
+TEST(Codegen, OwnAndActivatedConstraintsTogetherMatchTheLibrary) {
+  check_model("tests/data/codegen_fourbar_striker_stops.yaml",
+              {gen_codegen_fourbar_striker_stops::solve_impulse, gen_codegen_fourbar_striker_stops::assemble});
+}
 TEST(Codegen, AppliedImpulsesMatchTheLibrary) {
   check_model("tests/data/sensitivity_sled.yaml", {gen_sensitivity_sled::solve_impulse, nullptr});
   check_model("tests/data/codegen_struck_body.yaml", {gen_codegen_struck_body::solve_impulse, nullptr});
@@ -141,6 +155,45 @@ TEST(Codegen, SingularMassMatrixIsAStatus) {
                "T is singular: the mass matrix vanishes along an admissible motion");
 }
 
+// With the rod upright both ends move alike along the normal: the library refuses the redundant
+// impacts, and the generated code says so.
+TEST(Codegen, RedundantImpactsAreAStatus) {
+  const CompiledModel m = kanedyn::load(path("tests/data/codegen_rod_on_rising_platform.yaml"));
+  kane::State st = kanedyn::file_state(m);
+  st.q[2] = std::acos(-1.0) / 2;
+  impulse::ImpulseWorkspace ws(m.system(), m.impulse());
+  EXPECT_THROW(impulse::solve(m.system(), ws, st, m.impulse()), Error);
+  std::vector<double> u_after(3), impulses(2);
+  EXPECT_EQ(gen_codegen_rod_on_rising_platform::solve_impulse(st.q.data(), st.u.data(), st.t, st.parameters.data(),
+                                                              u_after.data(), impulses.data()),
+            Status::redundant_impacts);
+}
+
+// A coupler too short to close the loop: the library's Newton throws, the generated one says so.
+TEST(Codegen, NoAssemblyIsAStatus) {
+  const CompiledModel m = kanedyn::load(path("examples/fourbar.yaml"));
+  kane::State st = kanedyn::file_state(m);
+  const auto& names = m.description().parameter_names;
+  st.parameters[std::find(names.begin(), names.end(), "L2") - names.begin()] = 0.1;
+  kane::KinematicsWorkspace kin(m.system());
+  kane::State library = st;
+  EXPECT_THROW(kane::solve_configuration(m.system(), kin, library, {1, 2}), Error);
+  std::vector<double> q(st.q.data(), st.q.data() + st.q.size());
+  EXPECT_EQ(gen_fourbar::assemble(q.data(), st.t, st.parameters.data()), Status::not_assembled);
+  for (std::size_t i = 0; i < q.size(); ++i) EXPECT_EQ(q[i], st.q[static_cast<Eigen::Index>(i)]);  // left as given
+}
+
+// A NaN speed gives no number that looks like a result.
+TEST(Codegen, NonFiniteInputIsAStatus) {
+  const CompiledModel m = kanedyn::load(path("examples/fourbar.yaml"));
+  kane::State st = kanedyn::file_state(m);
+  st.u[3] = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> u_after(4), impulses(1);
+  EXPECT_EQ(
+      gen_fourbar::solve_impulse(st.q.data(), st.u.data(), st.t, st.parameters.data(), u_after.data(), impulses.data()),
+      Status::not_finite);
+}
+
 TEST(Codegen, GeneratedNamesAndDefaultsFollowTheModel) {
   const CompiledModel m = kanedyn::load(path("examples/fourbar.yaml"));
   ASSERT_EQ(gen_fourbar::speed_names.size(), 4u);
@@ -164,6 +217,13 @@ TEST(CodegenCli, NameMustBeAnIdentifier) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("--name '4bar': the namespace of the generated code must be a C++ identifier"),
             std::string::npos)
+      << r.out;
+}
+
+TEST(CodegenCli, NameMustNotBeAKeyword) {
+  const auto r = run_cli("codegen " + path("examples/fourbar.yaml") + " --name new");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("--name 'new': the namespace of the generated code cannot be a C++ keyword"), std::string::npos)
       << r.out;
 }
 

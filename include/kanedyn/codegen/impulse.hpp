@@ -4,7 +4,10 @@
 // writes, with its tapes as straight-line functions). Every loop bound is a constant, so with the
 // tapes inlined the compiler unrolls the whole solve and folds the structural zeros of the partial
 // velocities away. Plain arrays and kanedyn's UnrolledLU (linalg.hpp): no allocation and no
-// exceptions; a failure is a Status, never a NaN result reported as one.
+// exceptions; a failure is a Status, and a result that is not finite is Status::not_finite.
+// Parameters are taken as given: the loader's checks of masses and inertias (positive, positive
+// definite) are the caller's here, and without them a singular or indefinite N^T Q N is reported
+// as singular_mass_matrix.
 #pragma once
 
 #include "kanedyn/linalg.hpp"
@@ -23,6 +26,7 @@ enum class Status {
   redundant_impacts,              // the impacts' normal relative speeds are not independent
   activated_constraint_violated,  // an activated holonomic constraint does not hold (|f| > 1e-9)
   not_assembled,                  // Newton did not solve the holonomic constraints
+  not_finite,                     // a result is not finite: an input or an expression at the state is not
 };
 
 inline const char* describe(Status s) {
@@ -40,6 +44,9 @@ inline const char* describe(Status s) {
       return "an activated holonomic constraint does not hold at the state";
     case Status::not_assembled:
       return "Newton could not solve the holonomic constraints from these guesses";
+    case Status::not_finite:
+      return "the result is not finite: a value of the state or a parameter, or an expression of the model at the "
+             "state, is not finite";
   }
   return "unknown status";
 }
@@ -165,6 +172,7 @@ KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, d
                                              double* u_after, double* impulses) {
   constexpr int nu = M::nu, m0 = M::num_constraints, m = M::num_dependent, k = M::num_impacts;
   constexpr int p = nu - m;
+  (void)impulses;  // unused when the model has no impact
   std::array<double, M::num_inputs> in{};
   load_inputs<M>(q, t, parameters, in);
   // Not zeroed: the tapes write every output.
@@ -358,8 +366,10 @@ KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, d
     for (int r = 0; r < nu; ++r)
       for (int j = 0; j < k; ++j) x[r] += TinvH[j * nu + r] * impulses[j];
   }
-  for (int r = 0; r < nu; ++r) u_after[r] = x[r];
-  return Status::ok;
+  bool finite = true;
+  for (int r = 0; r < nu; ++r) finite = finite && std::isfinite(x[r]), u_after[r] = x[r];
+  for (int c = 0; c < k; ++c) finite = finite && std::isfinite(impulses[c]);
+  return finite ? Status::ok : Status::not_finite;
 }
 
 // kane::solve_configuration: Newton with backtracking on max |f| for the coordinates M::solved,
@@ -382,8 +392,8 @@ KANEDYN_CODEGEN_FLATTEN Status assemble(double* q, double t, const double* param
       for (int i = 0; i < mh; ++i) {
         double scale = 1;
         for (int j = 0; j < nq; ++j) scale += std::abs(hol[mh + j * mh + i] * in[j]);
-        const double f = std::abs(hol[i]);
-        worst = std::isnan(f) ? INFINITY : std::max(worst, f / scale);
+        const double f = std::abs(hol[i]), v = f / scale;  // NaN (a NaN or inf/inf) counts as unsolved
+        worst = std::isnan(v) ? INFINITY : std::max(worst, v);
         max_f = std::isnan(f) ? INFINITY : std::max(max_f, f);
       }
       return std::array<double, 2>{worst, max_f};
@@ -396,8 +406,11 @@ KANEDYN_CODEGEN_FLATTEN Status assemble(double* q, double t, const double* param
         break;
       }
       std::array<double, mh * mh> F{};
+      bool finite = true;
       for (int c = 0; c < mh; ++c)
-        for (int i = 0; i < mh; ++i) F[c * mh + i] = hol[mh + M::solved[c] * mh + i];
+        for (int i = 0; i < mh; ++i)
+          F[c * mh + i] = hol[mh + M::solved[c] * mh + i], finite = finite && std::isfinite(F[c * mh + i]);
+      if (!finite) break;  // a constraint is undefined here (e.g. sqrt of a negative): not assembled
       UnrolledLU<mh> lu;
       factorize(lu, F.data());
       if (!(lu.pivot_ratio() > kSingularPivotRatio)) return Status::singular_constraints;

@@ -61,15 +61,19 @@ class Equations {
   InertiaForces inertia_forces() const { return inertia_forces_; }
   Accelerations accelerations() const { return accelerations_; }
 
-  // Dynamics tape outputs: F (nu) | L (nu, tape only) | V | g_N (3, recursion only) | g of the
+  // Dynamics tape outputs: F (nu) | L (nu, tape only) | g_N (3, recursion only) | g of the
   // model's own rows (m) | switchable rows. Under the recursion F leaves out gravity's part (the
   // recursion adds it from g_N, the gravitational acceleration in N components).
   const compile::Tape& tape() const { return tape_; }
   std::size_t F_offset() const { return 0; }
   std::size_t L_offset() const { return nu(); }  // meaningful for InertiaForces::tape only
-  std::size_t V_offset() const { return inertia_forces_ == InertiaForces::tape ? 2 * nu() : nu(); }
-  std::size_t gravity_offset() const { return V_offset() + 1; }  // meaningful for recursion only
-  std::size_t g_offset() const { return V_offset() + 1 + (inertia_forces_ == InertiaForces::recursion ? 3 : 0); }
+  std::size_t gravity_offset() const { return inertia_forces_ == InertiaForces::tape ? 2 * nu() : nu(); }
+  std::size_t g_offset() const { return gravity_offset() + (inertia_forces_ == InertiaForces::recursion ? 3 : 0); }
+
+  // Energy tape (the dynamics tape's inputs): V, the potential energy of gravity and springs. Apart
+  // from the dynamics tape because no right-hand side needs it: only samples and energy checks
+  // evaluate it (on a 16-link chain it was a quarter of the dynamics tape and half its sines).
+  const compile::Tape& energy_tape() const { return energy_tape_; }
   const std::vector<SwitchRow>& rows() const { return rows_; }
   bool has_loads() const { return has_loads_; }
 
@@ -89,7 +93,7 @@ class Equations {
   bool has_loads_ = false;
   InertiaForces inertia_forces_ = InertiaForces::tape;
   Accelerations accelerations_ = Accelerations::factorization;
-  compile::Tape tape_, event_tape_;
+  compile::Tape tape_, event_tape_, energy_tape_;
   std::shared_ptr<const compile::Tape> jump_tape_;
 };
 

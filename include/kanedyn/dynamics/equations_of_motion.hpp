@@ -34,13 +34,15 @@ struct Mode {
 struct DynamicsWorkspace {
   explicit DynamicsWorkspace(const Equations& eq);
 
-  kane::KinematicsWorkspace kin;    // W, X, C, c, partials; Q          (evaluate_rhs; Q: factorization)
-  kane::State state;                // q, t, parameters of the evaluation (evaluate_rhs; parameters: caller)
-  Eigen::VectorXd inputs;           // [q | t | parameters | u]          (evaluate_rhs, evaluate_roots)
-  std::vector<double> slots;        // dynamics tape registers            (evaluate_rhs)
-  Eigen::VectorXd out;              // dynamics tape outputs              (evaluate_rhs)
-  std::vector<double> event_slots;  // event tape registers               (evaluate_roots)
-  Eigen::VectorXd event_out;        // event tape outputs                 (evaluate_roots)
+  kane::KinematicsWorkspace kin;     // W, X, C, c, partials; Q          (evaluate_rhs; Q: factorization)
+  kane::State state;                 // q, t, parameters of the evaluation (evaluate_rhs; parameters: caller)
+  Eigen::VectorXd inputs;            // [q | t | parameters | u]          (evaluate_rhs, evaluate_roots)
+  std::vector<double> slots;         // dynamics tape registers            (evaluate_rhs)
+  Eigen::VectorXd out;               // dynamics tape outputs              (evaluate_rhs)
+  std::vector<double> event_slots;   // event tape registers               (evaluate_roots)
+  Eigen::VectorXd event_out;         // event tape outputs                 (evaluate_roots)
+  std::vector<double> energy_slots;  // energy tape registers              (energy)
+  Eigen::VectorXd energy_out;        // energy tape outputs: V             (energy)
 
   Mode mode;                                 // constraints in force               (set_mode)
   kane::ConstraintPartition partition;       // dependent / independent speeds     (set_mode)
@@ -74,7 +76,7 @@ void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const do
 // For a contact at rest, mu > 0 pushes the points apart and mu < 0 would pull.
 void constraint_multipliers(const Equations& eq, DynamicsWorkspace& ws);
 
-// Kinetic plus potential energy (gravity, springs) at the last evaluate_rhs.
-double energy(const Equations& eq, const DynamicsWorkspace& ws, const Eigen::VectorXd& u);
+// Kinetic plus potential energy (gravity, springs) at the state of the last evaluate_rhs.
+double energy(const Equations& eq, DynamicsWorkspace& ws, const Eigen::VectorXd& u);
 
 }  // namespace kanedyn::dynamics
