@@ -9,6 +9,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <set>
+#include <tuple>
+#include <unordered_set>
+#include <vector>
 
 namespace kanedyn::io {
 
@@ -90,11 +94,42 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   }
 }
 
+namespace {
+// A mapping that gives a key twice: yaml-cpp keeps both pairs and a reader that looks the key up
+// sees one of them, so the other would be dropped without a word. check_keys refuses this in the
+// sections with fixed keys (naming the section); this walk catches the mappings keyed by the
+// user's names (parameters, speeds, points, state values, ...). Each node once, by its position:
+// an alias repeats the node it names, and a document of nested aliases stays linear.
+void reject_duplicate_keys(const YAML::Node& root, const std::string& file) {
+  std::set<std::tuple<int, int, int>> visited;  // (line, column, node type)
+  std::vector<YAML::Node> todo{root};
+  while (!todo.empty()) {
+    const YAML::Node node = todo.back();
+    todo.pop_back();
+    const YAML::Mark m = node.Mark();
+    if (!visited.insert({m.line, m.column, static_cast<int>(node.Type())}).second) continue;
+    if (node.IsMap()) {
+      std::unordered_set<std::string> keys;
+      for (const auto& kv : node) {
+        if (kv.first.IsScalar() && !keys.insert(kv.first.Scalar()).second)
+          throw Error(location_of(kv.first, file), "key '" + kv.first.Scalar() +
+                                                       "' is given twice in one mapping (YAML would keep one of the "
+                                                       "two values and drop the other); remove or rename one");
+        todo.push_back(kv.second);
+      }
+    } else if (node.IsSequence()) {
+      for (const auto& item : node) todo.push_back(item);
+    }
+  }
+}
+}  // namespace
+
 void read_document(const std::string& text, const std::string& file,
                    const std::function<void(const YAML::Node& root)>& read) {
   const YAML::Node root = parse_yaml(text, file);
   try {
     read(root);
+    reject_duplicate_keys(root, file);
   } catch (const YAML::Exception& e) {
     throw Error(Location{file, e.mark.line + 1, e.mark.column + 1}, "unexpected YAML structure: " + e.msg);
   }

@@ -120,6 +120,13 @@ INSTANTIATE_TEST_SUITE_P(
         // Silently ignored input.
         Case{"simulate {D}dup_toplevel.yaml", "dup_toplevel" + kAt + "key 'coordinates' is given twice"},
         Case{"impulse {D}imp_dupkey.yaml", "imp_dupkey" + kAt + "key 'restitution' is given twice"},
+        // Keys given twice in the mappings keyed by the user's names (found by fuzz_model: the
+        // rigid body's state listed u5 twice and lost its u4 to it, exit status 0).
+        Case{"impulse {D}dup_state_speed.yaml", "dup_state_speed" + kAt + "key 'u4' is given twice in one mapping"},
+        Case{"impulse {D}dup_parameter.yaml", "dup_parameter" + kAt + "'m1' is already defined as a parameter"},
+        Case{"impulse {D}dup_point.yaml", "dup_point" + kAt + "key 'P2' is given twice in one mapping"},
+        Case{"impulse {D}fuzz_dup_state_speed_rigid_body.yaml",
+             "fuzz_dup_state_speed_rigid_body" + kAt + "key 'u5' is given twice in one mapping"},
         Case{"simulate {E}pendulum.yaml --csv /dev/full", "--csv: writing '/dev/full' failed \\(device full"},
         Case{"impulse {E}fourbar.yaml --set u2=1", "--set u2: 'u2' is a dependent speed .*set those instead"},
         Case{"equations {E}pendulum.yaml --set q1=1", "--set q1=1: equations prints the equations symbolically"},
