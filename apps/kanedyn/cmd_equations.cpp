@@ -4,6 +4,7 @@
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kanedyn.hpp"
 
+#include <unistd.h>
 #include <iostream>
 #include <memory>
 
@@ -28,7 +29,9 @@ void add_equations_command(CLI::App& app) {
                   ": equations prints the equations symbolically, in the names of the parameters and the state, so "
                   "a value has no effect here; use --set with impulse, simulate, sensitivity, sweep or optimize");
     const CompiledModel compiled = kanedyn::load(o->model, io::parse_overrides(o->sets));
-    io::print_equations(std::cout, compiled, o->latex ? io::EquationStyle::latex : io::EquationStyle::plain);
+    // Progress only on a terminal: a log or a pipe gets the equations alone.
+    io::print_equations(std::cout, compiled, o->latex ? io::EquationStyle::latex : io::EquationStyle::plain,
+                        isatty(STDERR_FILENO) ? &std::cerr : nullptr);
   });
 }
 

@@ -169,7 +169,8 @@ static void print_engine_quantities(std::ostream& os, const CompiledModel& compi
 }
 
 // Continuous motion: F from the loads, L of F* = -Q u' - L, and the nonminimal equations.
-static void print_dynamics(std::ostream& os, const CompiledModel& compiled, EquationStyle style) {
+static void print_dynamics(std::ostream& os, const CompiledModel& compiled, EquationStyle style,
+                           std::ostream* progress) {
   const kane::System& s = compiled.system();
   const auto& d = s.description();
   const bool tex = style == EquationStyle::latex;
@@ -197,17 +198,22 @@ static void print_dynamics(std::ostream& os, const CompiledModel& compiled, Equa
     os << "\n"
        << c << (is_F ? "Generalized active forces F_r" : "Inertia remainder L_r (F*_r = -(Q u')_r - L_r)") << "\n";
     if (tex) os << "\\begin{align*}\n";
-    for (std::size_t r = 0; r < s.nu(); ++r)
+    for (std::size_t r = 0; r < s.nu(); ++r) {
+      if (progress)
+        *progress << "\rkanedyn equations: simplifying " << (is_F ? "F" : "L") << " " << r + 1 << "/" << s.nu()
+                  << std::flush;
       os << "  " << (is_F ? "F" : "L") << (tex ? "_{" + std::to_string(r + 1) + "}" : "[" + d.speed_names[r] + "]")
          << eq << show((*part)[r]) << end;
+    }
     if (tex) os << "\\end{align*}\n";
   }
   if (!f.V.is_zero()) os << "\n" << c << "Potential energy (gravity, springs): V = " << show(f.V) << "\n";
 }
 
-void print_equations(std::ostream& os, const CompiledModel& compiled, EquationStyle style) {
+void print_equations(std::ostream& os, const CompiledModel& compiled, EquationStyle style, std::ostream* progress) {
   print_engine_quantities(os, compiled, style);
-  print_dynamics(os, compiled, style);
+  print_dynamics(os, compiled, style, progress);
+  if (progress) *progress << "\r\033[K" << std::flush;  // the progress line erased
 }
 
 }  // namespace kanedyn::io

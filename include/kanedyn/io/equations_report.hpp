@@ -10,7 +10,10 @@ namespace kanedyn::io {
 
 enum class EquationStyle { plain, latex };
 
-void print_equations(std::ostream& os, const CompiledModel& model, EquationStyle style);
+// progress (may be null): a line rewritten in place while the forces are simplified, which takes
+// seconds on a spatial body with a full inertia (kanedyn equations passes the terminal's stderr).
+void print_equations(std::ostream& os, const CompiledModel& model, EquationStyle style,
+                     std::ostream* progress = nullptr);
 
 // e with intermediates inlined, expanded, sin^2 folded into 1 - cos^2 and normalized: small
 // expressions become the textbook form; used only for printing.
