@@ -5,14 +5,20 @@
 
 #include "kanedyn/suggest.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace kanedyn::symbolic {
 namespace {
+
+// Powers nested deeper than this are refused (check_power_nesting; docs/reliability.md).
+constexpr int kMaxPowerNesting = 10;
 
 class Parser {
  public:
@@ -80,6 +86,41 @@ class Parser {
            "constant power is outside the double range (about 2^" + std::to_string(std::llround(log2_magnitude)) + ")");
   }
 
+  // GiNaC's sign tests recurse into both the base and the exponent of a power, so they take time
+  // exponential in the depth of nested powers: abs(3^3^...^3^q1) with 22 threes did not end (a
+  // fuzz_expression find). No mechanism needs more than a few levels; refuse more than
+  // kMaxPowerNesting where a power is made ('^', sqrt). The depth is counted over the expression's
+  // tree without recursion, each shared subtree (a definition used twice) once.
+  static int power_nesting(const GiNaC::ex& root) {
+    GiNaC::exhashmap<int> depth;
+    std::vector<std::pair<GiNaC::ex, bool>> todo{{root, false}};
+    while (!todo.empty()) {
+      auto& [e, children_done] = todo.back();
+      if (depth.count(e)) {
+        todo.pop_back();
+        continue;
+      }
+      if (!children_done) {
+        children_done = true;
+        const GiNaC::ex node = e;  // todo may reallocate below
+        for (std::size_t i = 0; i < node.nops(); ++i)
+          if (!depth.count(node.op(i))) todo.emplace_back(node.op(i), false);
+        continue;
+      }
+      int d = 0;
+      for (std::size_t i = 0; i < e.nops(); ++i) d = std::max(d, depth[e.op(i)]);
+      depth[e] = d + (GiNaC::is_a<GiNaC::power>(e) ? 1 : 0);
+      todo.pop_back();
+    }
+    return depth[root];
+  }
+  void check_power_nesting(std::size_t at, const GiNaC::ex& e) const {
+    if (power_nesting(e) > kMaxPowerNesting)
+      fail(at, "powers nested more than " + std::to_string(kMaxPowerNesting) +
+                   " deep (as in a^b^c^..., counting sqrt): GiNaC's sign tests on them take time exponential in "
+                   "the depth; write the expression with fewer nested powers");
+  }
+
   [[noreturn]] void fail(std::size_t at, const std::string& message) const {
     Location where = ctx_.where;
     if (where.line > 0) where.column = (where.column > 0 ? where.column : 1) + static_cast<int>(at);
@@ -138,6 +179,7 @@ class Parser {
             return GiNaC::pow(lhs, rhs);
         }
       });
+      if (op == '^') check_power_nesting(at, lhs);
     }
   }
 
@@ -240,6 +282,8 @@ class Parser {
     if (args.size() != want)
       fail(start, "function '" + fn + "' takes " + std::to_string(want) + " argument" + (want > 1 ? "s" : "") +
                       ", got " + std::to_string(args.size()));
+    // abs asks for the sign of its argument at once: the nesting is checked before it is made.
+    if (fn == "abs" || fn == "sqrt") check_power_nesting(start, fn == "abs" ? args[0] : GiNaC::sqrt(args[0]));
     return evaluate(start, ("'" + fn + "'").c_str(), [&] { return apply(fn, args); });
   }
 

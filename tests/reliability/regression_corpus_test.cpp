@@ -107,6 +107,10 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"optimize {E}fourbar.yaml --minimize \"u1/1-0^R-1^  u4\" --over q1=0:0.5",
              "--minimize.*0 to a power that is not a number"},
         Case{"simulate {D}zero_pow_symbol.yaml", "zero_pow_symbol" + kAt + "0 to a power that is not a number"},
+        // Found by fuzz_expression (the 60 s smoke): abs of a tower of powers, whose sign GiNaC tests
+        // in time exponential in the tower's height.
+        Case{"simulate {D}fuzz_timeout_abs_power_tower.yaml",
+             "fuzz_timeout_abs_power_tower" + kAt + "powers nested more than 10 deep"},
         // A position that overflows at the state was reported as a singular mass matrix.
         Case{"simulate {D}derivative_overflow.yaml", "error: at t = 0 the mass matrix is not finite \\(Q\\[u1, u1\\]"},
         Case{"equations {D}fuzz_internal_divzero.yaml",
