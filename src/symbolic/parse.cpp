@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <utility>
@@ -71,9 +72,23 @@ class Parser {
   // GiNaC throws for 0^0 and 0^-1 from inside the power it is building, and leaks it: refuse them first.
   // 0^x with x not a number is 0 where x > 0 and undefined elsewhere, and its derivative builds
   // 0^(x-1) and log(0), which GiNaC cannot: refuse it too (fuzz_options: `u1/1-0^R-1^  u4`).
+  // An integer while it fits one (llround beyond the long range is unspecified), else 3 digits.
+  static std::string exponent_text(double log2_magnitude) {
+    if (std::fabs(log2_magnitude) < 1e15) return std::to_string(std::llround(log2_magnitude));
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", log2_magnitude);
+    return buf;
+  }
+
+  // GiNaC also raises a product's numeric factor to a numeric power exactly, (c*x)^n = c^n * x^n
+  // (atan(1) is pi/4: atan(1)^3e71 threw inside CLN and leaked, a fuzz_options find): the same
+  // range test on c^n.
   void check_constant_power(std::size_t at, const GiNaC::ex& base, const GiNaC::ex& exponent) const {
     if (base.is_zero() && !GiNaC::is_a<GiNaC::numeric>(exponent))
       fail(at, "0 to a power that is not a number: 0^x is 0 where x > 0 and undefined elsewhere; write 0");
+    if (GiNaC::is_a<GiNaC::mul>(base) && GiNaC::is_a<GiNaC::numeric>(exponent))
+      for (std::size_t i = 0; i < base.nops(); ++i)
+        if (GiNaC::is_a<GiNaC::numeric>(base.op(i))) check_constant_power(at, base.op(i), exponent);
     if (!GiNaC::is_a<GiNaC::numeric>(base) || !GiNaC::is_a<GiNaC::numeric>(exponent)) return;
     const auto& b = GiNaC::ex_to<GiNaC::numeric>(base);
     const auto& x = GiNaC::ex_to<GiNaC::numeric>(exponent);
@@ -82,8 +97,7 @@ class Parser {
     if (!b.is_real() || !x.is_real() || b.is_zero()) return;
     const double log2_magnitude = x.to_double() * std::log2(std::fabs(b.to_double()));
     if (std::fabs(log2_magnitude) > DBL_MAX_EXP)
-      fail(at,
-           "constant power is outside the double range (about 2^" + std::to_string(std::llround(log2_magnitude)) + ")");
+      fail(at, "constant power is outside the double range (about 2^" + exponent_text(log2_magnitude) + ")");
   }
 
   // GiNaC's sign tests recurse into both the base and the exponent of a power, so they take time

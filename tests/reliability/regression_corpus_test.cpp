@@ -107,6 +107,11 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"optimize {E}fourbar.yaml --minimize \"u1/1-0^R-1^  u4\" --over q1=0:0.5",
              "--minimize.*0 to a power that is not a number"},
         Case{"simulate {D}zero_pow_symbol.yaml", "zero_pow_symbol" + kAt + "0 to a power that is not a number"},
+        // Found by fuzz_options (ASan's leak check, a campaign): atan(1) is pi/4, and GiNaC raised
+        // its 1/4 to the power exactly, threw inside CLN and leaked.
+        Case{"optimize {E}fourbar.yaml --minimize \"atan(1)^333333333333333333333333333333333333333333333\" "
+             "--over q1=0:0.5",
+             "--minimize.*constant power is outside the double range \\(about 2\\^-6.67e\\+44\\)"},
         // Found by fuzz_expression (the 60 s smoke): abs of a tower of powers, whose sign GiNaC tests
         // in time exponential in the tower's height.
         Case{"simulate {D}fuzz_timeout_abs_power_tower.yaml",
