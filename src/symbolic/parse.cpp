@@ -67,11 +67,6 @@ class Parser {
     }
   }
 
-  // An exact constant power is evaluated exactly by GiNaC: 2^2^2^2^2^2^2 would take minutes and
-  // gigabytes. Refuse any constant power beyond the double range, where it could not be used anyway.
-  // GiNaC throws for 0^0 and 0^-1 from inside the power it is building, and leaks it: refuse them first.
-  // 0^x with x not a number is 0 where x > 0 and undefined elsewhere, and its derivative builds
-  // 0^(x-1) and log(0), which GiNaC cannot: refuse it too (fuzz_options: `u1/1-0^R-1^  u4`).
   // An integer while it fits one (llround beyond the long range is unspecified), else 3 digits.
   static std::string exponent_text(double log2_magnitude) {
     if (std::fabs(log2_magnitude) < 1e15) return std::to_string(std::llround(log2_magnitude));
@@ -80,6 +75,11 @@ class Parser {
     return buf;
   }
 
+  // An exact constant power is evaluated exactly by GiNaC: 2^2^2^2^2^2^2 would take minutes and
+  // gigabytes. Refuse any constant power beyond the double range, where it could not be used anyway.
+  // GiNaC throws for 0^0 and 0^-1 from inside the power it is building, and leaks it: refuse them first.
+  // 0^x with x not a number is 0 where x > 0 and undefined elsewhere, and its derivative builds
+  // 0^(x-1) and log(0), which GiNaC cannot: refuse it too (fuzz_options: `u1/1-0^R-1^  u4`).
   // GiNaC also raises a product's numeric factor to a numeric power exactly, (c*x)^n = c^n * x^n
   // (atan(1) is pi/4: atan(1)^3e71 threw inside CLN and leaked, a fuzz_options find): the same
   // range test on c^n.
