@@ -3,7 +3,12 @@
 #include "kanedyn/kane/vec3.hpp"
 #include "kanedyn/symbolic/guard.hpp"
 
+#include <Eigen/Dense>
+
+#include <array>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace kanedyn::kane {
 namespace {
@@ -256,10 +261,15 @@ class Deriver {
     v.remainder = name(add(base_v.remainder, dr_t), "v" + pt.name);
   }
 
-  // The rate form of a motion variable: coefficients of q' and the remainder.
-  void motion_variable(const model::SpeedDefinition& s, std::vector<ex>& Y_row, ex& Z) {
+  // The field a motion variable measures (an angular velocity or a velocity, in rate form) and the
+  // frame of its axis components (-1: N).
+  struct MeasuredField {
     const LinearInSpeeds* field;
-    Mat3 R_NF = identity();
+    int frame;
+    bool operator==(const MeasuredField& o) const { return field == o.field && frame == o.frame; }
+  };
+  MeasuredField measured_field(const model::SpeedDefinition& s) const {
+    const LinearInSpeeds* field;
     if (s.type == model::SpeedDefinition::Type::angular_velocity) {
       int f = d_.frame_index(s.target);
       if (f < 0) f = d_.frame_index(d_.bodies[d_.body_index(s.target)].frame);
@@ -267,16 +277,73 @@ class Deriver {
     } else {
       field = &v_rate_[d_.point_index(s.target)];
     }
-    if (!s.frame.empty()) R_NF = out_.frames[d_.frame_index(s.frame)].R_NF;
-    // component along axis, components in F: axis . (R_NF^T v)
-    const Vec3 a{s.axis[0], s.axis[1], s.axis[2]};
+    return {field, s.frame.empty() ? -1 : d_.frame_index(s.frame)};
+  }
+
+  // The rate form of the field's component along axis (components in the field's frame):
+  // coefficients of q' and the remainder.
+  void rate_form_along(const MeasuredField& m, const std::array<ex, 3>& axis, std::vector<ex>& Y_row, ex& Z) {
+    const Mat3 R_NF = m.frame < 0 ? identity() : out_.frames[m.frame].R_NF;
     auto along = [&](const Vec3& v) {
       const Vec3 vF = mul_transpose(R_NF, v);
-      return a[0] * vF[0] + a[1] * vF[1] + a[2] * vF[2];
+      return axis[0] * vF[0] + axis[1] * vF[1] + axis[2] * vF[2];
     };
     Y_row.resize(rates_.size());
-    for (std::size_t j = 0; j < rates_.size(); ++j) Y_row[j] = along(field->partial[j]);
-    Z = along(field->remainder);
+    for (std::size_t j = 0; j < rates_.size(); ++j) Y_row[j] = along(m.field->partial[j]);
+    Z = along(m.field->remainder);
+  }
+
+  // Motion variables that give one field along three independent axes (u = A c, c the field's three
+  // components) are inverted through the components: Y = M Y', where Y' holds the components' rows
+  // (exact: no floating-point axis is spread through every entry of a symbolic inverse) and M is the
+  // constant mix A. Y^-1 = Y'^-1 M^-1 with M^-1 numeric. Three skewed axes of a rigid body took
+  // 1 s (over 20 s under the sanitizers) through the mixed rows; through the components, 0.04 s, as
+  // the coordinate axes do. Returns M^-1 and replaces those rows of Y by Y'.
+  std::vector<std::vector<ex>> unmix_motion_variables(GiNaC::matrix& Y) {
+    const std::size_t nu = d_.speeds.size(), nq = rates_.size();
+    std::vector<std::vector<ex>> M_inv(nu, std::vector<ex>(nu, 0));
+    for (std::size_t i = 0; i < nu; ++i) M_inv[i][i] = 1;
+    std::vector<bool> done(nu, false);
+    for (std::size_t i = 0; i < nu; ++i) {
+      const model::SpeedDefinition& s = d_.speed_definitions[i];
+      if (done[i] || s.type == model::SpeedDefinition::Type::expression) continue;
+      const MeasuredField field = measured_field(s);
+      std::vector<std::size_t> rows;
+      for (std::size_t k = i; k < nu; ++k)
+        if (d_.speed_definitions[k].type != model::SpeedDefinition::Type::expression &&
+            measured_field(d_.speed_definitions[k]) == field)
+          rows.push_back(k);
+      for (std::size_t k : rows) done[k] = true;
+      if (rows.size() != 3) continue;
+      Eigen::Matrix3d A;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) A(r, c) = d_.speed_definitions[rows[r]].axis[c];
+      // The axes are unit vectors, so |det A| is the volume they span: 1 for orthogonal axes, 0 for
+      // axes in one plane, which leave one component of the field undetermined.
+      if (std::abs(A.determinant()) < 1e-9) {
+        std::ostringstream det;
+        det << std::setprecision(3) << A.determinant();
+        throw Error(d_.speed_definitions[rows[2]].where,
+                    "the axes of speeds '" + d_.speed_names[rows[0]] + "', '" + d_.speed_names[rows[1]] + "' and '" +
+                        d_.speed_names[rows[2]] + "' lie in one plane (the determinant of the unit axes is " +
+                        det.str() + "), so they do not determine the coordinate rates; give three independent axes");
+      }
+      const Eigen::Matrix3d A_inv = A.inverse();
+      for (int r = 0; r < 3; ++r) {
+        std::array<ex, 3> component{0, 0, 0};
+        component[r] = 1;
+        std::vector<ex> row;
+        ex unused;
+        rate_form_along(field, component, row, unused);
+        for (std::size_t j = 0; j < nq; ++j) Y(rows[r], j) = row[j];
+        // A signed permutation (coordinate axes in another order) keeps W exact.
+        for (int c = 0; c < 3; ++c) {
+          const double v = A_inv(r, c);
+          M_inv[rows[r]][rows[c]] = std::abs(v) <= 1 && v == std::round(v) ? ex(static_cast<int>(v)) : ex(v);
+        }
+      }
+    }
+    return M_inv;
   }
 
   void kinematical_equations() {
@@ -325,43 +392,78 @@ class Deriver {
         }
         z = s.expr.value.subs(zero_rates);
       } else {
-        motion_variable(s, row, z);
+        rate_form_along(measured_field(s), {s.axis[0], s.axis[1], s.axis[2]}, row, z);
       }
       for (std::size_t j = 0; j < nq; ++j) Y(i, j) = row[j];
       Z(i, 0) = z;
     }
-    bool diagonal = true;
-    for (std::size_t i = 0; i < nu; ++i)
-      for (std::size_t j = 0; j < nq; ++j)
-        if (i != j && !Y(i, j).is_zero()) diagonal = false;
-    GiNaC::matrix Yinv(nq, nu);
-    if (diagonal) {
-      for (std::size_t i = 0; i < nq; ++i) {
-        if (Y(i, i).is_zero())
-          throw Error(
-              d_.speed_definitions[i].where,
-              "speed '" + d_.speed_names[i] + "' does not involve any coordinate rate; the speeds do not determine q'");
-        Yinv(i, i) = 1 / Y(i, i);
-      }
-    } else {
-      // Symbolic inverse on the inlined expressions (motion variables over composed rotations).
-      GiNaC::matrix Yi(nu, nq);
-      for (std::size_t i = 0; i < nu; ++i)
-        for (std::size_t j = 0; j < nq; ++j) Yi(i, j) = g_.inline_all(Y(i, j));
-      if (Yi.determinant().normal().is_zero())
-        throw Error(
-            Location{d_.file, d_.speed_definitions[0].where.line, 0},
-            "the speed definitions do not determine the coordinate rates (the matrix Y in u = Y q' + Z is singular)");
-      Yinv = Yi.inverse();
-    }
+    const std::vector<std::vector<ex>> M_inv = unmix_motion_variables(Y);
+    const GiNaC::matrix Y_inv = invert_by_blocks(Y);
     for (std::size_t i = 0; i < nq; ++i) {
       ex x = 0;
       for (std::size_t r = 0; r < nu; ++r) {
-        out_.W[i][r] = name(Yinv(i, r), "W");
-        x -= Yinv(i, r) * Z(r, 0);
+        ex w = 0;
+        for (std::size_t k = 0; k < nu; ++k)
+          if (!M_inv[k][r].is_zero()) w += Y_inv(i, k) * M_inv[k][r];
+        out_.W[i][r] = name(w, "W");
+        x -= w * Z(r, 0);
       }
       out_.X[i] = name(x, "X");
     }
+  }
+
+  // The inverse of Y (u = Y q' + Z), one block at a time: the rows and columns that share nonzero
+  // entries form independent blocks (a free body's translation and rotation; the speeds of
+  // separate bodies), and a symbolic inverse costs far more than the sum of its blocks' inverses.
+  GiNaC::matrix invert_by_blocks(const GiNaC::matrix& Y) {
+    const std::size_t n = Y.rows();
+    // Union-find over rows (0..n-1) and columns (n..2n-1), joined by nonzero entries.
+    std::vector<std::size_t> parent(2 * n);
+    for (std::size_t k = 0; k < 2 * n; ++k) parent[k] = k;
+    auto root = [&](std::size_t k) {
+      while (parent[k] != k) k = parent[k] = parent[parent[k]];
+      return k;
+    };
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        if (!Y(i, j).is_zero()) parent[root(i)] = root(n + j);
+    auto singular = [&](std::size_t row) {
+      return Error(d_.speed_definitions[row].where,
+                   "the speed definitions do not determine the coordinate rates (the matrix Y in u = Y q' + Z is "
+                   "singular; speed '" +
+                       d_.speed_names[row] + "' is among those that do not)");
+    };
+    for (std::size_t i = 0; i < n; ++i)
+      if (parent[i] == i)
+        throw Error(d_.speed_definitions[i].where, "speed '" + d_.speed_names[i] +
+                                                       "' does not involve any coordinate rate; the speeds do not "
+                                                       "determine q'");
+    GiNaC::matrix Y_inv(n, n);
+    std::vector<bool> done(n, false);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (done[i]) continue;
+      std::vector<std::size_t> rows, cols;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (root(k) == root(i)) rows.push_back(k);
+        if (root(n + k) == root(i)) cols.push_back(k);
+      }
+      for (std::size_t k : rows) done[k] = true;
+      if (rows.size() != cols.size()) throw singular(i);
+      const std::size_t m = rows.size();
+      if (m == 1) {  // a nonzero entry, by construction
+        Y_inv(cols[0], i) = 1 / Y(i, cols[0]);
+        continue;
+      }
+      // Symbolic inverse on the inlined expressions (motion variables over composed rotations).
+      GiNaC::matrix block(m, m);
+      for (std::size_t r = 0; r < m; ++r)
+        for (std::size_t c = 0; c < m; ++c) block(r, c) = g_.inline_all(Y(rows[r], cols[c]));
+      if (block.determinant().normal().is_zero()) throw singular(i);
+      const GiNaC::matrix block_inv = block.inverse();
+      for (std::size_t r = 0; r < m; ++r)
+        for (std::size_t c = 0; c < m; ++c) Y_inv(cols[r], rows[c]) = block_inv(r, c);
+    }
+    return Y_inv;
   }
 
   // Converts a rate-form field to speeds through q' = W u + X.
