@@ -1,6 +1,7 @@
 #include "kanedyn/symbolic/graph.hpp"
 
 #include "kanedyn/error.hpp"
+#include "kanedyn/symbolic/real.hpp"
 
 namespace kanedyn::symbolic {
 
@@ -49,12 +50,13 @@ struct DropConjugates : GiNaC::map_function {
 };
 }  // namespace
 
-GiNaC::ex real_derivative(const GiNaC::ex& e, const GiNaC::symbol& x) {
-  GiNaC::ex d = e.diff(x);
-  if (!d.has(GiNaC::conjugate_function(GiNaC::wild()).hold())) return d;
+GiNaC::ex without_conjugates(const GiNaC::ex& e) {
+  if (!e.has(GiNaC::conjugate_function(GiNaC::wild()).hold())) return e;
   DropConjugates drop;
-  return drop(d);
+  return drop(e);
 }
+
+GiNaC::ex real_derivative(const GiNaC::ex& e, const GiNaC::symbol& x) { return without_conjugates(e.diff(x)); }
 
 bool Graph::depends_on(const GiNaC::ex& e, const GiNaC::symbol& x) const { return base_symbols(e).count(x) > 0; }
 

@@ -4,6 +4,7 @@
 #include "kanedyn/symbolic/parse.hpp"
 
 #include "kanedyn/suggest.hpp"
+#include "kanedyn/symbolic/real.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -190,7 +191,7 @@ class Parser {
           case '/':
             return lhs / rhs;
           default:
-            return GiNaC::pow(lhs, rhs);
+            return without_conjugates(GiNaC::pow(lhs, rhs));  // abs(x)^2 = x conjugate(x) in GiNaC
         }
       });
       if (op == '^') check_power_nesting(at, lhs);
@@ -316,6 +317,17 @@ class Parser {
     if (fn == "exp") return GiNaC::exp(x);
     if (fn == "log") return GiNaC::log(x);
     if (fn == "sqrt") return GiNaC::sqrt(x);
+    return without_conjugates(real_abs(x));
+  }
+
+  // |x| for a real x. GiNaC's abs, made for complex symbols, takes the real part of a power's
+  // exponent and of exp's argument, and a real part expands (a + i b)^n for every integer power
+  // inside them: abs(222^2^m^21222) ran past the fuzzer's 20 s (a fuzz_expression find; 1.3 s in
+  // a release build for m^10000, growing as n^2.5). With real symbols those real parts are the
+  // expressions themselves: |b^e| = |b|^e (b^e real), |exp(a)| = exp(a).
+  static GiNaC::ex real_abs(const GiNaC::ex& x) {
+    if (GiNaC::is_exactly_a<GiNaC::power>(x)) return GiNaC::pow(real_abs(x.op(0)), x.op(1));
+    if (GiNaC::is_the_function<GiNaC::exp_SERIAL>(x)) return x;
     return GiNaC::abs(x);
   }
 };

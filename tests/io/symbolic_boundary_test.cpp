@@ -80,6 +80,26 @@ TEST(SymbolicBoundary, AbsoluteValuesDifferentiateAsRealFunctions) {
   }
 }
 
+// abs of a power or of exp is written for real quantities (|b^e| = |b|^e, |exp(a)| = exp(a)), as
+// GiNaC's would take real parts that expand every integer power inside (abs(222^2^m^21222) ran
+// past the fuzzer's 20 s), and abs(x)^2, which GiNaC writes x conjugate(x), is x^2: it was "no
+// compiled form for function conjugate". Each pair is one function, so one right-hand side, to a
+// few ulps of the O(1) accelerations.
+TEST(SymbolicBoundary, AbsoluteValuesOfPowersAreRealFunctions) {
+  const std::pair<const char*, const char*> same[] = {
+      {"l*abs(q1)^2", "l*q1^2"}, {"l*abs(q1^3)/q1^2", "l*abs(q1)"}, {"l*abs(exp(q1))", "l*exp(q1)"}};
+  for (const auto& [with_abs, without] : same) {
+    const CompiledModel a = loads(abs_model(with_abs), "a.yaml"), b = loads(abs_model(without), "b.yaml");
+    dynamics::DynamicsWorkspace wa(a.equations()), wb(b.equations());
+    for (const double q1 : {-0.5, 0.7}) {
+      double y[2] = {q1, 1.5}, ya[2] = {0, 0}, yb[2] = {0, 0};
+      dynamics::evaluate_rhs(a.equations(), wa, 0.0, y, ya);
+      dynamics::evaluate_rhs(b.equations(), wb, 0.0, y, yb);
+      EXPECT_NEAR(ya[1], yb[1], 1e-13) << with_abs << " at q1 = " << q1;
+    }
+  }
+}
+
 Error load_error(const std::string& text) {
   try {
     (void)loads(text, "model.yaml");

@@ -116,6 +116,9 @@ INSTANTIATE_TEST_SUITE_P(
         // in time exponential in the tower's height.
         Case{"simulate {D}fuzz_timeout_abs_power_tower.yaml",
              "fuzz_timeout_abs_power_tower" + kAt + "powers nested more than 10 deep"},
+        // abs took the real parts of the exponents inside it, expanding (a + i b)^21222.
+        Case{"simulate {D}fuzz_timeout_abs_real_part.yaml",
+             "fuzz_timeout_abs_real_part" + kAt + "unexpected '2' after a complete expression"},
         // A position that overflows at the state was reported as a singular mass matrix.
         Case{"simulate {D}derivative_overflow.yaml", "error: at t = 0 the mass matrix is not finite \\(Q\\[u1, u1\\]"},
         Case{"equations {D}fuzz_internal_divzero.yaml",
