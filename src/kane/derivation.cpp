@@ -328,6 +328,8 @@ class Deriver {
                         d_.speed_names[rows[2]] + "' lie in one plane (the determinant of the unit axes is " +
                         det.str() + "), so they do not determine the coordinate rates; give three independent axes");
       }
+      // Coordinate axes (a signed permutation) already give the components' rows.
+      if ((A.cwiseAbs().array() == 1).count() == 3) continue;
       const Eigen::Matrix3d A_inv = A.inverse();
       for (int r = 0; r < 3; ++r) {
         std::array<ex, 3> component{0, 0, 0};
@@ -336,11 +338,7 @@ class Deriver {
         ex unused;
         rate_form_along(field, component, row, unused);
         for (std::size_t j = 0; j < nq; ++j) Y(rows[r], j) = row[j];
-        // A signed permutation (coordinate axes in another order) keeps W exact.
-        for (int c = 0; c < 3; ++c) {
-          const double v = A_inv(r, c);
-          M_inv[rows[r]][rows[c]] = std::abs(v) <= 1 && v == std::round(v) ? ex(static_cast<int>(v)) : ex(v);
-        }
+        for (int c = 0; c < 3; ++c) M_inv[rows[r]][rows[c]] = A_inv(r, c);
       }
     }
     return M_inv;
@@ -398,7 +396,7 @@ class Deriver {
       Z(i, 0) = z;
     }
     const std::vector<std::vector<ex>> M_inv = unmix_motion_variables(Y);
-    const GiNaC::matrix Y_inv = invert_by_blocks(Y);
+    const GiNaC::matrix Y_inv = inverse(Y);
     for (std::size_t i = 0; i < nq; ++i) {
       ex x = 0;
       for (std::size_t r = 0; r < nu; ++r) {
@@ -412,58 +410,38 @@ class Deriver {
     }
   }
 
-  // The inverse of Y (u = Y q' + Z), one block at a time: the rows and columns that share nonzero
-  // entries form independent blocks (a free body's translation and rotation; the speeds of
-  // separate bodies), and a symbolic inverse costs far more than the sum of its blocks' inverses.
-  GiNaC::matrix invert_by_blocks(const GiNaC::matrix& Y) {
+  // The inverse of Y (u = Y q' + Z): by entries when Y is diagonal, else symbolically. (Inverting
+  // Y's independent blocks one at a time made no difference to the derivation, but the later
+  // normal() of `kanedyn equations` on the rigid-body example took 70 s instead of 12 s.)
+  GiNaC::matrix inverse(const GiNaC::matrix& Y) {
     const std::size_t n = Y.rows();
-    // Union-find over rows (0..n-1) and columns (n..2n-1), joined by nonzero entries.
-    std::vector<std::size_t> parent(2 * n);
-    for (std::size_t k = 0; k < 2 * n; ++k) parent[k] = k;
-    auto root = [&](std::size_t k) {
-      while (parent[k] != k) k = parent[k] = parent[parent[k]];
-      return k;
-    };
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = 0; j < n; ++j)
-        if (!Y(i, j).is_zero()) parent[root(i)] = root(n + j);
-    auto singular = [&](std::size_t row) {
-      return Error(d_.speed_definitions[row].where,
-                   "the speed definitions do not determine the coordinate rates (the matrix Y in u = Y q' + Z is "
-                   "singular; speed '" +
-                       d_.speed_names[row] + "' is among those that do not)");
-    };
-    for (std::size_t i = 0; i < n; ++i)
-      if (parent[i] == i)
+    bool diagonal = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      bool any = false;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (Y(i, j).is_zero()) continue;
+        any = true;
+        if (i != j) diagonal = false;
+      }
+      if (!any)
         throw Error(d_.speed_definitions[i].where, "speed '" + d_.speed_names[i] +
                                                        "' does not involve any coordinate rate; the speeds do not "
                                                        "determine q'");
-    GiNaC::matrix Y_inv(n, n);
-    std::vector<bool> done(n, false);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (done[i]) continue;
-      std::vector<std::size_t> rows, cols;
-      for (std::size_t k = 0; k < n; ++k) {
-        if (root(k) == root(i)) rows.push_back(k);
-        if (root(n + k) == root(i)) cols.push_back(k);
-      }
-      for (std::size_t k : rows) done[k] = true;
-      if (rows.size() != cols.size()) throw singular(i);
-      const std::size_t m = rows.size();
-      if (m == 1) {  // a nonzero entry, by construction
-        Y_inv(cols[0], i) = 1 / Y(i, cols[0]);
-        continue;
-      }
-      // Symbolic inverse on the inlined expressions (motion variables over composed rotations).
-      GiNaC::matrix block(m, m);
-      for (std::size_t r = 0; r < m; ++r)
-        for (std::size_t c = 0; c < m; ++c) block(r, c) = g_.inline_all(Y(rows[r], cols[c]));
-      if (block.determinant().normal().is_zero()) throw singular(i);
-      const GiNaC::matrix block_inv = block.inverse();
-      for (std::size_t r = 0; r < m; ++r)
-        for (std::size_t c = 0; c < m; ++c) Y_inv(cols[r], rows[c]) = block_inv(r, c);
     }
-    return Y_inv;
+    GiNaC::matrix Y_inv(n, n);
+    if (diagonal) {
+      for (std::size_t i = 0; i < n; ++i) Y_inv(i, i) = 1 / Y(i, i);
+      return Y_inv;
+    }
+    // Symbolic inverse on the inlined expressions (motion variables over composed rotations).
+    GiNaC::matrix Yi(n, n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) Yi(i, j) = g_.inline_all(Y(i, j));
+    if (Yi.determinant().normal().is_zero())
+      throw Error(
+          Location{d_.file, d_.speed_definitions[0].where.line, 0},
+          "the speed definitions do not determine the coordinate rates (the matrix Y in u = Y q' + Z is singular)");
+    return Yi.inverse();
   }
 
   // Converts a rate-form field to speeds through q' = W u + X.
