@@ -80,10 +80,15 @@ std::array<double, 3> ModelReader::unit_axis(const YAML::Node& node, const std::
   if (!node || !node.IsSequence() || node.size() != 3)
     throw Error(at(node), what + " must be a list of 3 numbers [x, y, z]");
   std::array<double, 3> a{};
-  double n2 = 0;
-  for (std::size_t i = 0; i < 3; ++i) n2 += (a[i] = read_number(node[i], what, file_)) * a[i];
-  if (n2 < 1e-24) throw Error(at(node), what + " must not be the zero vector");
-  for (double& c : a) c /= std::sqrt(n2);
+  for (std::size_t i = 0; i < 3; ++i) a[i] = read_number(node[i], what, file_);
+  // Scaled by the largest component first: the squared norm of [1e200, 1e200, 0] overflows, and
+  // dividing by it made the axis zero.
+  const double largest = std::max({std::fabs(a[0]), std::fabs(a[1]), std::fabs(a[2])});
+  const double norm = largest * std::sqrt(largest > 0 ? std::pow(a[0] / largest, 2) + std::pow(a[1] / largest, 2) +
+                                                            std::pow(a[2] / largest, 2)
+                                                      : 0.0);
+  if (!(norm >= 1e-12)) throw Error(at(node), what + " must not be the zero vector");
+  for (double& c : a) c /= norm;
   return a;
 }
 

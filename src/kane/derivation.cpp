@@ -262,7 +262,7 @@ class Deriver {
   }
 
   // The field a motion variable measures (an angular velocity or a velocity, in rate form) and the
-  // frame of its axis components (-1: N).
+  // frame of its axis components (no frame given: N, frame 0, so that `frame: N` is the same key).
   struct MeasuredField {
     const LinearInSpeeds* field;
     int frame;
@@ -277,13 +277,13 @@ class Deriver {
     } else {
       field = &v_rate_[d_.point_index(s.target)];
     }
-    return {field, s.frame.empty() ? -1 : d_.frame_index(s.frame)};
+    return {field, s.frame.empty() ? 0 : d_.frame_index(s.frame)};
   }
 
   // The rate form of the field's component along axis (components in the field's frame):
   // coefficients of q' and the remainder.
   void rate_form_along(const MeasuredField& m, const std::array<ex, 3>& axis, std::vector<ex>& Y_row, ex& Z) {
-    const Mat3 R_NF = m.frame < 0 ? identity() : out_.frames[m.frame].R_NF;
+    const Mat3& R_NF = out_.frames[m.frame].R_NF;
     auto along = [&](const Vec3& v) {
       const Vec3 vF = mul_transpose(R_NF, v);
       return axis[0] * vF[0] + axis[1] * vF[1] + axis[2] * vF[2];
@@ -395,6 +395,15 @@ class Deriver {
       for (std::size_t j = 0; j < nq; ++j) Y(i, j) = row[j];
       Z(i, 0) = z;
     }
+    for (std::size_t i = 0; i < nu; ++i) {
+      bool any = false;
+      for (std::size_t j = 0; j < nq; ++j) any = any || !Y(i, j).is_zero();
+      if (!any)
+        throw Error(d_.speed_definitions[i].where,
+                    "speed '" + d_.speed_names[i] +
+                        "' does not involve any coordinate rate, so the speeds do not determine q'; define it "
+                        "with the rate of a coordinate (as u = q') or as a motion variable of a moving frame or point");
+    }
     const std::vector<std::vector<ex>> M_inv = unmix_motion_variables(Y);
     const GiNaC::matrix Y_inv = inverse(Y);
     for (std::size_t i = 0; i < nq; ++i) {
@@ -415,32 +424,27 @@ class Deriver {
   // normal() of `kanedyn equations` on the rigid-body example took 70 s instead of 12 s.)
   GiNaC::matrix inverse(const GiNaC::matrix& Y) {
     const std::size_t n = Y.rows();
+    const Location speeds{d_.file, d_.speed_definitions[0].where.line, 0};
+    const std::string singular =
+        "the speed definitions do not determine the coordinate rates (the matrix Y in u = Y q' + Z is singular): "
+        "check that no speed is a combination of the others";
     bool diagonal = true;
-    for (std::size_t i = 0; i < n; ++i) {
-      bool any = false;
-      for (std::size_t j = 0; j < n; ++j) {
-        if (Y(i, j).is_zero()) continue;
-        any = true;
-        if (i != j) diagonal = false;
-      }
-      if (!any)
-        throw Error(d_.speed_definitions[i].where, "speed '" + d_.speed_names[i] +
-                                                       "' does not involve any coordinate rate; the speeds do not "
-                                                       "determine q'");
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        if (i != j && !Y(i, j).is_zero()) diagonal = false;
     GiNaC::matrix Y_inv(n, n);
     if (diagonal) {
-      for (std::size_t i = 0; i < n; ++i) Y_inv(i, i) = 1 / Y(i, i);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (Y(i, i).is_zero()) throw Error(speeds, singular);
+        Y_inv(i, i) = 1 / Y(i, i);
+      }
       return Y_inv;
     }
     // Symbolic inverse on the inlined expressions (motion variables over composed rotations).
     GiNaC::matrix Yi(n, n);
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < n; ++j) Yi(i, j) = g_.inline_all(Y(i, j));
-    if (Yi.determinant().normal().is_zero())
-      throw Error(
-          Location{d_.file, d_.speed_definitions[0].where.line, 0},
-          "the speed definitions do not determine the coordinate rates (the matrix Y in u = Y q' + Z is singular)");
+    if (Yi.determinant().normal().is_zero()) throw Error(speeds, singular);
     return Yi.inverse();
   }
 

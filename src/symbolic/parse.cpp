@@ -35,7 +35,9 @@ class Parser {
     GiNaC::ex e = expression(0);
     skip();
     if (pos_ < s_.size()) fail(pos_, std::string("unexpected '") + s_[pos_] + "' after a complete expression");
-    return e;
+    // GiNaC writes abs(x)^2, and abs(x)*abs(x), as x conjugate(x): real here, and conjugate has no
+    // compiled form.
+    return evaluate(0, "the expression", [&] { return without_conjugates(e); });
   }
 
  private:
@@ -191,7 +193,7 @@ class Parser {
           case '/':
             return lhs / rhs;
           default:
-            return without_conjugates(GiNaC::pow(lhs, rhs));  // abs(x)^2 = x conjugate(x) in GiNaC
+            return GiNaC::pow(lhs, rhs);
         }
       });
       if (op == '^') check_power_nesting(at, lhs);
@@ -317,7 +319,7 @@ class Parser {
     if (fn == "exp") return GiNaC::exp(x);
     if (fn == "log") return GiNaC::log(x);
     if (fn == "sqrt") return GiNaC::sqrt(x);
-    return without_conjugates(real_abs(x));
+    return real_abs(x);
   }
 
   // |x| for a real x. GiNaC's abs, made for complex symbols, takes the real part of a power's

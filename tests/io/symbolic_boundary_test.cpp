@@ -81,13 +81,17 @@ TEST(SymbolicBoundary, AbsoluteValuesDifferentiateAsRealFunctions) {
 }
 
 // abs of a power or of exp is written for real quantities (|b^e| = |b|^e, |exp(a)| = exp(a)), as
-// GiNaC's would take real parts that expand every integer power inside (abs(222^2^m^21222) ran
-// past the fuzzer's 20 s), and abs(x)^2, which GiNaC writes x conjugate(x), is x^2: it was "no
-// compiled form for function conjugate". Each pair is one function, so one right-hand side, to a
-// few ulps of the O(1) accelerations.
+// GiNaC's takes real parts of the exponent, which expand every integer power inside
+// (abs(222^2^m^21222) ran past the fuzzer's 20 s) and have no compiled form (abs(2^q1) was
+// 2^real_part(q1)); and abs(x)^2 or abs(x)*abs(x), which GiNaC writes x conjugate(x), is x^2 (it
+// was "no compiled form for function conjugate"). Each pair is one function, so one right-hand
+// side, to a few ulps of the O(1) accelerations.
 TEST(SymbolicBoundary, AbsoluteValuesOfPowersAreRealFunctions) {
-  const std::pair<const char*, const char*> same[] = {
-      {"l*abs(q1)^2", "l*q1^2"}, {"l*abs(q1^3)/q1^2", "l*abs(q1)"}, {"l*abs(exp(q1))", "l*exp(q1)"}};
+  const std::pair<const char*, const char*> same[] = {{"l*abs(q1)^2", "l*q1^2"},
+                                                      {"l*abs(q1)*abs(q1)", "l*q1^2"},
+                                                      {"l*abs(2^q1)", "l*2^q1"},
+                                                      {"l*abs((-2)^(2*q1))", "l*4^q1"},
+                                                      {"l*abs(exp(q1))", "l*exp(q1)"}};
   for (const auto& [with_abs, without] : same) {
     const CompiledModel a = loads(abs_model(with_abs), "a.yaml"), b = loads(abs_model(without), "b.yaml");
     dynamics::DynamicsWorkspace wa(a.equations()), wb(b.equations());

@@ -59,6 +59,16 @@ kane::State with_speeds(const mech::Solved& s, const Eigen::VectorXd& u) {
   return st;
 }
 
+void expect_error(const std::string& text, const std::string& message, int line) {
+  try {
+    (void)compile_model(io::load_model_from_string(text, "m.yaml"));
+    ADD_FAILURE() << "no error; expected: " << message;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    EXPECT_EQ(e.where().line, line) << e.what();
+  }
+}
+
 TEST(SkewedMotionVariables, TheSpeedsMeasureTheAngularVelocityAlongTheirAxes) {
   // The definitions themselves: u_i = a_i . w_NB_B for every speed vector. W = Y^-1 comes from a
   // 3x3 inverse and trigonometric terms of order 1, so round-off is ~1e-15; 1e-12 leaves margin.
@@ -110,14 +120,27 @@ TEST(SkewedMotionVariables, TwoSkewedAxesAndOneInAnotherFrame) {
   EXPECT_NEAR((R_NB * w)[2], 0.5, 1e-12);
 }
 
-void expect_error(const std::string& text, const std::string& message, int line) {
-  try {
-    (void)compile_model(io::load_model_from_string(text, "m.yaml"));
-    ADD_FAILURE() << "no error; expected: " << message;
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-    EXPECT_EQ(e.where().line, line) << e.what();
-  }
+TEST(SkewedMotionVariables, VelocitiesAlongSkewedAxesInNWithAndWithoutTheFrameNamed) {
+  // The same unmixing for a point's velocity: G's velocity along three skewed axes of N, one of
+  // them with `frame: N` written out (the same field and frame as none given). The definitions
+  // hold: u_i = a_i . v_G, to round-off of a 3x3 numeric inverse (1e-12).
+  std::string text = rigid_body(kSkewed4, kSkewed5, kSkewed6);
+  text = mech::variant(text, {{"  u1: x'\n  u2: y'\n  u3: z'\n",
+                               "  u1: {velocity: G, axis: [1, 5, 0]}\n  u2: {velocity: G, frame: N, axis: [0, 1, 10]}\n"
+                               "  u3: {velocity: G, axis: [5, 0, 1]}\n"}});
+  const mech::Solved s(io::load_model_from_string(text, "velocities.yaml"));
+  Eigen::VectorXd u(6);
+  u << 0.4, -1.1, 0.9, 1.0, -2.0, 0.5;
+  EXPECT_LT((skewed_axes() * s.velocity("G", u) - u.head<3>()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((skewed_axes() * w_NB_B(s, u) - u.tail<3>()).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(SkewedMotionVariables, NearlyCoplanarAxesOfOneFieldAreAnError) {
+  // Axes 1e-12 out of one plane: det A ~ 1e-12. Inverting them would give W of order 1e12.
+  expect_error(
+      rigid_body("{angular_velocity: B, frame: B, axis: [1, 0, 0]}", "{angular_velocity: B, frame: B, axis: [0, 1, 0]}",
+                 "{angular_velocity: B, frame: B, axis: [1, 1, 1e-12]}"),
+      "lie in one plane", 11);
 }
 
 TEST(SkewedMotionVariables, AxesInOnePlaneAreAnErrorAtTheThirdSpeed) {
@@ -133,8 +156,9 @@ std::string planar(const std::string& u1, const std::string& u2) {
          "particles:\n  P: {mass: 1}\n";
 }
 
-TEST(SpeedDefinitions, DependentSpeedsAreAnErrorAtTheirSpeed) {
-  expect_error(planar("x' + y'", "2*x' + 2*y'"), "the speed definitions do not determine the coordinate rates", 4);
+TEST(SpeedDefinitions, DependentSpeedsAreAnErrorAtTheSpeeds) {
+  // Which speeds depend on which is not named (Y is symbolic): the error is at the first speed.
+  expect_error(planar("x' + y'", "2*x' + 2*y'"), "check that no speed is a combination of the others", 4);
 }
 
 TEST(SpeedDefinitions, ASpeedWithoutRatesIsAnErrorAtItsLine) {
