@@ -1,10 +1,8 @@
 #include "kanedyn/symbolic/graph.hpp"
 
 #include "kanedyn/error.hpp"
+#include "kanedyn/symbolic/dag.hpp"
 #include "kanedyn/symbolic/real.hpp"
-
-#include <utility>
-#include <vector>
 
 namespace kanedyn::symbolic {
 
@@ -45,42 +43,21 @@ GiNaC::ex Graph::name(const GiNaC::ex& e, const std::string& hint) {
 }
 
 GiNaC::ex without_conjugates(const GiNaC::ex& root) {
-  // Post-order over the expression's DAG with each shared subexpression visited once: a tree walk
-  // (GiNaC's has() or map()) is exponential in the depth of definitions used twice each.
-  GiNaC::exhashmap<GiNaC::ex> done;
-  std::vector<std::pair<GiNaC::ex, bool>> todo{{root, false}};
-  while (!todo.empty()) {
-    auto& [e, children_done] = todo.back();
-    if (done.count(e)) {
-      todo.pop_back();
-      continue;
-    }
-    const GiNaC::ex node = e;  // todo may reallocate below
-    if (!children_done) {
-      children_done = true;
-      for (std::size_t i = 0; i < node.nops(); ++i)
-        if (!done.count(node.op(i))) todo.emplace_back(node.op(i), false);
-      continue;
-    }
-    todo.pop_back();
-    if (GiNaC::is_the_function<GiNaC::conjugate_function_SERIAL>(node)) {
-      done.emplace(node, done.at(node.op(0)));
-      continue;
-    }
-    bool changed = false;
-    for (std::size_t i = 0; i < node.nops() && !changed; ++i) changed = !done.at(node.op(i)).is_equal(node.op(i));
-    if (!changed) {
-      done.emplace(node, node);
-      continue;
-    }
-    struct Replaced : GiNaC::map_function {
-      const GiNaC::exhashmap<GiNaC::ex>& by;
-      explicit Replaced(const GiNaC::exhashmap<GiNaC::ex>& b) : by(b) {}
-      GiNaC::ex operator()(const GiNaC::ex& child) override { return by.at(child); }
-    } replaced(done);
-    done.emplace(node, node.map(replaced));
-  }
-  return done.at(root);
+  using Done = GiNaC::exhashmap<GiNaC::ex>;
+  struct Replaced : GiNaC::map_function {
+    const Done& by;
+    explicit Replaced(const Done& b) : by(b) {}
+    GiNaC::ex operator()(const GiNaC::ex& operand) override { return by.at(operand); }
+  };
+  return fold_dag<GiNaC::ex>(root, [](const GiNaC::ex& e, const Done& done) -> GiNaC::ex {
+    if (GiNaC::is_the_function<GiNaC::conjugate_function_SERIAL>(e)) return done.at(e.op(0));
+    for (std::size_t i = 0; i < e.nops(); ++i)
+      if (!done.at(e.op(i)).is_equal(e.op(i))) {
+        Replaced replaced(done);
+        return e.map(replaced);
+      }
+    return e;
+  });
 }
 
 GiNaC::ex real_derivative(const GiNaC::ex& e, const GiNaC::symbol& x) { return without_conjugates(e.diff(x)); }

@@ -4,6 +4,7 @@
 #include "kanedyn/symbolic/parse.hpp"
 
 #include "kanedyn/suggest.hpp"
+#include "kanedyn/symbolic/dag.hpp"
 #include "kanedyn/symbolic/real.hpp"
 
 #include <algorithm>
@@ -109,27 +110,11 @@ class Parser {
   // kMaxPowerNesting where a power is made ('^', sqrt). The depth is counted over the expression's
   // tree without recursion, each shared subtree (a definition used twice) once.
   static int power_nesting(const GiNaC::ex& root) {
-    GiNaC::exhashmap<int> depth;
-    std::vector<std::pair<GiNaC::ex, bool>> todo{{root, false}};
-    while (!todo.empty()) {
-      auto& [e, children_done] = todo.back();
-      if (depth.count(e)) {
-        todo.pop_back();
-        continue;
-      }
-      if (!children_done) {
-        children_done = true;
-        const GiNaC::ex node = e;  // todo may reallocate below
-        for (std::size_t i = 0; i < node.nops(); ++i)
-          if (!depth.count(node.op(i))) todo.emplace_back(node.op(i), false);
-        continue;
-      }
-      int d = 0;
-      for (std::size_t i = 0; i < e.nops(); ++i) d = std::max(d, depth[e.op(i)]);
-      depth[e] = d + (GiNaC::is_a<GiNaC::power>(e) ? 1 : 0);
-      todo.pop_back();
-    }
-    return depth[root];
+    return fold_dag<int>(root, [](const GiNaC::ex& e, const GiNaC::exhashmap<int>& done) {
+      int depth = 0;
+      for (std::size_t i = 0; i < e.nops(); ++i) depth = std::max(depth, done.at(e.op(i)));
+      return depth + (GiNaC::is_a<GiNaC::power>(e) ? 1 : 0);
+    });
   }
   void check_power_nesting(std::size_t at, const GiNaC::ex& e) const {
     if (power_nesting(e) > kMaxPowerNesting)
