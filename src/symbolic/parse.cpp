@@ -84,12 +84,17 @@ class Parser {
   // GiNaC throws for 0^0 and 0^-1 from inside the power it is building, and leaks it: refuse them first.
   // 0^x with x not a number is 0 where x > 0 and undefined elsewhere, and its derivative builds
   // 0^(x-1) and log(0), which GiNaC cannot: refuse it too (fuzz_options: `u1/1-0^R-1^  u4`).
+  // (-c)^x likewise: its derivative has log(-c), complex ("internal check failed" in the compiler).
   // GiNaC also raises a product's numeric factor to a numeric power exactly, (c*x)^n = c^n * x^n
   // (atan(1) is pi/4: atan(1)^3e71 threw inside CLN and leaked, a fuzz_options find): the same
   // range test on c^n.
   void check_constant_power(std::size_t at, const GiNaC::ex& base, const GiNaC::ex& exponent) const {
     if (base.is_zero() && !GiNaC::is_a<GiNaC::numeric>(exponent))
       fail(at, "0 to a power that is not a number: 0^x is 0 where x > 0 and undefined elsewhere; write 0");
+    if (base.info(GiNaC::info_flags::negative) && !GiNaC::is_a<GiNaC::numeric>(exponent))
+      fail(at,
+           "a negative number to a power that is not a number: (-c)^x is not real unless x is an integer, "
+           "and its derivative has log(-c); write c^x and the sign apart");
     if (GiNaC::is_a<GiNaC::mul>(base) && GiNaC::is_a<GiNaC::numeric>(exponent))
       for (std::size_t i = 0; i < base.nops(); ++i)
         if (GiNaC::is_a<GiNaC::numeric>(base.op(i))) check_constant_power(at, base.op(i), exponent);
@@ -307,13 +312,16 @@ class Parser {
     return real_abs(x);
   }
 
-  // |x| for a real x. GiNaC's abs, made for complex symbols, takes the real part of a power's
-  // exponent and of exp's argument, and a real part expands (a + i b)^n for every integer power
-  // inside them: abs(222^2^m^21222) ran past the fuzzer's 20 s (a fuzz_expression find; 1.3 s in
-  // a release build for m^10000, growing as n^2.5). With real symbols those real parts are the
-  // expressions themselves: |b^e| = |b|^e (b^e real), |exp(a)| = exp(a).
+  // |x| for a real x. GiNaC's abs, made for complex symbols, writes |b^e| = |b|^real_part(e) when
+  // b > 0 or e is real, and |exp(a)| = exp(real_part(a)); a real part expands (a + i b)^n for
+  // every integer power inside: abs(222^2^m^21222) ran past the fuzzer's 20 s (a fuzz_expression
+  // find; 1.3 s in a release build for m^10000, growing as n^2.5). With real symbols those real
+  // parts are the expressions themselves. (A power of a base not known positive to an exponent
+  // not known real stays abs(b^e), as in GiNaC: b^e may be undefined, and |b|^e would hide that.)
   static GiNaC::ex real_abs(const GiNaC::ex& x) {
-    if (GiNaC::is_exactly_a<GiNaC::power>(x)) return GiNaC::pow(real_abs(x.op(0)), x.op(1));
+    if (GiNaC::is_exactly_a<GiNaC::power>(x) &&
+        (x.op(0).info(GiNaC::info_flags::positive) || x.op(1).info(GiNaC::info_flags::real)))
+      return GiNaC::pow(real_abs(x.op(0)), x.op(1));
     if (GiNaC::is_the_function<GiNaC::exp_SERIAL>(x)) return x;
     return GiNaC::abs(x);
   }

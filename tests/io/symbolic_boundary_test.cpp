@@ -90,7 +90,7 @@ TEST(SymbolicBoundary, AbsoluteValuesOfPowersAreRealFunctions) {
   const std::pair<const char*, const char*> same[] = {{"l*abs(q1)^2", "l*q1^2"},
                                                       {"l*abs(q1)*abs(q1)", "l*q1^2"},
                                                       {"l*abs(2^q1)", "l*2^q1"},
-                                                      {"l*abs((-2)^(2*q1))", "l*4^q1"},
+                                                      {"l*abs((-q1)^3)", "l*abs(q1)^3"},
                                                       {"l*abs(exp(q1))", "l*exp(q1)"}};
   for (const auto& [with_abs, without] : same) {
     const CompiledModel a = loads(abs_model(with_abs), "a.yaml"), b = loads(abs_model(without), "b.yaml");
@@ -112,6 +112,16 @@ Error load_error(const std::string& text) {
   }
   ADD_FAILURE() << "no error for:\n" << text;
   return Error("none");
+}
+
+// (-c)^x for x not a number: not real unless x is an integer, and its derivative has log(-c), a
+// complex constant ("internal check failed" in the compiler). Refused at the operator, line 8.
+TEST(SymbolicBoundary, ANegativeNumberToASymbolicPowerIsRefusedAtTheOperator) {
+  for (const std::string position : {"(-2)^q1", "abs((-2)^(2*q1))", "(-pi)^q1"}) {
+    const Error e = load_error(abs_model(position));
+    EXPECT_EQ(e.where().line, 8) << e.what();
+    EXPECT_NE(e.message().find("a negative number to a power that is not a number"), std::string::npos) << e.what();
+  }
 }
 
 // 0^x for x not a number: its derivative builds 0^(x-1) and log(0), which GiNaC throws for (it was
