@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -62,13 +63,25 @@ class Parser {
 
   // GiNaC evaluates constant subexpressions eagerly: a division by zero or a floating-point
   // overflow inside it becomes an error at the operator, not an "internal error" later.
+  // f(), with GiNaC's and CLN's exceptions located at `at`. A complex number is refused where it
+  // appears: every quantity of a model is real, and a complex exponent escapes the range test of
+  // constant powers (3^3^20000023^3^2^-cos(pi)^6. asked CLN for more memory than there is: a
+  // fuzz_expression find).
   template <class F>
   GiNaC::ex evaluate(std::size_t at, const char* what, F&& f) const {
+    GiNaC::ex result;
     try {
-      return f();
+      result = f();
     } catch (const std::exception& e) {
       fail(at, std::string("cannot evaluate ") + what + ": " + e.what());
     }
+    if (GiNaC::is_a<GiNaC::numeric>(result) && !GiNaC::ex_to<GiNaC::numeric>(result).is_real()) {
+      std::ostringstream value;
+      value << result;
+      fail(at, std::string("the value of ") + what + " is not real (" + value.str() +
+                   "): model quantities are real; check the sign under a square root or logarithm");
+    }
+    return result;
   }
 
   // An integer while it fits one (llround beyond the long range is unspecified), else 3 digits.
@@ -91,13 +104,16 @@ class Parser {
   void check_constant_power(std::size_t at, const GiNaC::ex& base, const GiNaC::ex& exponent) const {
     if (base.is_zero() && !GiNaC::is_a<GiNaC::numeric>(exponent))
       fail(at, "0 to a power that is not a number: 0^x is 0 where x > 0 and undefined elsewhere; write 0");
-    if (base.info(GiNaC::info_flags::negative) && !GiNaC::is_a<GiNaC::numeric>(exponent))
-      fail(at,
-           "a negative number to a power that is not a number: (-c)^x is not real unless x is an integer, "
-           "and its derivative has log(-c); write c^x and the sign apart");
+    if (base.info(GiNaC::info_flags::negative) && !exponent.info(GiNaC::info_flags::integer))
+      fail(at, GiNaC::is_a<GiNaC::numeric>(exponent)
+                   ? "a negative number to a power that is not an integer is not real; write the exponent as an "
+                     "integer (2, not 2.0), or the sign apart (-(8^(1/3)) for a cube root)"
+                   : "a negative number to a power that is not a number: (-c)^x is not real unless x is an "
+                     "integer, and its derivative has log(-c); write c^x and the sign apart");
     if (GiNaC::is_a<GiNaC::mul>(base) && GiNaC::is_a<GiNaC::numeric>(exponent))
       for (std::size_t i = 0; i < base.nops(); ++i)
-        if (GiNaC::is_a<GiNaC::numeric>(base.op(i))) check_constant_power(at, base.op(i), exponent);
+        if (GiNaC::is_a<GiNaC::numeric>(base.op(i)))  // the range of |c|^n; the sign is the product's
+          check_constant_power(at, GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(base.op(i))), exponent);
     if (!GiNaC::is_a<GiNaC::numeric>(base) || !GiNaC::is_a<GiNaC::numeric>(exponent)) return;
     const auto& b = GiNaC::ex_to<GiNaC::numeric>(base);
     const auto& x = GiNaC::ex_to<GiNaC::numeric>(exponent);
@@ -291,7 +307,21 @@ class Parser {
                       ", got " + std::to_string(args.size()));
     // abs asks for the sign of its argument at once: the nesting is checked before it is made.
     if (fn == "abs" || fn == "sqrt") check_power_nesting(start, fn == "abs" ? args[0] : GiNaC::sqrt(args[0]));
+    check_domain(start, fn, args[0]);
     return evaluate(start, ("'" + fn + "'").c_str(), [&] { return apply(fn, args); });
+  }
+
+  // The real functions' domains for a number: GiNaC would give log(-1) = I*pi and asin(2) a
+  // complex value, which no later stage can use.
+  void check_domain(std::size_t at, const std::string& fn, const GiNaC::ex& x) const {
+    if (!GiNaC::is_a<GiNaC::numeric>(x) || !GiNaC::ex_to<GiNaC::numeric>(x).is_real()) return;
+    const double v = GiNaC::ex_to<GiNaC::numeric>(x).to_double();
+    if ((fn == "sqrt" && v < 0) || (fn == "log" && v <= 0) || ((fn == "asin" || fn == "acos") && std::fabs(v) > 1))
+      fail(at, "'" + fn + "' of " + std::to_string(v) + " is not real (" +
+                   (fn == "sqrt"  ? "sqrt needs x >= 0"
+                    : fn == "log" ? "log needs x > 0"
+                                  : fn + " needs |x| <= 1") +
+                   ")");
   }
 
   static GiNaC::ex apply(const std::string& fn, const std::vector<GiNaC::ex>& args) {

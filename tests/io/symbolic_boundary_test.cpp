@@ -124,6 +124,28 @@ TEST(SymbolicBoundary, ANegativeNumberToASymbolicPowerIsRefusedAtTheOperator) {
   }
 }
 
+// A negative number to a non-integer number is complex in GiNaC ((-1)^6.0 = 1 + 1e-16 i), and a
+// complex exponent escaped the range test of constant powers: 3^3^20000023^3^2^-cos(pi)^6. asked
+// CLN for more memory than there is (fuzz_expression). Any complex number, and the real functions
+// of numbers outside their domain, are refused where they appear, at line 8.
+TEST(SymbolicBoundary, ComplexValuesAreRefusedWhereTheyAppear) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"q1*3^3^20000023^3^2^-cos(pi)^6.", "a negative number to a power that is not an integer is not real"},
+      {"q1*(-8)^(1/3)", "a negative number to a power that is not an integer is not real"},
+      {"q1*(-2)^2.0", "write the exponent as an integer (2, not 2.0)"},
+      {"q1*sqrt(-4)", "'sqrt' of -4.000000 is not real (sqrt needs x >= 0)"},
+      {"q1*log(-1)", "'log' of -1.000000 is not real (log needs x > 0)"},
+      {"q1*acos(2)", "'acos' of 2.000000 is not real (acos needs |x| <= 1)"}};
+  for (const auto& [position, message] : cases) {
+    const Error e = load_error(abs_model(position));
+    EXPECT_EQ(e.where().line, 8) << e.what();
+    EXPECT_NE(e.message().find(message), std::string::npos) << e.what();
+  }
+  // Still allowed: a negative number to an integer, and a product with a negative factor.
+  for (const std::string position : {"l*(-q1)^2", "l*(-2)^2*q1", "l*(-q1)^3"})
+    EXPECT_NO_THROW(loads(abs_model(position), "ok.yaml"));
+}
+
 // 0^x for x not a number: its derivative builds 0^(x-1) and log(0), which GiNaC throws for (it was
 // "internal error: power::eval(): division by zero"). Refused at the operator, line 8.
 TEST(SymbolicBoundary, ZeroToASymbolicPowerIsRefusedAtTheOperator) {

@@ -119,6 +119,9 @@ INSTANTIATE_TEST_SUITE_P(
         // abs took the real parts of the exponents inside it, expanding (a + i b)^21222.
         Case{"simulate {D}fuzz_timeout_abs_real_part.yaml",
              "fuzz_timeout_abs_real_part" + kAt + "unexpected '2' after a complete expression"},
+        // (-1)^6.0 is complex; its complex exponent escaped the range test of constant powers.
+        Case{"simulate {D}fuzz_oom_complex_exponent.yaml",
+             "fuzz_oom_complex_exponent" + kAt + "a negative number to a power that is not an integer"},
         // A position that overflows at the state was reported as a singular mass matrix.
         Case{"simulate {D}derivative_overflow.yaml", "error: at t = 0 the mass matrix is not finite \\(Q\\[u1, u1\\]"},
         Case{"equations {D}fuzz_internal_divzero.yaml",
