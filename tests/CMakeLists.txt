@@ -50,7 +50,7 @@ if(TARGET test_codegen)
   foreach(model examples/fourbar examples/slider_crank examples/double_pendulum_wall examples/rigid_body_ground
                 examples/sled_knife_edge examples/joint_lock tests/data/sensitivity_sled
                 tests/data/codegen_struck_body tests/data/codegen_rod_on_rising_platform
-                tests/data/codegen_fourbar_striker_stops)
+                tests/data/codegen_fourbar_striker_stops tests/data/doors/wall_restitution)
     get_filename_component(name ${model} NAME)
     add_custom_command(OUTPUT ${generated}/${name}_impulse.hpp
                        COMMAND ${CMAKE_COMMAND} -E make_directory ${generated}

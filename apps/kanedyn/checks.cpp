@@ -4,6 +4,21 @@
 
 namespace kanedyn::app {
 
+void print_warnings(const std::vector<std::string>& warnings, const std::string& prefix) {
+  for (const auto& w : warnings) std::cerr << "kanedyn: warning: " << prefix << w << "\n";
+}
+
+void print_warnings(const std::vector<sensitivity::BatchWarning>& warnings, const sensitivity::Variable& variable,
+                    const Eigen::VectorXd& values, const std::string& option) {
+  // A grid of 10^6 points may warn at each: the first few say what, the count says how widely.
+  constexpr std::size_t kShown = 5;
+  for (std::size_t i = 0; i < warnings.size() && i < kShown; ++i)
+    std::cerr << "kanedyn: warning: at " << option << " " << variable.name << " = "
+              << values[static_cast<Eigen::Index>(warnings[i].point)] << ": " << warnings[i].message << "\n";
+  if (warnings.size() > kShown)
+    std::cerr << "kanedyn: warning: ... and " << warnings.size() - kShown << " more warnings at other grid points\n";
+}
+
 void warn_missing_speeds(const model::Description& d) {
   if (!d.state || !d.state->speeds.empty() || d.speed_names.empty()) return;
   std::cerr << "kanedyn: warning: " << d.state->where.str()

@@ -5,6 +5,7 @@
 #include "kanedyn/api/checks.hpp"
 #include "kanedyn/error.hpp"
 #include "kanedyn/model/description.hpp"
+#include "kanedyn/sensitivity/batch.hpp"
 
 #include <string>
 #include <vector>
@@ -24,6 +25,13 @@ auto naming_sets(const std::vector<std::string>& sets, F&& f) -> decltype(f()) {
     throw Error(message + ")");
   }
 }
+
+// The stage's warnings on stderr as "kanedyn: warning: PREFIX MESSAGE".
+void print_warnings(const std::vector<std::string>& warnings, const std::string& prefix = "");
+
+// A batch's or sweep's warnings, by grid point: the first few in full, then how many more.
+void print_warnings(const std::vector<sensitivity::BatchWarning>& warnings, const sensitivity::Variable& variable,
+                    const Eigen::VectorXd& values, const std::string& option);
 
 // A warning on stderr when the model has speeds but its state: gives none (all start at 0).
 void warn_missing_speeds(const model::Description& d);

@@ -29,15 +29,11 @@ void run_impulse(const ImpulseOptions& o) {
   const kane::State state = kanedyn::file_state(compiled);
   const kane::System& system = compiled.system();
   impulse::ImpulseWorkspace ws(system, problem);
-  const impulse::Result result = naming_sets(o.sets, [&] {
-    impulse::Result r = impulse::solve(system, ws, state, problem);
-    require_finite(system, problem, r);
-    return r;
-  });
+  const impulse::Result result = naming_sets(o.sets, [&] { return impulse::solve(system, ws, state, problem); });
   if (!o.html.empty()) io::write_view_page(o.html, io::impulse_view(compiled, state, problem, result, ws));
   if (o.json) {
     std::cout << io::impulse_json(system, state, problem, result).dump(2) << "\n";
-    for (const auto& w : result.warnings) std::cerr << "kanedyn: warning: " << w << "\n";
+    print_warnings(result.warnings);
   } else {
     io::print_impulse_table(std::cout, system, state, problem, result);
   }

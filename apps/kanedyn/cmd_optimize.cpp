@@ -48,6 +48,7 @@ void run_optimize(const OptimizeCliOptions& o) {
 
   if (o.json) std::cout << io::optimize_json(objective, bounds, opt, r).dump(2) << "\n";
   else io::print_optimize(std::cout, objective, bounds, opt, r);
+  print_warnings(r.warnings, "at the optimum: ");
   if (!o.plot.empty())
     io::plot_optimize(o.plot, study.system, study.problem, study.tangents, objective, bounds, opt, r, o.plot_points);
 }

@@ -24,6 +24,7 @@ void run_sensitivity(const SensitivityOptions& o) {
       naming_sets(o.sets, [&] { return kanedyn::jacobians(study.model, study.state, vars); });
   if (o.json) std::cout << io::jacobians_json(study.system, study.problem, vars, J).dump(2) << "\n";
   else io::print_jacobians(std::cout, study.system, study.problem, vars, J);
+  print_warnings(J.result.warnings);
 }
 }  // namespace
 

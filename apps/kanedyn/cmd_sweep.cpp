@@ -38,6 +38,7 @@ void run_sweep(const SweepOptions& o) {
     if (!f) throw Error("--csv: writing '" + o.csv + "' failed (device full or not writable)");
   }
   if (!o.plot.empty()) io::plot_sweep(o.plot, study.system, study.problem, r);
+  print_warnings(r.warnings, r.variable, r.values, "--vary");
 }
 }  // namespace
 

@@ -10,8 +10,8 @@ docs/python.md has the tour and the API.
 
 from . import attitude
 from ._kanedyn import ImpulseResult, Jacobians, Simulation, State
-from .errors import KanedynError, ModelError, SolveError
+from .errors import KanedynError, KanedynWarning, ModelError, SolveError
 from .model import Model, load, loads
 
 __all__ = ["load", "loads", "Model", "State", "ImpulseResult", "Jacobians", "Simulation",
-           "KanedynError", "ModelError", "SolveError", "attitude"]
+           "KanedynError", "KanedynWarning", "ModelError", "SolveError", "attitude"]

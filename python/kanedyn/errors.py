@@ -28,6 +28,12 @@ class KanedynError(Exception):
         return where + self.message
 
 
+class KanedynWarning(UserWarning):
+    """A result kanedyn doubts (the command line's "kanedyn: warning: ..."): an impact impulse that
+    pulls, an impact that gains kinetic energy. The result is returned; the warning says why to
+    look at it."""
+
+
 class ModelError(KanedynError):
     """A model that cannot be read or compiled, located in its file (file:line:column)."""
 

@@ -92,8 +92,9 @@ class Model:
 
         ``q``, ``u`` and ``parameters`` are mappings name -> value or full arrays. With ``solve``,
         the coordinates of the file's ``solve:`` are found from the holonomic constraints, their
-        given values serving as Newton's starting guess; the dependent speeds always follow from
-        the constraints.
+        given values serving as Newton's starting guess; without, the holonomic constraints must
+        hold at ``q``. Either way the state gets the file's checks (unit quaternions, physical
+        masses) and the dependent speeds follow from the constraints.
         """
         base = self._core.base_state()
         return self._core.make_state(
@@ -101,10 +102,14 @@ class Model:
             _fill(base.u, self.speeds, u, "speed"),
             base.t if t is None else float(t),
             _fill(base.parameters, self._core.parameter_names, parameters, "parameter"),
-            solve)
+            "solve" if solve else "check")
 
     def _at(self, q: Values, t: Optional[float] = None, parameters: Values = None):
-        return self.state(q=q, t=t, parameters=parameters, solve=False)
+        # Kinematic quantities exist at any q: the constraints need not hold there.
+        base = self._core.base_state()
+        return self._core.make_state(
+            _fill(base.q, self.coordinates, q, "coordinate"), base.u, base.t if t is None else float(t),
+            _fill(base.parameters, self._core.parameter_names, parameters, "parameter"), "speeds")
 
     def mass_matrix(self, q: Values = None, t: Optional[float] = None, parameters: Values = None) -> np.ndarray:
         """The generalized mass matrix Q (nu x nu) at configuration ``q``."""
@@ -121,13 +126,20 @@ class Model:
 
     def partial_velocities(self, q: Values = None, t: Optional[float] = None,
                            parameters: Values = None) -> dict[str, np.ndarray]:
-        """Each point's partial velocities, 3 x nu (N components), at ``q``."""
-        return self._core.kinematics(self._at(q, t, parameters))["points"]
+        """Each point's partial velocities v_r of N (3 x nu), with N components, at ``q``."""
+        return self._core.kinematics(self._at(q, t, parameters))["v_r_N"]
 
     def partial_angular_velocities(self, q: Values = None, t: Optional[float] = None,
-                                   parameters: Values = None) -> dict[str, np.ndarray]:
-        """Each body's partial angular velocities, 3 x nu (body components), at ``q``."""
-        return self._core.kinematics(self._at(q, t, parameters))["bodies"]
+                                   parameters: Values = None, frame: str = "B") -> dict[str, np.ndarray]:
+        """Each body B's partial angular velocities w_r of B in N (3 x nu) at ``q``.
+
+        ``frame="B"`` (the default, as before): components in the body's own frame, as the engine
+        keeps them (Kane's w_r . I . w_s with I the body-frame inertia). ``frame="N"``: components
+        in the inertial frame, R_NB w_r_B, to combine with ``partial_velocities`` (a momentum sum).
+        """
+        if frame not in ("B", "N"):
+            raise ValueError(f"frame must be 'B' (body components) or 'N' (inertial components), got {frame!r}")
+        return self._core.kinematics(self._at(q, t, parameters))["w_r_B" if frame == "B" else "w_r_N"]
 
     def solve_configuration(self, q_guess: Values = None) -> np.ndarray:
         """The coordinates with those of ``solve:`` found by Newton from ``q_guess``."""
@@ -169,9 +181,11 @@ class Model:
         """
         return self._core.linearize(state, list(keep or []), None if inputs is None else list(inputs))
 
-    def simulate(self, duration: Optional[float] = None):
-        """The model's ``simulate:`` run (``duration`` instead of the file's when given)."""
-        return self._core.simulate(duration)
+    def simulate(self, duration: Optional[float] = None, state=None):
+        """The model's ``simulate:`` run from ``state`` (``m.state(...)``; the file's when None), for
+        ``duration`` instead of the file's when given. The model is not reloaded: a Newton loop
+        over initial states (a periodic orbit) calls this directly."""
+        return self._core.simulate(state, duration)
 
     def equations(self, latex: bool = False) -> str:
         """What ``kanedyn equations`` prints (LaTeX with ``latex=True``)."""

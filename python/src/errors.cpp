@@ -6,6 +6,13 @@ namespace kanedyn::python {
 
 bool interrupted() { return PyErr_CheckSignals() != 0; }
 
+void warn(const std::vector<std::string>& messages, const std::string& prefix) {
+  if (messages.empty()) return;
+  const py::object category = py::module_::import("kanedyn.errors").attr("KanedynWarning");
+  for (const auto& m : messages)
+    if (PyErr_WarnEx(category.ptr(), (prefix + m).c_str(), 1) != 0) throw py::error_already_set();
+}
+
 namespace {
 // Raises kanedyn.errors.<kind>(message, file, line, column): the classes are pure Python
 // (python/kanedyn/errors.py) so that they read as ordinary exceptions with attributes.

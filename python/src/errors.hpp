@@ -7,6 +7,9 @@
 
 #include <pybind11/pybind11.h>
 
+#include <string>
+#include <vector>
+
 namespace kanedyn::python {
 
 // A kanedyn::Error raised by a numeric call: translated to kanedyn.SolveError, keeping its
@@ -32,5 +35,9 @@ auto numeric(F&& f) -> decltype(f()) {
 bool interrupted();
 
 void register_errors(pybind11::module_& m);
+
+// With the GIL held: each of a solve's warnings as a kanedyn.KanedynWarning (what the command line
+// prints as "kanedyn: warning: ..."), `prefix` before each.
+void warn(const std::vector<std::string>& messages, const std::string& prefix = "");
 
 }  // namespace kanedyn::python

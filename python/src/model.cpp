@@ -129,14 +129,10 @@ Pool<kane::KinematicsWorkspace>::Handle Model::kinematics_workspace() {
 
 kane::State Model::base_state() const { return file_state ? *file_state : kane::make_state(system()); }
 
-void Model::prepare(kane::State& st, kane::KinematicsWorkspace& ws, bool solve_configuration) const {
+void Model::prepare(kane::State& st, kane::KinematicsWorkspace& ws, Preparation how) const {
   numeric([&] {
-    if (solve_configuration && !solve.empty()) kane::solve_configuration(system(), ws, st, solve);
-    kane::evaluate_kinematics(system(), ws, st);
-    if (system().num_constraints() > 0) {
-      kane::partition_constraints(system(), ws);
-      kane::complete_dependent_speeds(system(), ws, st.u);
-    }
+    if (how == Preparation::speeds_only) kane::complete_speeds(system(), ws, st);
+    else kane::complete_state(system(), ws, st, how == Preparation::solve ? solve : std::vector<std::size_t>{});
   });
 }
 
@@ -243,10 +239,11 @@ void bind_model(py::module_& mod) {
           [](const SimulationView& s) {
             py::list out;
             for (const auto& e : s.result.events)
-              out.append(py::dict(py::arg("name") = e.name, py::arg("kind") = e.kind, py::arg("time") = e.time,
-                                  py::arg("q") = e.q, py::arg("u_before") = e.u_before, py::arg("u_after") = e.u_after,
-                                  py::arg("impulse") = e.impulse, py::arg("energy_before") = e.energy_before,
-                                  py::arg("energy_after") = e.energy_after));
+              out.append(py::dict(
+                  py::arg("name") = e.name, py::arg("kind") = e.kind, py::arg("time") = e.time, py::arg("q") = e.q,
+                  py::arg("u_before") = e.u_before, py::arg("u_after") = e.u_after, py::arg("impulse") = e.impulse,
+                  py::arg("constraint_impulses") = named(e.constraint_names, e.constraint_impulses),
+                  py::arg("energy_before") = e.energy_before, py::arg("energy_after") = e.energy_after));
             return out;
           })
       .def_property_readonly("steps", [](const SimulationView& s) { return s.result.steps; })
@@ -280,16 +277,21 @@ void bind_model(py::module_& mod) {
       .def(
           "make_state",
           [](Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& u, double t, const Eigen::VectorXd& p,
-             bool solve) {
+             const std::string& prepare) {
             kane::State st;
             st.q = sized(q, m.system().nq(), "q");
             st.u = sized(u, m.system().nu(), "u");
             st.t = t;
             st.parameters = sized(p, m.system().default_parameters().size(), "parameters");
-            m.prepare(st, *m.kinematics_workspace(), solve);
+            using P = Model::Preparation;
+            const P how = prepare == "solve"    ? P::solve
+                          : prepare == "check"  ? P::check
+                          : prepare == "speeds" ? P::speeds_only
+                                                : throw py::value_error("prepare must be solve, check or speeds");
+            m.prepare(st, *m.kinematics_workspace(), how);
             return StateView{std::move(st), m.names};
           },
-          py::arg("q"), py::arg("u"), py::arg("t"), py::arg("parameters"), py::arg("solve") = true)
+          py::arg("q"), py::arg("u"), py::arg("t"), py::arg("parameters"), py::arg("prepare") = "solve")
       .def(
           "impulse",
           [](Model& m, const StateView* state, const std::optional<std::string>& method) {
@@ -301,8 +303,8 @@ void bind_model(py::module_& mod) {
             ImpulseView out{{}, m.names};
             numeric([&] {
               impulse::solve(m.system(), *ws, state ? state->state : *m.file_state, m.problem(how), out.result);
-              require_finite(m.system(), m.problem(how), out.result);
             });
+            warn(out.result.warnings);
             return out;
           },
           py::arg("state") = nullptr, py::arg("method") = std::nullopt)
@@ -324,14 +326,20 @@ void bind_model(py::module_& mod) {
                 out["A"] = Eigen::MatrixXd(ws->constraints.A);
                 out["B"] = Eigen::VectorXd(ws->constraints.B);
               }
-              py::dict points, bodies;
+              // Monogram names: v_r of each point with N components; w_r of each body with B
+              // components (as the engine keeps them) and with N components (R_NB w_r_B).
+              py::dict points, bodies_B, bodies_N;
               for (std::size_t i = 0; i < s.points().size(); ++i)
                 points[py::str(m.names->points[i])] = Eigen::MatrixXd(kane::J(s, *ws, i));
-              for (std::size_t b = 0; b < s.bodies().size(); ++b)
-                bodies[py::str(m.names->bodies[b])] = Eigen::MatrixXd(
-                    Eigen::Map<const Eigen::MatrixXd>(ws->kin.data() + s.bodies()[b].Wb, 3, Index(s.nu())));
-              out["points"] = points;
-              out["bodies"] = bodies;
+              for (std::size_t b = 0; b < s.bodies().size(); ++b) {
+                const Eigen::Map<const Eigen::MatrixXd> w_r_B(ws->kin.data() + s.bodies()[b].Wb, 3, Index(s.nu()));
+                const Eigen::Map<const Eigen::Matrix3d> R_NB(ws->kin.data() + s.bodies()[b].R_NB);
+                bodies_B[py::str(m.names->bodies[b])] = Eigen::MatrixXd(w_r_B);
+                bodies_N[py::str(m.names->bodies[b])] = Eigen::MatrixXd(R_NB * w_r_B);
+              }
+              out["v_r_N"] = points;
+              out["w_r_B"] = bodies_B;
+              out["w_r_N"] = bodies_N;
             });
             return out;
           },
@@ -348,8 +356,11 @@ void bind_model(py::module_& mod) {
             JacobiansView out{{}, {}, m.names};
             for (const auto& v : chosen) out.variables.push_back(v.name);
             const kane::State st = state ? state->state : *m.file_state;
-            py::gil_scoped_release release;
-            out.jac = numeric([&] { return kanedyn::jacobians(m.compiled, st, chosen); });
+            {
+              py::gil_scoped_release release;
+              out.jac = numeric([&] { return kanedyn::jacobians(m.compiled, st, chosen); });
+            }
+            warn(out.jac.result.warnings);
             return out;
           },
           py::arg("state") = nullptr, py::arg("variables") = std::vector<std::string>{})
@@ -365,9 +376,7 @@ void bind_model(py::module_& mod) {
              const std::optional<std::vector<std::string>>& inputs) {
             if (!state && !m.file_state)
               throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
-            if (!m.linearizable)
-              m.linearizable = std::make_shared<const CompiledModel>(
-                  compile_model(m.compiled.description(), {.linearization = true}));
+            if (!m.linearizable) m.linearizable = std::make_shared<const CompiledModel>(with_linearization(m.compiled));
             linearize::Selection sel = file_selection(*m.linearizable);
             if (!keep.empty()) sel.keep = keep;
             if (inputs) sel.inputs = *inputs;
@@ -393,7 +402,7 @@ void bind_model(py::module_& mod) {
           py::arg("state") = nullptr, py::arg("keep") = std::vector<std::string>{}, py::arg("inputs") = std::nullopt)
       .def(
           "simulate",
-          [](Model& m, std::optional<double> duration) {
+          [](Model& m, const StateView* state, std::optional<double> duration) {
             if (duration && !(*duration > 0)) throw py::value_error("duration must be positive");
             if (!m.compiled.has_equations()) m.compiled.equations();  // throws the located "no simulate:" error
             dynamics::Options options;
@@ -405,10 +414,11 @@ void bind_model(py::module_& mod) {
             };
             SimulationView out{{}, m.names};
             py::gil_scoped_release release;
-            out.result = numeric([&] { return kanedyn::simulate(m.compiled, options); });
+            out.result =
+                numeric([&] { return kanedyn::simulate(m.compiled, options, state ? &state->state : nullptr); });
             return out;
           },
-          py::arg("duration") = std::nullopt)
+          py::arg("state") = nullptr, py::arg("duration") = std::nullopt)
       .def(
           "equations",
           [](const Model& m, bool latex) {

@@ -63,8 +63,8 @@ struct Model {
   std::optional<impulse::Problem> other_method;     // the impulse problem by the other method
   Pool<impulse::ImpulseWorkspace> impulse_pool[2];  // by impulse::Method
   Pool<kane::KinematicsWorkspace> kinematics_pool;
-  // The model compiled again with its linearization tangents, on the first linearize() (under the
-  // GIL: the symbolic compile is not thread-safe).
+  // The model with its linearization tangents, compiled from its kept derivation on the first
+  // linearize() (under the GIL: the symbolic compile is not thread-safe).
   std::shared_ptr<const CompiledModel> linearizable;
 
   const kane::System& system() const { return compiled.system(); }
@@ -74,9 +74,11 @@ struct Model {
 
   // The file's state, or zeros with the default parameters when the model has no `state:`.
   kane::State base_state() const;
-  // Solves the `solve:` coordinates from their values in st.q (when asked), then completes the
-  // dependent speeds. Throws SolveFailure when Newton does not converge or C_D is singular.
-  void prepare(kane::State& st, kane::KinematicsWorkspace& ws, bool solve_configuration) const;
+  // kane::complete_state (solve: the `solve:` coordinates found from their values in st.q; check:
+  // none solved, the constraints checked) or, for kinematic queries at any q, kane::complete_speeds.
+  // Throws SolveFailure with the stage's message.
+  enum class Preparation { solve, check, speeds_only };
+  void prepare(kane::State& st, kane::KinematicsWorkspace& ws, Preparation how) const;
 };
 
 // A State with the names of its entries.

@@ -87,4 +87,23 @@ CompiledModel compile_model(model::Description description, const CompileOptions
   });
 }
 
+CompiledModel with_linearization(const CompiledModel& model) {
+  if (model.linearization_) return model;
+  const model::Description& d = model.description();
+  return symbolic::guarded(Location{d.file, 0, 0}, "cannot derive the model's linearization", [&] {
+    CompiledModel m = model;
+    auto symbolic = std::make_shared<SymbolicModel>(*model.symbolic_);
+    if (!symbolic->dynamics) {
+      const model::SimulateSpec spec = d.simulate ? *d.simulate : model::SimulateSpec{};
+      dynamics::CompiledEquations ce = dynamics::compile_equations(*m.system_, symbolic->derivation, spec);
+      m.equations_ = std::make_shared<const dynamics::Equations>(std::move(ce.equations));
+      symbolic->dynamics = SymbolicModel::Dynamics{std::move(ce.derivation), std::move(ce.forces)};
+    }
+    m.linearization_ = std::make_shared<const linearize::Linearization>(
+        linearize::compile_linearization(*m.system_, symbolic->dynamics->derivation, symbolic->dynamics->forces));
+    m.symbolic_ = std::move(symbolic);
+    return m;
+  });
+}
+
 }  // namespace kanedyn

@@ -30,21 +30,16 @@ impulse::Result solve_impulse(const CompiledModel& model, const kane::State& sta
   if (method && *method != own.method()) {
     const impulse::Problem other = own.with_method(*method);
     impulse::ImpulseWorkspace ws(model.system(), other);
-    impulse::Result r = impulse::solve(model.system(), ws, state, other);
-    require_finite(model.system(), other, r);
-    return r;
+    return impulse::solve(model.system(), ws, state, other);
   }
   impulse::ImpulseWorkspace ws(model.system(), own);
-  impulse::Result r = impulse::solve(model.system(), ws, state, own);
-  require_finite(model.system(), own, r);
-  return r;
+  return impulse::solve(model.system(), ws, state, own);
 }
 
-dynamics::Result simulate(const CompiledModel& model, const dynamics::Options& options) {
+dynamics::Result simulate(const CompiledModel& model, const dynamics::Options& options, const kane::State* start) {
   const dynamics::Equations& eq = model.equations();
   dynamics::DynamicsWorkspace ws(eq);
-  const kane::State start = dynamics::initial_state(eq, ws);
-  return dynamics::simulate(eq, start, options);
+  return dynamics::simulate(eq, dynamics::initial_state(eq, ws, start), options);
 }
 
 std::vector<sensitivity::Variable> sensitivity_variables(const CompiledModel& model) {
@@ -57,7 +52,6 @@ sensitivity::Jacobians jacobians(const CompiledModel& model, const kane::State& 
   sensitivity::SensitivityWorkspace ws(model.system(), model.impulse(), model.tangents(), all.size());
   sensitivity::Jacobians out;
   sensitivity::jacobians(model.system(), ws, state, model.impulse(), model.tangents(), all, out);
-  require_finite(model.system(), model.impulse(), out, all);
   return out;
 }
 
@@ -82,10 +76,8 @@ sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& ra
   const kane::State state = file_state(model);
   require_physical(model.system(), state.parameters, variable,
                    Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(range.count), range.from, range.to), option);
-  sensitivity::SweepResult r = sensitivity::sweep(model.system(), model.impulse(), model.tangents(), state, variable,
-                                                  range, threads, derivatives);
-  require_finite(model.system(), model.impulse(), r, option);
-  return r;
+  return sensitivity::sweep(model.system(), model.impulse(), model.tangents(), state, variable, range, threads,
+                            derivatives);
 }
 
 std::vector<std::size_t> solved_coordinates(const CompiledModel& model) {

@@ -135,6 +135,8 @@ CompiledEquations EquationsCompiler::run(const kane::System& system, const kane:
   for (std::size_t i = 0; i < der.C.size(); ++i) dyn.place(g_of(der.C[i], der.c[i]));
   for (const auto& c : spec.contacts)
     for (const auto& e : impulse::unit_normal(d, der, c.normal)) jump.place(e);
+  eq.num_contacts_ = spec.contacts.size();
+  for (const auto& c : spec.contacts) jump.place(c.restitution.value);
   for (std::size_t k = 0; k < eq.rows_.size(); ++k) {
     SwitchRow& row = eq.rows_[k];
     const model::Constraint& constraint = constraints[k];

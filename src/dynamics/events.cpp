@@ -137,18 +137,19 @@ impulse::Problem jump_problem(const Equations& eq, const Mode& after, int impact
       parts.after.dependent.push_back(after.dependent[i]);
       parts.after.row_names.push_back(row.name);
     }
-  parts.after.independent.clear();
-  for (std::size_t r = 0; r < s.nu(); ++r)
-    if (std::find(parts.after.dependent.begin(), parts.after.dependent.end(), r) == parts.after.dependent.end())
-      parts.after.independent.push_back(r);
+  parts.after.independent = kane::independent_speeds(parts.after.dependent, s.nu());
   if (impact_contact >= 0) {
     const auto c = static_cast<std::size_t>(impact_contact);
     const model::Contact& contact = eq.spec().contacts[c];
     const model::Description& d = s.description();
     // The same convention as `impulse:` impacts: n points the way A leaves B, A receives +lambda n.
-    parts.impacts.push_back({contact.name, static_cast<std::size_t>(d.point_index(contact.point_a)),
-                             static_cast<std::size_t>(d.point_index(contact.point_b)), contact.restitution,
-                             eq.contact_normal(c)});
+    impulse::ImpactPair pair;
+    pair.name = contact.name;
+    pair.point_a = static_cast<std::size_t>(d.point_index(contact.point_a));
+    pair.point_b = static_cast<std::size_t>(d.point_index(contact.point_b));
+    pair.normal = eq.contact_normal(c);
+    pair.law.restitution = eq.contact_restitution(c);
+    parts.impacts.push_back(pair);
   }
   return impulse::Problem(std::move(parts));
 }
@@ -210,6 +211,19 @@ struct Instant {
     rec.energy_after = current_energy();
     result.changed = true;
   }
+  // The gap rate contact c's law gives after an impact at the closing rate `before` (< 0), its
+  // coefficients read from the jump tape at this instant, as the impact's solve will read them.
+  double closing_speed(std::size_t c, double before) {
+    JumpProblems::Entry& entry = jumps.get(eq, ws.mode, static_cast<int>(c));
+    impulse::ImpulseWorkspace& iw = *entry.workspace;
+    iw.kin.inputs.head(nq()) = y.head(nq());
+    iw.kin.inputs[nq()] = t;
+    iw.kin.inputs.tail(ws.state.parameters.size()) = ws.state.parameters;
+    entry.problem->tape().evaluate_varying({iw.kin.inputs.data(), static_cast<std::size_t>(iw.kin.inputs.size())},
+                                           iw.slots, {iw.out.data(), static_cast<std::size_t>(iw.out.size())});
+    const impulse::ImpactLaw& law = entry.problem->impacts().front().law;
+    return impulse::closing_speed(law, iw.out[idx(law.restitution)], before);
+  }
   // The impulse of an impact and/or of constraints that start to hold; `after` is the mode beyond it.
   void jump(Mode after, int contact, EventRecord& rec) {
     JumpProblems::Entry& entry = jumps.get(eq, after, contact);
@@ -221,6 +235,9 @@ struct Instant {
     y.tail(nu()) = res.u_after;
     rec.u_after = res.u_after;
     if (res.impulses.size()) rec.impulse = res.impulses[0];
+    rec.constraint_impulses = res.constraint_impulses;
+    rec.constraint_names.clear();
+    for (const impulse::ActivatedRow& row : entry.problem->activated()) rec.constraint_names.push_back(row.name);
     switch_mode(std::move(after), rec);
   }
 };
@@ -302,8 +319,9 @@ void handle_closing_contacts(Instant& in, const std::vector<int>& roots) {
     const model::Contact& contact = eq.spec().contacts[c];
     evaluate_rhs(eq, ws, in.t, in.y.data(), ws.ydot.data());
     const GapMotion g = gap_motion(eq, ws, in.y, c);
-    // The gap rate just after this instant: the rebound of an impact, or the rate as it is.
-    const double rebound = g.rate < 0 ? contact.restitution * -g.rate : g.rate;
+    // The gap rate just after this instant: the rebound of an impact (by the contact's law), or the
+    // rate as it is.
+    const double rebound = g.rate < 0 ? in.closing_speed(c, g.rate) : g.rate;
     const bool unresolved = flight_height(rebound, g.acceleration) <= kUnresolvedHeight * g.resolution;
     if (g.rate >= 0 && !unresolved) continue;  // grazing, or leaving: the gap touches zero without closing
     if (g.rate < 0 && rebound > contact.rest_speed && !unresolved) {

@@ -32,9 +32,9 @@ Eigen::VectorXd stack(const kane::State& st) {
 }
 }  // namespace
 
-kane::State initial_state(const Equations& eq, DynamicsWorkspace& ws) {
+kane::State initial_state(const Equations& eq, DynamicsWorkspace& ws, const kane::State* start) {
   const kane::System& s = eq.system();
-  kane::State st = kane::prepare_state(s, ws.kin);
+  kane::State st = start ? *start : kane::prepare_state(s, ws.kin);
   set_mode(eq, ws, active_mode(eq));
   ws.state.parameters = st.parameters;
   if (ws.mode.rows.empty()) return st;

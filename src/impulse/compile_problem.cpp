@@ -32,8 +32,9 @@ CompiledProblem compile_problem(const kane::System& system, const kane::Derivati
     pair.name = im.name;
     pair.point_a = static_cast<std::size_t>(d.point_index(im.point_a));
     pair.point_b = static_cast<std::size_t>(d.point_index(im.point_b));
-    pair.restitution = im.restitution;
     pair.normal = place3(unit_normal(d, der, im.normal));
+    pair.law.restitution = out.size();
+    out.place(im.restitution.value);
     parts.impacts.push_back(pair);
   }
   for (const auto& a : spec.applied) {
@@ -70,10 +71,7 @@ CompiledProblem compile_problem(const kane::System& system, const kane::Derivati
   parts.after = system.partition();
   for (const auto& name : spec.activate.dependent)
     parts.after.dependent.push_back(static_cast<std::size_t>(d.speed_index(name)));
-  parts.after.independent.clear();
-  for (std::size_t r = 0; r < nu; ++r)
-    if (std::find(parts.after.dependent.begin(), parts.after.dependent.end(), r) == parts.after.dependent.end())
-      parts.after.independent.push_back(r);
+  parts.after.independent = kane::independent_speeds(parts.after.dependent, nu);
   parts.after.row_names.insert(parts.after.row_names.end(), rows.names.begin(), rows.names.end());
   result.problem = Problem(std::move(parts));
   result.outputs = std::move(out);

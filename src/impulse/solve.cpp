@@ -1,11 +1,13 @@
 #include "kanedyn/impulse/solve.hpp"
 
+#include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/kane/constraints.hpp"
 #include "kanedyn/kane/mass_matrix.hpp"
 #include "kanedyn/linalg.hpp"
 #include "kanedyn/model/description.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace kanedyn::impulse {
@@ -71,6 +73,8 @@ ImpulseWorkspace::ImpulseWorkspace(const kane::System& s, const Problem& p) : ki
   momentum_residual = Eigen::VectorXd::Zero(nu);
   r_dep = Eigen::VectorXd::Zero(m);
   mu = Eigen::VectorXd::Zero(m);
+  checked_parameters =
+      Eigen::VectorXd::Constant(idx(s.default_parameters().size()), std::numeric_limits<double>::quiet_NaN());
 }
 
 namespace {
@@ -136,6 +140,37 @@ void evaluate_configuration(const kane::System& s, ImpulseWorkspace& ws, const k
     ws.r0[idx(c)] = add(im.point_a, 1.0) + add(im.point_b, -1.0);
     for (Index r = 0; r < ws.G.rows(); ++r) ws.Rr(idx(c), r) = Gc[r];
   }
+}
+
+// What only this stage sees, checked before the solve for every caller (the CLI, Python single
+// calls and batches, jacobians, sweeps, optimizations, a run's jumps): the activated holonomic rows
+// hold at q, each impact law's coefficients are admissible at the parameters, the masses and
+// inertias are physical (again only when the parameters changed: they depend on nothing else), and
+// quaternions written with coordinates are unit.
+void check_inputs(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, const Problem& p) {
+  for (const ActivatedRow& row : p.activated()) {
+    if (!row.f) continue;
+    const double f = ws.out[idx(*row.f)];
+    if (!(std::abs(f) <= kActivatedResidual)) {
+      std::ostringstream os;
+      os << "activated holonomic constraint '" << row.name << "' does not hold at the state (residual " << f
+         << "); a constraint can only activate where it is satisfied";
+      throw Error(where_in_file(s.description(), row.name), os.str());
+    }
+  }
+  for (const ImpactPair& im : p.impacts()) {
+    const double e = ws.out[idx(im.law.restitution)];
+    if (const std::string problem = restitution_problem(im.law, e); !problem.empty()) {
+      std::ostringstream os;
+      os << "impact '" << im.name << "'" << problem << ", got " << e << " at the state's parameter values";
+      throw Error(where_in_file(s.description(), im.name), os.str());
+    }
+  }
+  if (!(ws.checked_parameters.size() == st.parameters.size() && ws.checked_parameters == st.parameters)) {
+    kane::require_physical_masses(s, ws.kin);
+    ws.checked_parameters = st.parameters;
+  }
+  kane::require_unit_quaternions(s, st);
 }
 
 // Nonminimal: T = [A1; A2 Q] in (dependent rows, then independent rows) order, columns in the
@@ -250,6 +285,31 @@ std::string mass_diagnosis(const kane::System& s, const ImpulseWorkspace& ws, co
   return os.str();
 }
 
+[[noreturn]] void fail_not_finite(const std::string& name, double value) {
+  std::ostringstream os;
+  os << "the result is not finite: " << name << " = " << value
+     << "; values this large overflow the solve: use smaller ones, or other units";
+  throw Error(os.str());
+}
+
+// A state or parameter so large that the solve overflows gives an error naming the first value
+// that is not finite, never inf or NaN in a result.
+void require_finite(const kane::System& s, const Problem& p, const Result& r) {
+  const auto& d = s.description();
+  for (Index i = 0; i < r.u_after.size(); ++i)
+    if (!std::isfinite(r.u_after[i]))
+      fail_not_finite("speed " + d.speed_names[static_cast<std::size_t>(i)] + " after", r.u_after[i]);
+  for (Index i = 0; i < r.impulses.size(); ++i)
+    if (!std::isfinite(r.impulses[i]))
+      fail_not_finite("impulse of " + p.impacts()[static_cast<std::size_t>(i)].name, r.impulses[i]);
+  for (Index i = 0; i < r.constraint_impulses.size(); ++i)
+    if (!std::isfinite(r.constraint_impulses[i]))
+      fail_not_finite("constraint impulse " + p.after().row_names[s.num_constraints() + static_cast<std::size_t>(i)],
+                      r.constraint_impulses[i]);
+  if (!std::isfinite(r.kinetic_energy_before)) fail_not_finite("kinetic energy before", r.kinetic_energy_before);
+  if (!std::isfinite(r.kinetic_energy_after)) fail_not_finite("kinetic energy after", r.kinetic_energy_after);
+}
+
 }  // namespace
 
 void solve_T_columns(const ImpulseWorkspace& ws, const Eigen::Ref<const Eigen::MatrixXd>& b,
@@ -260,6 +320,7 @@ void solve_T_columns(const ImpulseWorkspace& ws, const Eigen::Ref<const Eigen::M
 
 void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, const Problem& p, Result& res) {
   evaluate_configuration(s, ws, st, p);
+  check_inputs(s, ws, st, p);
   const bool minimal = p.method() == Method::minimal;
   if (minimal) build_minimal(s, ws, st, p);
   else build_nonminimal(s, ws, st, p);
@@ -277,11 +338,13 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
   if (k > 0) {
     solve_T_columns(ws, ws.H, ws.TinvH);
     for (Index c = 0; c < k; ++c) {
-      const double e = p.impacts()[static_cast<std::size_t>(c)].restitution;
+      const ImpactPair& im = p.impacts()[static_cast<std::size_t>(c)];
+      const double e = ws.out[idx(im.law.restitution)];
       const double before = ws.Rr.row(c).dot(st.u) + ws.r0[c];
+      const double after = closing_speed(im.law, e, before);
       if (minimal) {
         // Scalar loops: (Rr N) and N x would be heap temporaries on every solve.
-        double rhs = -e * before - ws.r0[c];
+        double rhs = after - ws.r0[c];
         for (Index r = 0; r < ws.Rr.cols(); ++r) rhs -= ws.Rr(c, r) * (ws.Nmat.row(r).dot(ws.TinvE) + ws.b0[r]);
         ws.s_rhs[c] = rhs;
         for (Index j = 0; j < k; ++j) {
@@ -290,7 +353,7 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
           ws.S(c, j) = v;
         }
       } else {
-        double rhs = -e * before - ws.r0[c];
+        double rhs = after - ws.r0[c];
         for (Index r = 0; r < ws.Rr.cols(); ++r) rhs -= ws.Rr(c, r) * ws.TinvE[r];
         ws.s_rhs[c] = rhs;
         for (Index j = 0; j < k; ++j) {
@@ -331,6 +394,9 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
     res.u_after = ws.x;
   }
   res.impulses = ws.lambda;
+  res.restitution.resize(k);
+  for (Index c = 0; c < k; ++c)
+    res.restitution[c] = ws.out[idx(p.impacts()[static_cast<std::size_t>(c)].law.restitution)];
   res.T = ws.T;
   res.E = ws.E0;
   for (Index r = 0; r < res.E.size(); ++r)
@@ -354,6 +420,7 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
 
   res.kinetic_energy_before = kane::kinetic_energy_with_mass_matrix(s, ws.kin, res.u_before);
   res.kinetic_energy_after = kane::kinetic_energy_with_mass_matrix(s, ws.kin, res.u_after);
+  require_finite(s, p, res);
   // Row by row: (C u + c) as an expression would evaluate the product into a heap temporary.
   res.constraint_residual = 0.0;
   for (Index i = 0; i < ws.C_all.rows(); ++i)
@@ -378,23 +445,6 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
        << "): a restitution or impact geometry that creates energy is not physical";
     res.warnings.push_back(os.str());
   }
-}
-
-Result solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, const Problem& p) {
-  // Check activated holonomic constraints hold at the state before solving.
-  Result res;
-  solve(s, ws, st, p, res);
-  for (const ActivatedRow& row : p.activated()) {
-    if (!row.f) continue;
-    const double f = ws.out[idx(*row.f)];
-    if (std::abs(f) > 1e-9) {
-      std::ostringstream os;
-      os << "activated holonomic constraint '" << row.name << "' does not hold at the state (residual " << f
-         << "); a constraint can only activate where it is satisfied";
-      throw Error(where_in_file(s.description(), row.name), os.str());
-    }
-  }
-  return res;
 }
 
 }  // namespace kanedyn::impulse

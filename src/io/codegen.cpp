@@ -239,7 +239,7 @@ std::string generate_impulse_header(const CompiledModel& model, const CodegenOpt
            ", " + str(b.first_speed) + ", " + str(b.last_speed) + "}";
   });
   emit_array(os, "kanedyn::codegen::Impact", "impacts", p.impacts(), [&](const impulse::ImpactPair& im) {
-    return "{" + str(im.point_a) + ", " + str(im.point_b) + ", " + str(im.normal) + ", " + literal(im.restitution) +
+    return "{" + str(im.point_a) + ", " + str(im.point_b) + ", " + str(im.normal) + ", " + str(im.law.restitution) +
            "}";
   });
   emit_array(os, "kanedyn::codegen::Applied", "applied", p.applied(), [&](const impulse::Applied& a) {

@@ -35,6 +35,11 @@ nlohmann::json impulse_json(const kane::System& s, const kane::State& st, const 
   nlohmann::json imp = nlohmann::json::object();
   for (std::size_t c = 0; c < p.impacts().size(); ++c) imp[p.impacts()[c].name] = r.impulses[static_cast<Index>(c)];
   j["impulses"] = imp;
+  nlohmann::json laws = nlohmann::json::object();
+  for (std::size_t c = 0; c < p.impacts().size(); ++c)
+    laws[p.impacts()[c].name] = {{"law", impulse::law_name(p.impacts()[c].law)},
+                                 {"restitution", r.restitution[static_cast<Index>(c)]}};
+  j["impact_laws"] = laws;
   nlohmann::json ci = nlohmann::json::object();
   for (std::size_t c = 0; c < p.num_activated(); ++c)
     ci[p.after().row_names[s.num_constraints() + c]] = r.constraint_impulses[static_cast<Index>(c)];
@@ -83,8 +88,8 @@ void print_impulse_table(std::ostream& os, const kane::System& s, const kane::St
     os << "\n  impact impulses (compressive >= 0)\n";
     for (std::size_t c = 0; c < p.impacts().size(); ++c)
       os << "  " << std::left << std::setw(12) << p.impacts()[c].name << std::right << std::setw(14)
-         << r.impulses[static_cast<Index>(c)] << "   e = " << std::setprecision(3) << p.impacts()[c].restitution
-         << std::setprecision(7) << "\n";
+         << r.impulses[static_cast<Index>(c)] << "   e = " << std::setprecision(3)
+         << r.restitution[static_cast<Index>(c)] << std::setprecision(7) << "\n";
   }
   if (p.num_activated() > 0) {
     os << "\n  constraint impulses (activated)\n";

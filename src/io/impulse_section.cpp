@@ -1,5 +1,6 @@
 // The impulse: section of a model file: impacts, applied impulses, activated constraints and the
 // method.
+#include "kanedyn/impulse/law.hpp"
 #include "model_reader.hpp"
 
 #include "kanedyn/model/validate.hpp"
@@ -40,10 +41,12 @@ void ModelReader::impulse(const YAML::Node& node) {
       im.normal = vector(v["normal"], v["frame"], kGeometry, what + " normal");
       check_nonzero_normal(v["normal"], im.normal, what);
       if (!v["restitution"]) throw Error(at(v), what + " needs 'restitution: e' (0 plastic ... 1 elastic)");
-      // An expression in the parameters (restitution: e), evaluated with their values and --set.
-      im.restitution = value_of(expression(v["restitution"], kConstant, what + " restitution"));
-      if (const std::string problem = model::restitution_problem(im.restitution); !problem.empty())
-        throw Error(at(v["restitution"]), what + problem + ", got " + value_text(v["restitution"], im.restitution));
+      // An expression in the parameters (restitution: e), kept symbolic so that a parameter changed
+      // after loading acts; checked here at the file's values (and --set), and by the solve at its own.
+      im.restitution = expression(v["restitution"], kConstant, what + " restitution");
+      const double e = value_of(im.restitution);
+      if (const std::string problem = impulse::restitution_problem(impulse::ImpactLaw{}, e); !problem.empty())
+        throw Error(at(v["restitution"]), what + problem + ", got " + value_text(v["restitution"], e));
       spec.impacts.push_back(std::move(im));
     }
   }

@@ -52,6 +52,12 @@ nlohmann::json simulate_json(const dynamics::Equations& eq, const dynamics::Resu
   for (const auto& e : r.events) {
     nlohmann::json ej = {{"name", e.name}, {"time", e.time}, {"kind", e.kind}};
     if (e.kind == "impact") ej["impulse"] = e.impulse;
+    if (e.constraint_impulses.size() > 0) {
+      nlohmann::json c = nlohmann::json::object();
+      for (std::size_t i = 0; i < e.constraint_names.size(); ++i)
+        c[e.constraint_names[i]] = e.constraint_impulses[static_cast<Eigen::Index>(i)];
+      ej["constraint_impulses"] = c;
+    }
     if (e.kind == "impact" || e.kind == "rest" || e.kind == "activate") {
       ej["speeds_before"] = named(d.speed_names, e.u_before);
       ej["speeds_after"] = named(d.speed_names, e.u_after);
@@ -82,6 +88,8 @@ void print_event_log(std::ostream& os, const dynamics::Equations& eq, const dyna
     os << "  t = " << std::setw(12) << std::setprecision(8) << e.time << "  " << std::setw(10) << std::left << e.kind
        << std::right << " " << e.name;
     if (e.kind == "impact") os << "  impulse " << e.impulse;
+    for (std::size_t i = 0; i < e.constraint_names.size(); ++i)
+      os << "  " << e.constraint_names[i] << " impulse " << e.constraint_impulses[static_cast<Eigen::Index>(i)];
     if (e.energy_before != e.energy_after) os << "  energy " << e.energy_before << " -> " << e.energy_after;
     os << "\n";
   }

@@ -1,4 +1,5 @@
 // The simulate: section of a model file: duration and output, integrator, contacts and events.
+#include "kanedyn/impulse/law.hpp"
 #include "model_reader.hpp"
 
 #include "kanedyn/model/validate.hpp"
@@ -136,10 +137,11 @@ model::Contact ModelReader::contact(const YAML::Node& v, std::size_t i) {
   c.gap = expression(v["gap"], kGeometry, what + " gap");
   c.normal = vector(v["normal"], v["frame"], kGeometry, what + " normal");
   check_nonzero_normal(v["normal"], c.normal, what);
-  // An expression in the parameters (restitution: e), evaluated with their values and --set.
-  c.restitution = value_of(expression(v["restitution"], kConstant, what + " restitution"));
-  if (const std::string problem = model::restitution_problem(c.restitution); !problem.empty())
-    throw Error(at(v["restitution"]), what + problem + ", got " + value_text(v["restitution"], c.restitution));
+  // An expression in the parameters, kept symbolic like an impact's.
+  c.restitution = expression(v["restitution"], kConstant, what + " restitution");
+  const double e = value_of(c.restitution);
+  if (const std::string problem = impulse::restitution_problem(impulse::ImpactLaw{}, e); !problem.empty())
+    throw Error(at(v["restitution"]), what + problem + ", got " + value_text(v["restitution"], e));
   if (v["rest_speed"]) {
     c.rest_speed = read_number(v["rest_speed"], what + " rest_speed", file_);
     if (c.rest_speed < 0)

@@ -209,11 +209,22 @@ CompiledSystem SystemCompiler::run(std::shared_ptr<const model::Description> des
 
   for (const auto& name : d.constraints.dependent)
     sys.partition_.dependent.push_back(static_cast<std::size_t>(d.speed_index(name)));
-  for (std::size_t r = 0; r < sys.nu_; ++r)
-    if (std::find(sys.partition_.dependent.begin(), sys.partition_.dependent.end(), r) ==
-        sys.partition_.dependent.end())
-      sys.partition_.independent.push_back(r);
+  sys.partition_.independent = independent_speeds(sys.partition_.dependent, sys.nu_);
   sys.partition_.row_names = der.constraint_names;
+  for (std::size_t f = 0; f < d.frames.size(); ++f) {
+    const model::Rotation& r = d.frames[f].rotation;
+    if (d.frames[f].parent.empty() || r.type != model::Rotation::Type::quaternion) continue;
+    QuaternionLayout ql{f, {}};
+    bool coordinates = true;
+    for (std::size_t i = 0; i < 4 && coordinates; ++i) {
+      const int j = GiNaC::is_a<GiNaC::symbol>(r.quaternion[i].value)
+                        ? d.coordinate_index(GiNaC::ex_to<GiNaC::symbol>(r.quaternion[i].value).get_name())
+                        : -1;
+      coordinates = j >= 0 && GiNaC::ex(d.coordinates[static_cast<std::size_t>(j)]).is_equal(r.quaternion[i].value);
+      if (coordinates) ql.coordinates[i] = static_cast<std::size_t>(j);
+    }
+    if (coordinates) sys.quaternions_.push_back(ql);
+  }
 
   for (const auto& f : der.holonomic) out.holonomic.place(f);
   for (std::size_t j = 0; j < sys.nq_; ++j)

@@ -1,4 +1,5 @@
 #include "kanedyn/kane/configuration.hpp"
+#include "kanedyn/kane/mass_matrix.hpp"
 #include "kanedyn/model/description.hpp"
 #include "kanedyn/symbolic/guard.hpp"
 
@@ -70,6 +71,18 @@ std::string singular_jacobian(const System& s, const KinematicsWorkspace& ws, co
     os << "] here (their Jacobian is singular); solve for other coordinates";
   }
   return os.str();
+}
+
+// A unit quaternion typed to 9 digits, or integrated with a tight tolerance, is unit to ~1e-10.
+constexpr double kQuaternionNormTolerance = 1e-9;
+
+[[noreturn]] void throw_quaternion_norm(const model::Frame& f, double norm) {
+  std::ostringstream os;
+  // Enough digits that a norm of 1 - 2e-9 does not print as "1".
+  os << "frame '" << f.name << "': the quaternion has norm " << std::setprecision(17) << norm
+     << " (|q| - 1 = " << std::setprecision(3) << norm - 1
+     << ") at the state; it must be of unit norm (within 1e-9): divide its components by the norm";
+  throw Error(f.rotation.where, os.str());
 }
 }  // namespace
 
@@ -145,6 +158,15 @@ NewtonReport solve_configuration(const System& s, KinematicsWorkspace& ws, State
   return report;
 }
 
+void require_unit_quaternions(const System& s, const State& st) {
+  for (const QuaternionLayout& ql : s.quaternions()) {
+    double n2 = 0;
+    for (std::size_t i : ql.coordinates) n2 += st.q[static_cast<Index>(i)] * st.q[static_cast<Index>(i)];
+    if (!(std::abs(std::sqrt(n2) - 1) <= kQuaternionNormTolerance))
+      throw_quaternion_norm(s.description().frames[ql.frame], std::sqrt(n2));
+  }
+}
+
 State prepare_state(const System& s, KinematicsWorkspace& ws) {
   const model::Description& d = s.description();
   State st = make_state(s);
@@ -161,16 +183,9 @@ State prepare_state(const System& s, KinematicsWorkspace& ws) {
                   "state: coordinate '" + d.coordinate_names[i] + "' has no value (give one, or list it under solve:)");
     st.q[static_cast<Index>(i)] = it == spec.coordinates.end() ? 0.0 : it->second;
   }
-  if (!solve.empty()) solve_configuration(s, ws, st, solve);
-  auto [residual, worst] = holonomic_residual(s, ws, st);
-  // On the constraint manifold: the residual small against the size of the constraints' terms.
-  if (s.num_holonomic() > 0 && relative_residual(s, ws, st.q) > 1e-9) {
-    std::ostringstream os;
-    os << "state violates holonomic constraint '" << d.constraints.holonomic[worst].name << "' (residual " << residual
-       << "); correct the coordinates or list the dependent ones under solve:";
-    throw Error(spec.where, os.str());
-  }
-  // Quaternion rotations must be of unit norm at the state.
+  for (const auto& [name, value] : spec.speeds) st.u[d.speed_index(name)] = value;
+  complete_state(s, ws, st, solve);
+  // Quaternion rotations written with expressions too (complete_state checks those of coordinates).
   GiNaC::exmap values;
   for (std::size_t i = 0; i < d.coordinates.size(); ++i) values[d.coordinates[i]] = st.q[static_cast<Index>(i)];
   for (std::size_t i = 0; i < d.parameters.size(); ++i) values[d.parameters[i]] = st.parameters[static_cast<Index>(i)];
@@ -182,16 +197,34 @@ State prepare_state(const System& s, KinematicsWorkspace& ws) {
       const double v = symbolic::number_at(e.value, values, e.where, "frame '" + f.name + "' quaternion");
       n2 += v * v;
     }
-    if (std::abs(std::sqrt(n2) - 1) > 1e-9) {
-      std::ostringstream os;
-      // Enough digits that a norm of 1 - 2e-9 does not print as "1".
-      os << "frame '" << f.name << "': the quaternion has norm " << std::setprecision(17) << std::sqrt(n2)
-         << " (|q| - 1 = " << std::setprecision(3) << std::sqrt(n2) - 1
-         << ") at the state; it must be of unit norm (within 1e-9): divide its components by the norm";
-      throw Error(f.rotation.where, os.str());
-    }
+    if (std::abs(std::sqrt(n2) - 1) > kQuaternionNormTolerance) throw_quaternion_norm(f, std::sqrt(n2));
   }
-  for (const auto& [name, value] : spec.speeds) st.u[d.speed_index(name)] = value;
+  return st;
+}
+
+void require_holonomic(const System& s, KinematicsWorkspace& ws, const State& st) {
+  if (s.num_holonomic() == 0) return;
+  const model::Description& d = s.description();
+  auto [residual, worst] = holonomic_residual(s, ws, st);
+  // On the constraint manifold: the residual small against the size of the constraints' terms.
+  if (!(relative_residual(s, ws, st.q) <= 1e-9)) {
+    std::ostringstream os;
+    os << "state violates holonomic constraint '" << d.constraints.holonomic[worst].name << "' (residual " << residual
+       << "); correct the coordinates or list the dependent ones under solve:";
+    throw Error(d.state ? d.state->where : Location{d.file, 0, 0}, os.str());
+  }
+}
+
+void complete_state(const System& s, KinematicsWorkspace& ws, State& st, const std::vector<std::size_t>& solve) {
+  if (!solve.empty()) solve_configuration(s, ws, st, solve);
+  require_holonomic(s, ws, st);
+  require_unit_quaternions(s, st);
+  complete_speeds(s, ws, st);
+  require_physical_masses(s, ws);
+}
+
+void complete_speeds(const System& s, KinematicsWorkspace& ws, State& st) {
+  const model::Description& d = s.description();
   evaluate_kinematics(s, ws, st);
   if (s.num_constraints() > 0) {
     try {
@@ -201,7 +234,6 @@ State prepare_state(const System& s, KinematicsWorkspace& ws) {
     }
     complete_dependent_speeds(s, ws, st.u);
   }
-  return st;
 }
 
 }  // namespace kanedyn::kane

@@ -4,7 +4,9 @@
 #include "kanedyn/kane/mass_matrix.hpp"
 
 #include "kanedyn/model/description.hpp"
+#include "kanedyn/model/validate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -89,6 +91,13 @@ Mat3d point_inertia(double m, const Vec3d& d) { return m * (d.squaredNorm() * Ma
 }  // namespace
 
 // Inertias are kept about the sets' mass centers, so no entry is a difference of large terms.
+std::vector<std::size_t> independent_speeds(const std::vector<std::size_t>& dependent, std::size_t nu) {
+  std::vector<std::size_t> out;
+  for (std::size_t r = 0; r < nu; ++r)
+    if (std::find(dependent.begin(), dependent.end(), r) == dependent.end()) out.push_back(r);
+  return out;
+}
+
 std::string first_nonfinite_entry(const System& s, const Eigen::MatrixXd& Q) {
   const auto& names = s.description().speed_names;
   for (Eigen::Index j = 0; j < Q.cols(); ++j)
@@ -100,6 +109,36 @@ std::string first_nonfinite_entry(const System& s, const Eigen::MatrixXd& Q) {
         return os.str();
       }
   return "";
+}
+
+void require_physical_masses(const System& s, const KinematicsWorkspace& ws) {
+  const model::Description& d = s.description();
+  auto fail = [](const Location& where, const std::string& what, const std::string& problem, double value,
+                 const std::string& text) {
+    std::ostringstream os;
+    os << what << problem;
+    if (!std::isnan(value)) os << ", got " << value;
+    os << " (\"" << text << "\" at the state's parameter values)";
+    throw Error(where, os.str());
+  };
+  for (std::size_t i = 0; i < s.particles().size(); ++i) {
+    const double m = ws.kin[static_cast<Eigen::Index>(s.particles()[i].mass)];
+    if (const std::string p = model::mass_problem(m); !p.empty())
+      fail(d.particles[i].where, "mass of particle '" + d.particles[i].point + "'", p, m, d.particles[i].mass.text);
+  }
+  for (std::size_t b = 0; b < s.bodies().size(); ++b) {
+    const BodyLayout& layout = s.bodies()[b];
+    const model::Body& body = d.bodies[b];
+    const double m = ws.kin[static_cast<Eigen::Index>(layout.mass)];
+    if (const std::string p = model::mass_problem(m); !p.empty())
+      fail(body.where, "mass of body '" + body.name + "'", p, m, body.mass.text);
+    const Eigen::Map<const Eigen::Matrix3d> I(ws.kin.data() + layout.inertia);
+    if (const std::string p = model::inertia_problem(I); !p.empty()) {
+      std::string text;
+      for (const auto& e : body.inertia) text += (text.empty() ? "" : ", ") + e.text;
+      fail(body.where, "inertia of body '" + body.name + "'", p, std::nan(""), text);
+    }
+  }
 }
 
 void assemble_mass_matrix_by_composites(const System& s, KinematicsWorkspace& ws) {

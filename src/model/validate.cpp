@@ -53,8 +53,6 @@ std::string inertia_problem(const Eigen::Matrix3d& I) {
 
 std::string mass_problem(double m) { return m > 0 ? "" : " must be positive"; }
 
-std::string restitution_problem(double e) { return e >= 0 && e <= 1 ? "" : ": restitution must lie in [0, 1]"; }
-
 std::string mass_properties_problem(const Description& d, const std::vector<double>& parameter_values) {
   GiNaC::exmap values;
   for (std::size_t i = 0; i < d.parameters.size(); ++i) values[d.parameters[i]] = parameter_values[i];

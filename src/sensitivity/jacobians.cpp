@@ -5,6 +5,8 @@
 #include "kanedyn/suggest.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 
 namespace kanedyn::sensitivity {
 
@@ -361,23 +363,29 @@ void constraint_rhs(const Quantities& q, const Eigen::VectorXd& u2, Index j, Sen
   }
 }
 
-// Restitution rows: Rr du2 = cc, from Rr u2 + r0 = -e (Rr u1 + r0) with Rr = G^T (so dRr = dG^T).
+// Closing rows: Rr du2 = cc, from Rr u2 + r0 = v(b, e) (the law's closing speed, Newton's -e b)
+// with b = Rr u1 + r0 the speed before and Rr = G^T (so dRr = dG^T); e is a problem output, so a
+// parameter's column carries dv/de de/dx and restitution:NAME's carries dv/de.
 void restitution_rhs(const kane::System& s, const impulse::Problem& p, const impulse::ImpulseWorkspace& iw,
                      const Tangents& t, const Quantities& q, const Variable& var, const Eigen::VectorXd& u1,
                      const Eigen::VectorXd& u2, Index j, const Sizes& z, SensitivityWorkspace& ws) {
   const auto du1 = ws.speeds_before.col(j);
   for (Index c = 0; c < z.k; ++c) {
     const impulse::ImpactPair& im = p.impacts()[static_cast<std::size_t>(c)];
-    const double e = im.restitution;
-    double val = -e * iw.Rr.row(c).dot(du1);
+    const double e = iw.out[idx(im.law.restitution)];
+    const double before = iw.Rr.row(c).dot(u1) + iw.r0[c];
+    const double dv_db = impulse::closing_speed_d_before(im.law, e);
+    const double dv_de = impulse::closing_speed_d_restitution(im.law, before);
+    double val = dv_db * iw.Rr.row(c).dot(du1);
     if (q.tan) {
       const Eigen::Vector3d n = MapV3(iw.out.data() + im.normal), dn = MapV3(q.tan + t.problem(im.normal));
       const kane::PointLayout &A = s.points()[im.point_a], &B = s.points()[im.point_b];
       const double dr0 = dn.dot(q.V(A.v_t) - q.V(B.v_t)) + n.dot(q.dV(A.v_t) - q.dV(B.v_t));
       const auto dg = ws.impact_jacobian_tangent.col(c);
-      val += -(1 + e) * dr0 - e * dg.dot(u1) - dg.dot(u2);
+      val += (dv_db - 1) * dr0 + dv_db * dg.dot(u1) - dg.dot(u2);
+      val += dv_de * q.tan[t.problem(im.law.restitution)];
     }
-    if (var.kind == VariableKind::restitution && idx(var.index) == c) val -= iw.Rr.row(c).dot(u1) + iw.r0[c];
+    if (var.kind == VariableKind::restitution && idx(var.index) == c) val += dv_de;
     ws.restitution_rhs(c, j) = val;
   }
 }
@@ -481,6 +489,24 @@ void kinetic_energy_derivatives(const kane::System& s, const kane::KinematicsWor
   }
 }
 
+// A derivative that overflows is an error naming it (d u1 / d q2), as the solve's results are.
+void require_finite_derivatives(const kane::System& s, const impulse::Problem& p, std::span<const Variable> vars,
+                                const Jacobians& J) {
+  auto check = [&](const Eigen::MatrixXd& values, auto&& row_name) {
+    for (Index i = 0; i < values.rows(); ++i)
+      for (Index j = 0; j < values.cols() && j < idx(vars.size()); ++j)
+        if (!std::isfinite(values(i, j))) {
+          std::ostringstream os;
+          os << "the result is not finite: derivative d " << row_name(static_cast<std::size_t>(i)) << " / d "
+             << vars[static_cast<std::size_t>(j)].name << " = " << values(i, j)
+             << "; values this large overflow the solve: use smaller ones, or other units";
+          throw Error(os.str());
+        }
+  };
+  check(J.d_speeds_after, [&](std::size_t i) { return s.description().speed_names[i]; });
+  check(J.d_impulses, [&](std::size_t i) { return p.impacts()[i].name; });
+}
+
 }  // namespace
 
 void jacobians(const kane::System& s, SensitivityWorkspace& ws, const kane::State& st, const impulse::Problem& p,
@@ -501,6 +527,7 @@ void jacobians(const kane::System& s, SensitivityWorkspace& ws, const kane::Stat
   if (z.k > 0) restitution_correction(iw, minimal, z, ws);
   store_derivatives(ws, z, out);
   kinetic_energy_derivatives(s, iw.kin, t, vars, u1, u2, z, ws, out);
+  require_finite_derivatives(s, p, vars, out);
 }
 
 }  // namespace kanedyn::sensitivity

@@ -134,6 +134,7 @@ OptimizeResult optimize(const kane::System& s, const impulse::Problem& p, const 
   r.evaluations = ctx.evaluations;
   r.status = result_name(status);
   r.state = ctx.st;
+  r.warnings = ctx.J.result.warnings;
   return r;
 }
 

@@ -1,13 +1,11 @@
 #include "kanedyn/sensitivity/sweep.hpp"
 #include "kanedyn/model/description.hpp"
 
-#include "kanedyn/sensitivity/move.hpp"
+#include "kanedyn/sensitivity/batch.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <sstream>
-#include <thread>
 
 namespace kanedyn::sensitivity {
 
@@ -70,76 +68,29 @@ namespace {
 // the assembly branch of the state (the sweep tests compare one and two threads), long enough that
 // reaching the second chunk costs a fraction of its points.
 constexpr double kSeedStride = 8;
-
-double state_value(const kane::State& st, const Variable& v) {
-  const auto i = static_cast<Index>(v.index);
-  return v.kind == VariableKind::coordinate ? st.q[i] : v.kind == VariableKind::parameter ? st.parameters[i] : st.u[i];
-}
 }  // namespace
 
 SweepResult sweep(const kane::System& s, const impulse::Problem& p, const Tangents& t, const kane::State& state,
                   const Variable& var, const Range& range, std::size_t threads, bool derivatives) {
-  const Index n = static_cast<Index>(range.count), k = static_cast<Index>(p.impacts().size());
-  const Index nu = static_cast<Index>(s.nu()), nq = static_cast<Index>(s.nq());
+  const Index n = static_cast<Index>(range.count);
+  BatchOptions options;
+  options.threads = threads;
+  options.derivatives = derivatives;
+  options.seed_step = {kSeedStride * (range.to - range.from) / static_cast<double>(n - 1)};
+  options.context = "sweep";
+  BatchResult b = batch(s, p, t, state, {var}, Eigen::VectorXd::LinSpaced(n, range.from, range.to), options);
   SweepResult r;
   r.variable = var;
-  r.values = Eigen::VectorXd::LinSpaced(n, range.from, range.to);
-  r.q.resize(n, nq);
-  r.u_after.resize(n, nu);
-  r.impulses.resize(n, k);
-  r.energy.resize(n, 2);
-  if (derivatives) r.d_u_after.resize(n, nu), r.d_impulses.resize(n, k);
-  const double step = (range.to - range.from) / static_cast<double>(n - 1);
-  threads = std::clamp<std::size_t>(threads, 1, static_cast<std::size_t>(n));
-  std::vector<std::exception_ptr> errors(threads);
-
-  auto run = [&](std::size_t chunk) {
-    const Index first = n * static_cast<Index>(chunk) / static_cast<Index>(threads);
-    const Index last = n * static_cast<Index>(chunk + 1) / static_cast<Index>(threads);
-    SensitivityWorkspace ws(s, p, t, 1);
-    Jacobians J;
-    kane::State st = state;
-    double at = state_value(st, var);
-    try {
-      // Continuation from the state to the chunk's first point in steps of at most kSeedStride
-      // grid steps (move_state halves a step Newton cannot make).
-      const double x0 = r.values[first];
-      const int steps = static_cast<int>(std::ceil(std::abs(x0 - at) / (kSeedStride * step)));
-      const double start = at;
-      for (int i = 1; i <= steps; ++i) {
-        at = start + (x0 - start) * i / steps;
-        move_state(s, ws, st, t, {&var, 1}, {&at, 1});
-      }
-      for (Index i = first; i < last; ++i) {
-        at = r.values[i];
-        move_state(s, ws, st, t, {&var, 1}, {&at, 1});
-        if (derivatives) {
-          jacobians(s, ws, st, p, t, {&var, 1}, J);
-          r.d_u_after.row(i) = J.d_speeds_after.col(0).transpose();
-          if (k > 0) r.d_impulses.row(i) = J.d_impulses.col(0).transpose();
-        } else {
-          impulse::solve(s, ws.impulse, st, p, J.result);
-        }
-        r.q.row(i) = st.q.transpose();
-        r.u_after.row(i) = J.result.u_after.transpose();
-        r.impulses.row(i) = J.result.impulses.transpose();
-        r.energy(i, 0) = J.result.kinetic_energy_before;
-        r.energy(i, 1) = J.result.kinetic_energy_after;
-      }
-    } catch (const Error& e) {
-      std::ostringstream os;
-      os << "sweep at " << var.name << " = " << at << ": " << e.message();
-      errors[chunk] = std::make_exception_ptr(Error(e.where(), os.str()));
-    } catch (...) {
-      errors[chunk] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t c = 1; c < threads; ++c) pool.emplace_back(run, c);
-  run(0);
-  for (auto& th : pool) th.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  r.values = b.values.col(0);
+  r.q = std::move(b.q);
+  r.u_before = std::move(b.u_before);
+  r.u_after = std::move(b.u_after);
+  r.impulses = std::move(b.impulses);
+  r.constraint_impulses = std::move(b.constraint_impulses);
+  r.energy = std::move(b.energy);
+  r.d_u_after = std::move(b.d_u_after);
+  r.d_impulses = std::move(b.d_impulses);
+  r.warnings = std::move(b.warnings);
   return r;
 }
 

@@ -23,6 +23,7 @@
 #include "sensitivity_sled_impulse.hpp"
 #include "sled_knife_edge_impulse.hpp"
 #include "slider_crank_impulse.hpp"
+#include "wall_restitution_impulse.hpp"
 
 #include <gtest/gtest.h>
 
@@ -140,8 +141,9 @@ TEST(Codegen, ActivatedHolonomicConstraintIsCheckedAtTheState) {
       Status::activated_constraint_violated);
 }
 
-// A four-bar with no mass on it: T is singular, and the generated code reports that, not a NaN.
-TEST(Codegen, SingularMassMatrixIsAStatus) {
+// A four-bar with no mass on it: the library refuses the masses (impulse::solve, before T would be
+// singular), and the generated code reports the same, not a NaN.
+TEST(Codegen, UnphysicalMassIsAStatus) {
   const CompiledModel m = kanedyn::load(path("examples/fourbar.yaml"));
   kane::State st = kanedyn::file_state(m);
   const auto& names = m.description().parameter_names;
@@ -150,9 +152,32 @@ TEST(Codegen, SingularMassMatrixIsAStatus) {
   std::vector<double> u_after(4), impulses(1);
   EXPECT_EQ(
       gen_fourbar::solve_impulse(st.q.data(), st.u.data(), st.t, st.parameters.data(), u_after.data(), impulses.data()),
-      Status::singular_mass_matrix);
-  EXPECT_STREQ(codegen::describe(Status::singular_mass_matrix),
-               "T is singular: the mass matrix vanishes along an admissible motion");
+      Status::unphysical_mass);
+  EXPECT_STREQ(codegen::describe(Status::unphysical_mass), "a mass must be positive at the parameters");
+  try {
+    (void)kanedyn::solve_impulse(m, st);
+    ADD_FAILURE() << "the library solved a massless four-bar";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("mass of particle 'P1' must be positive, got 0"), std::string::npos)
+        << e.what();
+  }
+}
+
+// A restitution given by a parameter acts in the generated code too (u_after = -e u, lambda =
+// m (1 + e) u in closed form, m = 2, u = 3), and out of [0, 1] is a status.
+TEST(Codegen, RestitutionParameterActsAndOutOfRangeIsAStatus) {
+  const double q[1] = {1.0}, u[1] = {3.0};
+  double u_after[1], impulses[1];
+  for (const double e : {0.0, 0.25, 1.0}) {
+    const double parameters[2] = {2.0, e};  // {m, e}
+    ASSERT_EQ(gen_wall_restitution::solve_impulse(q, u, 0.0, parameters, u_after, impulses), Status::ok) << e;
+    EXPECT_NEAR(u_after[0], -3.0 * e, 1e-14) << e;
+    EXPECT_NEAR(impulses[0], 6.0 * (1 + e), 1e-13) << e;
+  }
+  const double bad[2] = {2.0, 1.5};
+  EXPECT_EQ(gen_wall_restitution::solve_impulse(q, u, 0.0, bad, u_after, impulses), Status::restitution_out_of_range);
+  EXPECT_STREQ(codegen::describe(Status::restitution_out_of_range),
+               "an impact's restitution must lie in [0, 1] at the parameters");
 }
 
 // With the rod upright both ends move alike along the normal: the library refuses the redundant

@@ -22,7 +22,7 @@ points:
   H: {from: G, position: [-b, 0.1, 0], frame: B}
 
 bodies:
-  sled: {frame: B, mass_center: G, mass: m, inertia: [0.3, 0.5, Izz, 0, 0, 0]}
+  sled: {frame: B, mass_center: G, mass: m, inertia: [0.3, 0.6, Izz, 0, 0, 0]}
 
 state:
   coordinates: {x: 0.2, y: -0.1, theta: 0.7}

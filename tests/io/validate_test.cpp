@@ -4,6 +4,7 @@
 // distribution), and both readers report the same broken rule.
 #include "kanedyn/model/validate.hpp"
 #include "kanedyn/attitude/scenario.hpp"
+#include "kanedyn/impulse/law.hpp"
 #include "kanedyn/io/attitude_readers.hpp"
 #include "kanedyn/io/model_loader.hpp"
 
@@ -53,8 +54,10 @@ TEST(Validate, MassAndRestitution) {
   EXPECT_EQ(model::mass_problem(-1), " must be positive");
   EXPECT_EQ(model::mass_problem(std::numeric_limits<double>::quiet_NaN()), " must be positive");
   // 0 (plastic) and 1 (elastic) are the limits of Newton's law of restitution.
-  for (double e : {0.0, 0.5, 1.0}) EXPECT_EQ(model::restitution_problem(e), "") << e;
-  for (double e : {-0.1, 1.1}) EXPECT_EQ(model::restitution_problem(e), ": restitution must lie in [0, 1]") << e;
+  const impulse::ImpactLaw newton;
+  for (double e : {0.0, 0.5, 1.0}) EXPECT_EQ(impulse::restitution_problem(newton, e), "") << e;
+  for (double e : {-0.1, 1.1, std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_EQ(impulse::restitution_problem(newton, e), ": restitution must lie in [0, 1]") << e;
 }
 
 std::string model_error(const std::string& inertia) {

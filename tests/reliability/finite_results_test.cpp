@@ -61,7 +61,8 @@ TEST(FiniteResults, SweepNamesTheGridPointThatOverflows) {
   EXPECT_TRUE(sweep(m, "u4=0:5:3", "--vary", 1, false).u_after.allFinite());
   const std::string err = error_of([&] { return sweep(m, "u4=0:1e308:3", "--vary", 1, false); });
   // Point 0 (u4 = 0) is finite; at point 1 (5e307) the energy, quadratic in u4, overflows.
-  EXPECT_NE(err.find("the result is not finite: kinetic energy before = inf at --vary u4 = 5e+307"), std::string::npos)
+  EXPECT_NE(err.find("sweep at point 1 (u4 = 5e+307): the result is not finite: kinetic energy before = inf"),
+            std::string::npos)
       << err;
 }
 

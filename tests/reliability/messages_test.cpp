@@ -154,8 +154,8 @@ TEST(Messages, RestitutionMayBeAParameterSoSetReachesIt) {
   std::string with_e = yaml;
   with_e.replace(with_e.find("m: 1.0}"), 7, "m: 1.0, e: 0.6}");
   const CompiledModel m = loads(with_e, "model.yaml", {{"e", 0.5}});
-  EXPECT_EQ(m.description().impulse->impacts[0].restitution, 0.5);
-  EXPECT_EQ(m.description().simulate->contacts[0].restitution, 0.25);
+  EXPECT_EQ(m.description().impulse->impacts[0].restitution.text, "e");
+  EXPECT_EQ(m.description().simulate->contacts[0].restitution.text, "e/2");
   // Out of range through the parameter: the message shows the expression and its value.
   try {
     (void)loads(with_e, "model.yaml", {{"e", 4}});

@@ -42,7 +42,7 @@ class Fixture {
     kane::State st = state_;
     model::ImpulseSpec spec = spec_;
     if (v.kind == sensitivity::VariableKind::restitution) {
-      spec.impacts[v.index].restitution = value;
+      spec.impacts[v.index].restitution.value = value;
     } else if (v.kind == sensitivity::VariableKind::applied) {
       // Applied impulses in these models are given in N: the variable is the component itself.
       auto& comp = spec.applied[v.index].value.components[v.component].value;
@@ -73,8 +73,8 @@ class Fixture {
         return state_.q[static_cast<Eigen::Index>(v.index)];
       case sensitivity::VariableKind::parameter:
         return state_.parameters[static_cast<Eigen::Index>(v.index)];
-      case sensitivity::VariableKind::restitution:
-        return spec_.impacts[v.index].restitution;
+      case sensitivity::VariableKind::restitution:  // these models give e as a number
+        return GiNaC::ex_to<GiNaC::numeric>(spec_.impacts[v.index].restitution.value.evalf()).to_double();
       case sensitivity::VariableKind::applied: {
         // The N components at the state (the models give them in N).
         GiNaC::exmap values;

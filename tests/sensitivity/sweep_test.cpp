@@ -181,7 +181,7 @@ TEST(Errors, RangesVariablesAndObjectivesSayWhatIsExpected) {
   const sensitivity::Range far{"L3", 8.0, 9.0, 5};
   const std::string no_assembly =
       error_of([&] { sensitivity::sweep(s.system, s.problem, s.tangents, s.state, L3, far, 1, false); });
-  EXPECT_NE(no_assembly.find("sweep at L3 = "), std::string::npos) << no_assembly;
+  EXPECT_NE(no_assembly.find("sweep at point 0 (L3 = "), std::string::npos) << no_assembly;
   EXPECT_NE(no_assembly.find("could not be solved for [q2, q3]"), std::string::npos) << no_assembly;
 }
 

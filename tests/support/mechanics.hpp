@@ -101,7 +101,7 @@ inline model::Description with_method(model::Description d, impulse::Method m) {
 }
 
 inline model::Description with_restitution(model::Description d, double e) {
-  for (auto& im : d.impulse->impacts) im.restitution = e;
+  for (auto& im : d.impulse->impacts) im.restitution.value = e;
   return d;
 }
 

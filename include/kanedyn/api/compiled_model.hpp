@@ -48,6 +48,7 @@ class CompiledModel {
 
  private:
   friend CompiledModel compile_model(model::Description description, const CompileOptions& options);
+  friend CompiledModel with_linearization(const CompiledModel& model);
   std::shared_ptr<const kane::System> system_;
   std::shared_ptr<const impulse::Problem> problem_;
   std::shared_ptr<const dynamics::Equations> equations_;
@@ -59,5 +60,10 @@ class CompiledModel {
 // Derives and compiles a description (the loader's output). Throws kanedyn::Error with the
 // file's locations for a model that cannot be compiled.
 CompiledModel compile_model(model::Description description, const CompileOptions& options = {});
+
+// The same model with its linearization tangents (and the equations of motion, when they were not
+// compiled), from the derivation the model keeps: nothing else is derived again, and the other
+// parts are shared with `model`. Not thread-safe against other symbolic work (GiNaC).
+CompiledModel with_linearization(const CompiledModel& model);
 
 }  // namespace kanedyn

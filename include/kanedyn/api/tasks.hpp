@@ -37,8 +37,10 @@ kane::State file_state(const CompiledModel& model);
 impulse::Result solve_impulse(const CompiledModel& model, const kane::State& state,
                               std::optional<impulse::Method> method = std::nullopt);
 
-// The model's `simulate:` run from its state (with `simulate.active` in force).
-dynamics::Result simulate(const CompiledModel& model, const dynamics::Options& options = {});
+// The model's `simulate:` run from `start` (a state made ready by kane::complete_state; the file's
+// state when null), with `simulate.active` in force.
+dynamics::Result simulate(const CompiledModel& model, const dynamics::Options& options = {},
+                          const kane::State* start = nullptr);
 
 // Every sensitivity variable of the model's impulse problem (needs CompileOptions::tangents).
 std::vector<sensitivity::Variable> sensitivity_variables(const CompiledModel& model);

@@ -27,6 +27,8 @@ enum class Status {
   activated_constraint_violated,  // an activated holonomic constraint does not hold (|f| > 1e-9)
   not_assembled,                  // Newton did not solve the holonomic constraints
   not_finite,                     // a result is not finite: an input or an expression at the state is not
+  restitution_out_of_range,       // an impact's restitution at the parameters is outside [0, 1]
+  unphysical_mass,                // a particle's or body's mass at the parameters is not positive
 };
 
 inline const char* describe(Status s) {
@@ -47,6 +49,10 @@ inline const char* describe(Status s) {
     case Status::not_finite:
       return "the result is not finite: a value of the state or a parameter, or an expression of the model at the "
              "state, is not finite";
+    case Status::restitution_out_of_range:
+      return "an impact's restitution must lie in [0, 1] at the parameters";
+    case Status::unphysical_mass:
+      return "a mass must be positive at the parameters";
   }
   return "unknown status";
 }
@@ -64,7 +70,7 @@ struct Body {
 };
 struct Impact {
   int point_a, point_b, normal;
-  double restitution;
+  int restitution;  // offset of Newton's e among the problem outputs (impulse::ImpactLaw)
 };
 struct Applied {
   bool angular;
@@ -76,7 +82,7 @@ struct Activated {
 };
 
 constexpr double kSingularPivotRatio = 1e-12;  // kanedyn::kSingularPivotRatio
-constexpr double kActivatedResidual = 1e-9;    // impulse::solve's check of an activated row
+constexpr double kActivatedResidual = 1e-9;    // impulse::kActivatedResidual
 constexpr double kNewtonTolerance = 1e-13;     // kane::NewtonOptions::tolerance
 constexpr double kRoundOffResidual = 1e-11;    // kane::solve_configuration's round-off floor
 constexpr int kNewtonIterations = 50;          // kane::NewtonOptions::max_iterations
@@ -182,6 +188,12 @@ KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, d
   M::problem(in.data(), out.data());
   for (const Activated& a : M::activated)
     if (a.f >= 0 && !(std::abs(out[a.f]) <= kActivatedResidual)) return Status::activated_constraint_violated;
+  for (const Impact& im : M::impacts)
+    if (!(out[im.restitution] >= 0 && out[im.restitution] <= 1)) return Status::restitution_out_of_range;
+  for (const Particle& pa : M::particles)
+    if (!(kin[pa.mass] > 0)) return Status::unphysical_mass;
+  for (const Body& b : M::bodies)
+    if (!(kin[b.mass] > 0)) return Status::unphysical_mass;
 
   // Q, lower triangle by points over each field's speed support, then mirrored.
   std::array<double, nu * nu> Q{};
@@ -350,7 +362,7 @@ KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, d
     for (int c = 0; c < k; ++c) {
       double before = r0[c];
       for (int r = 0; r < nu; ++r) before += G[c * nu + r] * u[r];
-      double v = -M::impacts[c].restitution * before - r0[c];
+      double v = -out[M::impacts[c].restitution] * before - r0[c];  // Newton's law (impulse::closing_speed)
       for (int r = 0; r < nu; ++r) v -= G[c * nu + r] * x[r];
       rhs[c] = v;
       for (int j = 0; j < k; ++j) {

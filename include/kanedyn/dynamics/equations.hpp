@@ -81,15 +81,18 @@ class Equations {
   const compile::Tape& event_tape() const { return event_tape_; }
 
   // Jump tape (inputs [q | t | parameters]): each contact's unit normal (3, N components, pointing
-  // the way A leaves B), then each switchable row at velocity level (SwitchRow::jump_C).
+  // the way A leaves B), each contact's restitution, then each switchable row at velocity level
+  // (SwitchRow::jump_C).
   const std::shared_ptr<const compile::Tape>& jump_tape() const { return jump_tape_; }
   std::size_t contact_normal(std::size_t contact) const { return 3 * contact; }
+  std::size_t contact_restitution(std::size_t contact) const { return 3 * num_contacts_ + contact; }
 
  private:
   friend struct EquationsCompiler;
   const kane::System* system_ = nullptr;
   std::shared_ptr<const model::SimulateSpec> spec_;
   std::vector<SwitchRow> rows_;
+  std::size_t num_contacts_ = 0;
   bool has_loads_ = false;
   InertiaForces inertia_forces_ = InertiaForces::tape;
   Accelerations accelerations_ = Accelerations::factorization;

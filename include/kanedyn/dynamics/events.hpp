@@ -23,6 +23,10 @@ struct EventRecord {
   double time = 0;
   Eigen::VectorXd q, u_before, u_after;
   double impulse = 0;  // impact: the impulse magnitude lambda
+  // activate, impact: the impulse of each switchable constraint in force after the instant (the
+  // multiplier of its row C u + c = 0, as `kanedyn impulse` reports an activation's), by name.
+  std::vector<std::string> constraint_names;
+  Eigen::VectorXd constraint_impulses;
   double energy_before = 0, energy_after = 0;
 };
 

@@ -35,9 +35,10 @@ struct Options {
   std::optional<double> duration;          // instead of the spec's duration (the Python package)
 };
 
-// The state that starts the run: the model's prepared state with `simulate.active` in force (its
-// dependent speeds completed). Throws kanedyn::Error if an active holonomic constraint is violated.
-kane::State initial_state(const Equations& eq, DynamicsWorkspace& ws);
+// The state that starts the run: `start` (a state made ready by kane::complete_state), else the
+// model file's prepared state, with `simulate.active` in force (its dependent speeds completed).
+// Throws kanedyn::Error if an active holonomic constraint is violated.
+kane::State initial_state(const Equations& eq, DynamicsWorkspace& ws, const kane::State* start = nullptr);
 
 Result simulate(const Equations& eq, const kane::State& initial, const Options& options = {});
 

@@ -1,11 +1,12 @@
-// An impulse problem, compiled (numeric; no GiNaC): impacts (unknown impulse magnitudes with
-// Newton restitution), known applied impulses, and constraints that activate at the instant. Its
+// An impulse problem, compiled (numeric; no GiNaC): impacts (unknown impulse magnitudes, each
+// closed by its impact law, impulse/law.hpp), known applied impulses, and constraints that activate at the instant. Its
 // configuration-dependent quantities are outputs of one tape with inputs [q | t | parameters];
 // the problem records where each sits. Made by impulse::compile_problem (the model's `impulse:`
 // section) or assembled numerically from a dynamics::Equations' catalog (the jumps of a run).
 #pragma once
 
 #include "kanedyn/compile/tape.hpp"
+#include "kanedyn/impulse/law.hpp"
 #include "kanedyn/impulse/method.hpp"
 #include "kanedyn/kane/system.hpp"
 
@@ -22,8 +23,8 @@ namespace kanedyn::impulse {
 struct ImpactPair {
   std::string name;
   std::size_t point_a = 0, point_b = 0;
-  double restitution = 0;
   std::size_t normal = 0;  // offset of the unit normal (N components) in the tape output
+  ImpactLaw law;           // how lambda is closed; its coefficients are tape outputs too
 };
 
 struct Applied {

@@ -2,7 +2,7 @@
 //
 // Nonminimal form, Eq. (29)-(32): T u(t2) = E with T = [A1; A2 Q], A1 = [-A I], A2 = [I A^T],
 // E = [B; A2 (Q u(t1) + I)], I the holonomic generalized impulse. Impact magnitudes lambda are
-// unknowns too: I = I_applied + G lambda, closed by Newton's restitution law per impact. The
+// unknowns too: I = I_applied + G lambda, closed by each impact's law (impulse/law.hpp). The
 // solve uses the LU of T (never an inverse; Cholesky where T is symmetric positive definite): u(t2) = T^-1 (E0 + H
 // lambda), then the k x k system for lambda (k impacts).
 //
@@ -19,10 +19,15 @@
 
 namespace kanedyn::impulse {
 
+// An activated holonomic row must hold at the state to this residual |f(q, t)|: a configuration
+// solved by Newton (1e-13) or typed to 9-10 digits passes; one that misses the constraint does not.
+constexpr double kActivatedResidual = 1e-9;
+
 struct Result {
   Method method = Method::nonminimal;
   Eigen::VectorXd u_before, u_after;    // nu
   Eigen::VectorXd impulses;             // per impact, lambda >= 0 compressive
+  Eigen::VectorXd restitution;          // per impact, the law's e at the state's parameters
   Eigen::VectorXd constraint_impulses;  // per activated constraint (multiplier of C u + c = 0)
   double kinetic_energy_before = 0, kinetic_energy_after = 0;
   // Nonminimal: T (nu x nu) and E (nu) of Eq. (29)-(32), E including the solved impact impulses,
@@ -56,13 +61,14 @@ struct ImpulseWorkspace {
                                      // dependent speeds, or the minimal form's Q~) and use_cholesky(n)
   Eigen::MatrixXd TinvH, S;          // T^-1 H, k x k Schur complement
   Eigen::VectorXd TinvE, s_rhs, lambda;
-  DenseLU S_lu;                       // of S
-  Eigen::MatrixXd Nmat;               // nu x p null-space basis N (minimal)
-  Eigen::VectorXd b0;                 // nu: particular solution [0; B] (minimal)
-  Eigen::MatrixXd Jt;                 // 3 x p scratch: v~ of one point (minimal)
-  Eigen::VectorXd x;                  // solution of the T system
-  Eigen::VectorXd momentum_residual;  // nu: Q du - I_applied - G lambda (constraint impulses)
-  Eigen::VectorXd r_dep, mu;          // m: its dependent rows; the multipliers
+  DenseLU S_lu;                        // of S
+  Eigen::MatrixXd Nmat;                // nu x p null-space basis N (minimal)
+  Eigen::VectorXd b0;                  // nu: particular solution [0; B] (minimal)
+  Eigen::MatrixXd Jt;                  // 3 x p scratch: v~ of one point (minimal)
+  Eigen::VectorXd x;                   // solution of the T system
+  Eigen::VectorXd momentum_residual;   // nu: Q du - I_applied - G lambda (constraint impulses)
+  Eigen::VectorXd r_dep, mu;           // m: its dependent rows; the multipliers
+  Eigen::VectorXd checked_parameters;  // parameters whose masses and inertias solve last found physical
 };
 
 // x = T^-1 b column by column with the factorization of T that the last solve made (LU or
@@ -71,12 +77,22 @@ void solve_T_columns(const ImpulseWorkspace& ws, const Eigen::Ref<const Eigen::M
                      Eigen::Ref<Eigen::MatrixXd> x);
 
 // Solves the problem at `state` (q, t, parameters, and the speeds before the instant, which must
-// satisfy the constraints in force before it). Throws kanedyn::Error on a singular T or on
-// redundant impacts / constraints, naming them.
-Result solve(const kane::System& system, ImpulseWorkspace& ws, const kane::State& state, const Problem& problem);
-
-// The same, writing into an existing Result whose buffers are reused (no allocation once sized).
+// satisfy the constraints in force before it) into `result`, whose buffers are reused (no
+// allocation once sized). Every caller gets the same checks, made here and nowhere else: it throws
+// kanedyn::Error, located in the model file where it can be, for an activated holonomic constraint
+// that does not hold at q, an impact law's coefficient out of its range (a restitution outside
+// [0, 1]), an unphysical mass or inertia, a quaternion of other than unit norm, a singular T,
+// redundant impacts or constraints, and a result that is not finite; it warns (result.warnings)
+// of a negative impact impulse and of an impact that gains kinetic energy.
 void solve(const kane::System& system, ImpulseWorkspace& ws, const kane::State& state, const Problem& problem,
            Result& result);
+
+// The same, returning a new Result.
+inline Result solve(const kane::System& system, ImpulseWorkspace& ws, const kane::State& state,
+                    const Problem& problem) {
+  Result result;
+  solve(system, ws, state, problem, result);
+  return result;
+}
 
 }  // namespace kanedyn::impulse

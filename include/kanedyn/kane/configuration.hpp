@@ -25,6 +25,27 @@ NewtonReport solve_configuration(const System& system, KinematicsWorkspace& ws, 
 // max |f(q, t)| over the holonomic constraints, and which constraint attains it.
 std::pair<double, std::size_t> holonomic_residual(const System& system, KinematicsWorkspace& ws, const State& state);
 
+// Throws kanedyn::Error located at the frame when a quaternion rotation written with coordinates
+// (System::quaternions()) is not of unit norm within 1e-9 at `state` — the check prepare_state
+// makes of the file's state, for states made elsewhere (Python, a sweep, a batch).
+void require_unit_quaternions(const System& system, const State& state);
+
+// A state made anywhere (the file, Python, a program) made ready for a solve, with the checks the
+// file's state gets: the coordinates `solve` (indices into q) found by Newton from their values in
+// state.q, the holonomic constraints checked (relative residual 1e-9), quaternions of unit norm,
+// masses and inertias physical at its parameters, then the dependent speeds completed from the
+// independent ones. Throws kanedyn::Error located at the model's `state:` (or constraints:).
+void complete_state(const System& system, KinematicsWorkspace& ws, State& state, const std::vector<std::size_t>& solve);
+
+// Only the last step: the dependent speeds completed at state's configuration, which need not
+// satisfy the holonomic constraints (a mass matrix asked for at any q). Throws kanedyn::Error when
+// the constraints are singular in the dependent speeds there.
+void complete_speeds(const System& system, KinematicsWorkspace& ws, State& state);
+
+// Throws kanedyn::Error when the holonomic constraints do not hold at state (relative residual
+// above 1e-9: "state violates holonomic constraint 'loop' (residual ...)"), located at `state:`.
+void require_holonomic(const System& system, KinematicsWorkspace& ws, const State& state);
+
 // The state described by the model file: coordinates (with `solve:` found by Newton), time,
 // parameters, independent speeds and the dependent speeds that follow. Throws kanedyn::Error with
 // the state's location when the constraints are violated or cannot be solved.

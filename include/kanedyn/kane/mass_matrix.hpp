@@ -20,4 +20,10 @@ void assemble_mass_matrix_by_composites(const System& system, KinematicsWorkspac
 // that overflowed (a position like q1^1e300) is not "singular": the diagnoses say which it is.
 std::string first_nonfinite_entry(const System& system, const Eigen::MatrixXd& Q);
 
+// The masses and central inertias at ws (after evaluate_kinematics), checked as the model file's
+// reader checks them (model/validate.hpp): every consumer of a state whose parameters may have
+// changed after loading (Python, a sweep, a batch) gets the reader's verdict. Throws
+// kanedyn::Error located at the particle or body: "body 'B': mass must be positive, got -2 ...".
+void require_physical_masses(const System& system, const KinematicsWorkspace& ws);
+
 }  // namespace kanedyn::kane

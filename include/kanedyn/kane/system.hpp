@@ -7,6 +7,7 @@
 #include "kanedyn/linalg.hpp"
 
 #include <Eigen/Dense>
+#include <array>
 
 #include <memory>
 #include <string>
@@ -76,6 +77,16 @@ struct ConstraintPartition {
   std::vector<std::string> row_names;    // for messages
 };
 
+// The speeds of 0..nu-1 not in `dependent`, ascending: the one definition of "independent".
+std::vector<std::size_t> independent_speeds(const std::vector<std::size_t>& dependent, std::size_t nu);
+
+// A quaternion rotation whose four components are coordinates (e0 scalar first): its norm is a
+// number the numeric stages can check without the description's expressions.
+struct QuaternionLayout {
+  std::size_t frame = 0;                   // index into description().frames
+  std::array<std::size_t, 4> coordinates;  // indices into q
+};
+
 class System {
  public:
   // What the user wrote: names, file locations, values for reports and messages.
@@ -111,6 +122,8 @@ class System {
   bool quadratic_kinetic_energy() const { return quadratic_kinetic_energy_; }
   // The recursion's layout on a hinge tree, whichever method was chosen (order empty otherwise).
   const CompositeLayout& composite() const { return composite_; }
+  // The quaternion rotations written with coordinates as components.
+  const std::vector<QuaternionLayout>& quaternions() const { return quaternions_; }
 
  private:
   friend struct SystemCompiler;
@@ -126,6 +139,7 @@ class System {
   MassMatrixMethod mass_matrix_method_ = MassMatrixMethod::point_sum;
   bool quadratic_kinetic_energy_ = false;
   CompositeLayout composite_;
+  std::vector<QuaternionLayout> quaternions_;
 };
 
 // The values a computation starts from: configuration, time, speeds and parameters.

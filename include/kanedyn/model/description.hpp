@@ -134,7 +134,7 @@ struct ImpactSpec {
   std::string name;
   std::string point_a, point_b;  // the normal points from B towards A; A receives +lambda n
   Vector normal;
-  double restitution = 0;
+  Expr restitution;  // in the parameters (kept symbolic: a parameter acts at every solve)
   Location where;
 };
 
@@ -192,7 +192,7 @@ struct Contact {
   std::string point_a, point_b;
   Expr gap;
   Vector normal;
-  double restitution = 0;
+  Expr restitution;  // in the parameters, like an impact's
   double rest_speed = 1e-3;
   Location where;
 };

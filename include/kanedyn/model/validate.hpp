@@ -20,9 +20,6 @@ std::string inertia_problem(const Eigen::Matrix3d& I);
 // " must be positive" unless m > 0 (and not NaN).
 std::string mass_problem(double m);
 
-// ": restitution must lie in [0, 1]" unless 0 <= e <= 1 (0 plastic ... 1 elastic).
-std::string restitution_problem(double e);
-
 // Every particle's and body's mass and inertia of d evaluated at other parameter values (one per
 // d.parameters, as from sweep --vary or optimize --over, which bypass the reader's checks): ""
 // or the first problem, e.g. "mass of body 'B1' must be positive, got -1".

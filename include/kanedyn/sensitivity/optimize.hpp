@@ -31,8 +31,9 @@ struct OptimizeResult {
   double gradient_norm = 0;
   double projected_gradient_norm = 0;  // without the components held by an active bound
   int evaluations = 0;
-  std::string status;  // NLopt's reason for stopping
-  kane::State state;   // at the optimum
+  std::string status;                 // NLopt's reason for stopping
+  kane::State state;                  // at the optimum
+  std::vector<std::string> warnings;  // the impulse solve's at the optimum (a pulling impulse, ...)
 };
 
 // Starts from `state` (values clamped into the bounds). Throws kanedyn::Error for an unknown

@@ -1,11 +1,9 @@
 // Stage: sweep. The impulse problem on a grid of one state variable (an independent coordinate, a
-// parameter or a speed before), the constraints solved at each point by Newton from the previous
-// point's solution. The grid is cut into one contiguous chunk per thread (std::thread, a SensitivityWorkspace
-// each); each chunk's first point is reached from the model's state by continuation in steps of a
-// few grid steps, so every chunk stays on the state's assembly branch.
+// parameter or a speed before): a batch (sensitivity/batch.hpp) over the grid, each chunk's first
+// point reached from the model's state by continuation in steps of a few grid steps.
 #pragma once
 
-#include "kanedyn/sensitivity/jacobians.hpp"
+#include "kanedyn/sensitivity/batch.hpp"
 
 #include <string>
 
@@ -29,10 +27,12 @@ const Variable& state_variable(const kane::System& system, const Tangents& tange
 
 struct SweepResult {
   Variable variable;
-  Eigen::VectorXd values;                 // n grid values
-  Eigen::MatrixXd q, u_after, impulses;   // n x nq, n x nu, n x k
-  Eigen::MatrixXd energy;                 // n x 2: before, after
-  Eigen::MatrixXd d_u_after, d_impulses;  // n x nu, n x k, along the variable (with derivatives)
+  Eigen::VectorXd values;                          // n grid values
+  Eigen::MatrixXd q, u_before, u_after, impulses;  // n x nq, n x nu, n x nu, n x k
+  Eigen::MatrixXd constraint_impulses;             // n x (activated constraints)
+  Eigen::MatrixXd energy;                          // n x 2: before, after
+  Eigen::MatrixXd d_u_after, d_impulses;           // n x nu, n x k, along the variable (with derivatives)
+  std::vector<BatchWarning> warnings;              // the solves' warnings, by grid point
 };
 
 SweepResult sweep(const kane::System& system, const impulse::Problem& problem, const Tangents& tangents,
