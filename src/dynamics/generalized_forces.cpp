@@ -1,6 +1,6 @@
 #include "kanedyn/dynamics/generalized_forces.hpp"
 
-#include "kanedyn/kane/vec3.hpp"
+#include "kanedyn/symbolic/vec3.hpp"
 
 namespace kanedyn::dynamics {
 
@@ -9,7 +9,7 @@ using kane::Vec3;
 
 namespace {
 
-using namespace kane::vec3;
+using namespace symbolic::vec3;
 
 class ForceDeriver {
  public:

@@ -1,7 +1,7 @@
 #include "kanedyn/kane/derivation.hpp"
 
-#include "kanedyn/kane/vec3.hpp"
 #include "kanedyn/symbolic/guard.hpp"
+#include "kanedyn/symbolic/vec3.hpp"
 
 #include <Eigen/Dense>
 
@@ -14,6 +14,7 @@ namespace kanedyn::kane {
 namespace {
 
 using GiNaC::ex;
+namespace vec3 = symbolic::vec3;
 using vec3::add;
 using vec3::cross;
 using vec3::dot;

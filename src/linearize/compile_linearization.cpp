@@ -2,13 +2,13 @@
 
 #include "kanedyn/compile/tape_builder.hpp"
 #include "kanedyn/kane/compile_system.hpp"
-#include "kanedyn/kane/vec3.hpp"
 #include "kanedyn/model/description.hpp"
+#include "kanedyn/symbolic/vec3.hpp"
 
 namespace kanedyn::linearize {
 
 using GiNaC::ex;
-using namespace kane::vec3;
+using namespace symbolic::vec3;
 
 struct LinearizationCompiler {
   static Linearization run(const kane::System& s, const kane::Derivation& derivation,

@@ -1,12 +1,13 @@
 // Small symbolic 3-vector and 3x3 (row-major) helpers shared by the derivation stages (kinematics
-// in kane/derivation.cpp, generalized forces in dynamics/generalized_forces.cpp).
+// in kane/derivation.cpp, generalized forces in dynamics/generalized_forces.cpp, the linearization
+// tangents in linearize/compile_linearization.cpp): GiNaC vectors, so they live in symbolic.
 #pragma once
 
 #include <ginac/ginac.h>
 
 #include <array>
 
-namespace kanedyn::kane::vec3 {
+namespace kanedyn::symbolic::vec3 {
 
 using Vec3 = std::array<GiNaC::ex, 3>;
 using Mat3 = std::array<GiNaC::ex, 9>;  // row-major
@@ -29,4 +30,4 @@ inline Vec3 mul_transpose(const Mat3& a, const Vec3& v) {
   return r;
 }
 
-}  // namespace kanedyn::kane::vec3
+}  // namespace kanedyn::symbolic::vec3
