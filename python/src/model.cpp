@@ -104,7 +104,7 @@ Model::Model(CompiledModel m) : compiled(std::move(m)), names(std::make_shared<N
   const model::Description& d = compiled.description();
   if (d.state) {
     file_state = kanedyn::file_state(compiled);
-    for (const auto& name : d.state->solve) solve.push_back(static_cast<std::size_t>(d.coordinate_index(name)));
+    solve = model::solved_coordinate_indices(d);
   }
   if (compiled.has_impulse()) {
     const impulse::Problem& own = compiled.impulse();

@@ -18,8 +18,7 @@ Location file_of(const model::Description& d) { return Location{d.file, 0, 0}; }
 // the others along the constraints when a sensitivity moves the configuration.
 std::vector<std::size_t> solved_coordinates(const model::Description& d) {
   if (!d.state) throw Error(file_of(d), "the model has no 'state:' section giving the configuration at the impulse");
-  std::vector<std::size_t> out;
-  for (const auto& name : d.state->solve) out.push_back(static_cast<std::size_t>(d.coordinate_index(name)));
+  std::vector<std::size_t> out = model::solved_coordinate_indices(d);
   if (out.size() != d.constraints.holonomic.size())
     throw Error(d.state->where, "state: solve: lists " + std::to_string(out.size()) + " coordinate(s) for " +
                                     std::to_string(d.constraints.holonomic.size()) +

@@ -90,9 +90,7 @@ sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& ra
 
 std::vector<std::size_t> solved_coordinates(const CompiledModel& model) {
   const model::Description& d = model.description();
-  std::vector<std::size_t> out;
-  if (d.state)
-    for (const auto& name : d.state->solve) out.push_back(static_cast<std::size_t>(d.coordinate_index(name)));
+  std::vector<std::size_t> out = model::solved_coordinate_indices(d);
   if (out.size() != d.constraints.holonomic.size())
     throw Error(d.state ? d.state->where : Location{d.file, 0, 0},
                 "linearize: list under state: solve: one coordinate per holonomic constraint (" +

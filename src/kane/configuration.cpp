@@ -151,8 +151,7 @@ State prepare_state(const System& s, KinematicsWorkspace& ws) {
   if (!d.state) return st;
   const model::StateSpec& spec = *d.state;
   st.t = spec.time;
-  std::vector<std::size_t> solve;
-  for (const auto& name : spec.solve) solve.push_back(static_cast<std::size_t>(d.coordinate_index(name)));
+  const std::vector<std::size_t> solve = model::solved_coordinate_indices(d);
   for (std::size_t i = 0; i < d.coordinate_names.size(); ++i) {
     auto it = spec.coordinates.find(d.coordinate_names[i]);
     const bool solved = std::find(solve.begin(), solve.end(), i) != solve.end();

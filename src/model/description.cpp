@@ -25,4 +25,15 @@ int Description::coordinate_index(const std::string& n) const {
   return index_of(coordinate_names, n, [](const std::string& s) { return s; });
 }
 
+std::vector<std::size_t> solved_coordinate_indices(const Description& d) {
+  std::vector<std::size_t> out;
+  if (!d.state) return out;
+  for (const auto& name : d.state->solve) {
+    const int i = d.coordinate_index(name);
+    KANEDYN_THROW_UNLESS(i >= 0, name);  // the loader checks every name under solve:
+    out.push_back(static_cast<std::size_t>(i));
+  }
+  return out;
+}
+
 }  // namespace kanedyn::model

@@ -274,4 +274,9 @@ struct Description {
   int coordinate_index(const std::string& name) const;
 };
 
+// The indices of the coordinates the state's `solve:` lists, in its order (none without a
+// `state:`): the coordinates Newton determines from the others, the ones that follow the others
+// along the constraints. The one place these names become indices.
+std::vector<std::size_t> solved_coordinate_indices(const Description& d);
+
 }  // namespace kanedyn::model
