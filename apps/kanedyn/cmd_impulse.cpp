@@ -23,9 +23,7 @@ void run_impulse(const ImpulseOptions& o) {
   const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets));
   warn_missing_speeds(compiled.description());
   const impulse::Problem problem =
-      o.method.empty() ? compiled.impulse()
-                       : compiled.impulse().with_method(o.method == "minimal" ? impulse::Method::minimal
-                                                                              : impulse::Method::nonminimal);
+      o.method.empty() ? compiled.impulse() : compiled.impulse().with_method(impulse::parse_method(o.method));
   const kane::State state = kanedyn::file_state(compiled);
   const kane::System& system = compiled.system();
   impulse::ImpulseWorkspace ws(system, problem);
@@ -51,7 +49,7 @@ void add_impulse_command(CLI::App& app) {
   cmd->add_option("model", o->model, "model file (YAML)")->required();
   cmd->add_option("--set", o->sets, "override a parameter or state value: NAME=VALUE (repeatable)");
   cmd->add_flag("--json", o->json, "print the result as JSON (stable keys, see docs/model-format.md)");
-  cmd->add_option("--method", o->method, "override impulse.method")->check(CLI::IsMember({"nonminimal", "minimal"}));
+  cmd->add_option("--method", o->method, "override impulse.method")->check(CLI::IsMember(impulse::method_names()));
   cmd->add_option("--html", o->html,
                   "write the instant's interactive page (self-contained HTML, docs/viewer.md) to FILE");
   cmd->callback([o] { run_impulse(*o); });

@@ -44,12 +44,14 @@ Names make_names(const CompiledModel& m) {
 
 impulse::Method parse_method(const std::optional<std::string>& name, const impulse::Problem& own) {
   if (!name) return own.method();
-  if (*name == "nonminimal") return impulse::Method::nonminimal;
-  if (*name == "minimal") return impulse::Method::minimal;
-  throw py::value_error("method must be 'nonminimal' or 'minimal', got '" + *name + "'");
+  try {
+    return impulse::parse_method(*name);
+  } catch (const Error& e) {
+    throw py::value_error(e.message());
+  }
 }
 
-const char* method_name(impulse::Method m) { return m == impulse::Method::minimal ? "minimal" : "nonminimal"; }
+using impulse::method_name;
 
 // A vector argument of the expected size (a clear ValueError instead of Eigen's assertion).
 Eigen::VectorXd sized(const Eigen::VectorXd& v, std::size_t n, const char* what) {

@@ -21,7 +21,7 @@ nlohmann::json impulse_json(const kane::System& s, const kane::State& st, const 
   const auto& d = s.description();
   nlohmann::json j;
   j["model"] = d.name;
-  j["method"] = r.method == impulse::Method::minimal ? "minimal" : "nonminimal";
+  j["method"] = impulse::method_name(r.method);
   j["time"] = st.t;
   nlohmann::json q = nlohmann::json::object(), ub = nlohmann::json::object(), ua = nlohmann::json::object();
   for (std::size_t i = 0; i < s.nq(); ++i) q[d.coordinate_names[i]] = st.q[static_cast<Index>(i)];
