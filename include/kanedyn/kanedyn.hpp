@@ -8,3 +8,4 @@
 #include "kanedyn/api/compiled_model.hpp"
 #include "kanedyn/api/tasks.hpp"
 #include "kanedyn/error.hpp"
+#include "kanedyn/io/load.hpp"

@@ -1,20 +1,10 @@
 #include "kanedyn/api/tasks.hpp"
 
 #include "kanedyn/api/checks.hpp"
-#include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/model/description.hpp"
 
 namespace kanedyn {
-
-CompiledModel load(const std::string& path, const Overrides& overrides, const CompileOptions& options) {
-  return compile_model(io::load_model(path, overrides), options);
-}
-
-CompiledModel loads(const std::string& yaml, const std::string& name, const Overrides& overrides,
-                    const CompileOptions& options) {
-  return compile_model(io::load_model_from_string(yaml, name, overrides), options);
-}
 
 kane::State file_state(const CompiledModel& model) {
   const model::Description& d = model.description();
@@ -68,10 +58,6 @@ DesignStudy::DesignStudy(CompiledModel compiled)
       tangents(model.tangents()),
       state(file_state(model)),
       variables(sensitivity_variables(model)) {}
-
-DesignStudy design_study(const std::string& path, const Overrides& overrides) {
-  return DesignStudy(load(path, overrides, {.tangents = true}));
-}
 
 sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& range_text, const std::string& option,
                                std::size_t threads, bool derivatives) {

@@ -1,7 +1,7 @@
-// The common tasks over a compiled model, each written once: load → compile → state → impulse / simulate /
-// sensitivity / sweep. The command line, the tests' support code and the benchmarks go through these; a new front
-// end (Python, a web page) should too. Each call makes its own workspace; for hot loops use the stage functions with
-// a workspace kept by the caller (impulse::solve, dynamics::simulate, sensitivity::jacobians), then api/checks.hpp:
+// The common tasks over a compiled model, each written once: load (io/load.hpp) → compile → state → impulse / simulate
+// / sensitivity / sweep. The command line, the tests' support code and the benchmarks go through these; a new front end
+// (Python, a web page) should too. Each call makes its own workspace; for hot loops use the stage functions with a
+// workspace kept by the caller (impulse::solve, dynamics::simulate, sensitivity::jacobians), then api/checks.hpp:
 // solve_impulse, jacobians and sweep throw kanedyn::Error for a value that is not finite or a grid's unphysical mass.
 #pragma once
 
@@ -18,16 +18,6 @@
 #include <vector>
 
 namespace kanedyn {
-
-// NAME=VALUE overrides (--set) of parameters and state values, applied as the file is read.
-using Overrides = std::vector<std::pair<std::string, double>>;
-
-// Loads a model file (docs/model-format.md) and compiles it. Throws kanedyn::Error located in
-// the file for anything wrong with it.
-CompiledModel load(const std::string& path, const Overrides& overrides = {}, const CompileOptions& options = {});
-// The same from YAML text; `name` stands for the file in messages.
-CompiledModel loads(const std::string& yaml, const std::string& name = "<string>", const Overrides& overrides = {},
-                    const CompileOptions& options = {});
 
 // The model file's `state:` prepared: coordinates solved, constraints checked, dependent speeds
 // completed. Throws kanedyn::Error when the model has no `state:` section or it is inconsistent.
@@ -49,7 +39,8 @@ sensitivity::Jacobians jacobians(const CompiledModel& model, const kane::State& 
 
 // What a design study over the model's impulse problem starts from: the model compiled with
 // tangents, its file state and every sensitivity variable (the sensitivity, sweep and optimize
-// commands). The references point into the model's shared, immutable parts.
+// commands). The references point into the model's shared, immutable parts. A model file's:
+// kanedyn::design_study (io/load.hpp).
 struct DesignStudy {
   explicit DesignStudy(CompiledModel compiled);
   CompiledModel model;
@@ -59,7 +50,6 @@ struct DesignStudy {
   kane::State state;
   std::vector<sensitivity::Variable> variables;
 };
-DesignStudy design_study(const std::string& path, const Overrides& overrides = {});
 
 // The impulse problem on a grid of one state variable ("NAME=FROM:TO:COUNT", named `option` in
 // messages), from the file's state.
