@@ -83,3 +83,7 @@ add_test(NAME install.consumer
                  -DBUILD_TYPE=$<CONFIG>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 ENVIRONMENT "${KANEDYN_TEST_ENVIRONMENT}")
+
+# The include edges against the layering table of docs/architecture.md (scripts/check-includes;
+# reads the sources only, so it needs nothing built).
+add_test(NAME layering.includes COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-includes ${CMAKE_SOURCE_DIR})
