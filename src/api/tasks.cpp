@@ -1,20 +1,10 @@
 #include "kanedyn/api/tasks.hpp"
 
 #include "kanedyn/api/checks.hpp"
-#include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/model/description.hpp"
 
 namespace kanedyn {
-
-CompiledModel load(const std::string& path, const Overrides& overrides, const CompileOptions& options) {
-  return compile_model(io::load_model(path, overrides), options);
-}
-
-CompiledModel loads(const std::string& yaml, const std::string& name, const Overrides& overrides,
-                    const CompileOptions& options) {
-  return compile_model(io::load_model_from_string(yaml, name, overrides), options);
-}
 
 kane::State file_state(const CompiledModel& model) {
   const model::Description& d = model.description();
@@ -63,10 +53,6 @@ DesignStudy::DesignStudy(CompiledModel compiled)
       state(file_state(model)),
       variables(sensitivity_variables(model)) {}
 
-DesignStudy design_study(const std::string& path, const Overrides& overrides) {
-  return DesignStudy(load(path, overrides, {.tangents = true}));
-}
-
 sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& range_text, const std::string& option,
                                std::size_t threads, bool derivatives) {
   const sensitivity::Range range = sensitivity::parse_range(range_text, option, true);
@@ -82,9 +68,7 @@ sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& ra
 
 std::vector<std::size_t> solved_coordinates(const CompiledModel& model) {
   const model::Description& d = model.description();
-  std::vector<std::size_t> out;
-  if (d.state)
-    for (const auto& name : d.state->solve) out.push_back(static_cast<std::size_t>(d.coordinate_index(name)));
+  std::vector<std::size_t> out = model::solved_coordinate_indices(d);
   if (out.size() != d.constraints.holonomic.size())
     throw Error(d.state ? d.state->where : Location{d.file, 0, 0},
                 "linearize: list under state: solve: one coordinate per holonomic constraint (" +
