@@ -32,7 +32,7 @@ constexpr double kSingularPivotRatio = 1e-12;
 // straight-line code. Eigen's fixed-size PartialPivLU runs its general unblocked loops with
 // run-time bounds (about 400 instructions for 4 x 4, where this takes about a third). The same
 // algorithm as Eigen's (largest pivot in the column, the first on a tie; a zero pivot is left
-// undivided), so the two agree to round-off (tests/kane/dense_lu_test.cpp).
+// undivided), so the two agree to round-off (tests/linalg/dense_lu_test.cpp).
 template <int N>
 class UnrolledLU {
  public:

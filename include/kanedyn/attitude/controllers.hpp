@@ -1,6 +1,6 @@
 // The five attitude laws of docs/attitude.md. Each law declares the measurement it reads; the
 // velocity-free laws read AttitudeMeasurement, which has no angular velocity in it, so a rate
-// cannot reach them (tests/attitude/test_measurement_types.cpp documents this at compile time).
+// cannot reach them (tests/attitude/measurement_types_test.cpp documents this at compile time).
 #pragma once
 
 #include "kanedyn/attitude/quaternion.hpp"

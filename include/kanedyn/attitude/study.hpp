@@ -30,7 +30,7 @@ struct Study {
 };
 
 // V may rise by at most this fraction of V(0) between samples and still count as nonincreasing
-// (RK4 at the scenario's step: see tests/attitude/test_lyapunov.cpp for the measured error).
+// (RK4 at the scenario's step: see tests/attitude/lyapunov_test.cpp for the measured error).
 constexpr double kLyapunovRelativeTolerance = 1e-8;
 
 // True when the law has an inertia bound and λ_max(J) ≥ J_max.

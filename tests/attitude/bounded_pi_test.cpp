@@ -1,7 +1,7 @@
 // Law 5, the velocity-free PI with a bounded (smoothly projected) integrator: it is law 4 near the
 // equilibrium (same Jacobian, same J_max), its integral state cannot leave |ξ| ≤ xi_max, it keeps
 // integral action (zero steady error under a constant disturbance), and it loses stability past
-// J_max like law 4. The velocity-free type check is in test_measurement_types.cpp.
+// J_max like law 4. The velocity-free type check is in measurement_types_test.cpp.
 #include "kanedyn/attitude/linearization.hpp"
 #include "kanedyn/attitude/metrics.hpp"
 #include "kanedyn/attitude/monte_carlo.hpp"

@@ -192,7 +192,7 @@ TEST(AttitudeCli, SampledScenarioAndTheBoundedIntegratorWarning) {
   EXPECT_NEAR(j["sampling"]["noise_arcsec"].get<double>(), 5, 1e-12);
   const auto& s = j["runs"][0]["sampled"];
   EXPECT_EQ(s["stable"], true);
-  // The sampled bound at 10 Hz: 53.99 kg m², above the continuous 51.975 (tests/attitude/test_sampled.cpp).
+  // The sampled bound at 10 Hz: 53.99 kg m², above the continuous 51.975 (tests/attitude/sampled_test.cpp).
   EXPECT_NEAR(s["inertia_interval"]["upper"].get<double>(), 53.99, 0.01);
   EXPECT_GT(s["noise_rms_deg"].get<double>(), 0);
   const Result table = run("attitude " + f);
@@ -213,7 +213,7 @@ TEST(AttitudeCli, SampledScenarioAndTheBoundedIntegratorWarning) {
 
 TEST(AttitudeCli, DesignKeepingThePdPartReproducesTheExamplesKiMax) {
   // kp = 1, kd = 10, a = b = 1 at λ = 20.7: ki_max = 0.133215 (closed form by hand in
-  // test_design.cpp), and the command's bisection agrees; the check passes at margin 0.9.
+  // design_test.cpp), and the command's bisection agrees; the check passes at margin 0.9.
   const Result r = run("attitude design " + std::string(KANEDYN_SOURCE_DIR) +
                        "/examples/attitude/design_pd.yaml --json --monte-carlo 4");
   ASSERT_EQ(r.code, 0) << r.err;
