@@ -33,8 +33,10 @@ TEST(SymbolicBoundary, KanedynErrorsAndOutOfMemoryPassUnchanged) {
   const Location at{"model.yaml", 3, 1};
   try {
     symbolic::guarded(at, "frame 'A'", [] { throw Error(Location{"other.yaml", 5, 2}, "own message"); });
+    FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.where().file, "other.yaml");
+    EXPECT_EQ(e.where().line, 5);
     EXPECT_EQ(e.message(), "own message");
   }
   EXPECT_THROW(symbolic::guarded(at, "frame 'A'", [] { throw std::bad_alloc(); }), std::bad_alloc);
