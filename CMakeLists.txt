@@ -76,6 +76,27 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG QUIET)
+# Every test the suite has, or no configure: a missing pybind11, Python, Node, npm or Chromium is an
+# error naming its Debian package instead of tests that silently drop out (scripts/setup turns it on;
+# KanedynTestTools.cmake checks the tools the tests run).
+option(KANEDYN_REQUIRE_ALL_TESTS "Fail the configure when a tool of the test suite is missing (ON in scripts/setup)"
+       OFF)
+if(KANEDYN_REQUIRE_ALL_TESTS AND NOT KANEDYN_SANITIZE)  # the sanitized build has no Python (below)
+  if(NOT Python3_FOUND)
+    message(FATAL_ERROR "KANEDYN_REQUIRE_ALL_TESTS: Python 3 with its development files not found "
+                        "(Debian: apt-get install python3-dev), so the Python tests would not run")
+  endif()
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "KANEDYN_REQUIRE_ALL_TESTS: pybind11 not found (Debian: apt-get install pybind11-dev), "
+                        "so the Python package and its tests would not be built")
+  endif()
+  if(DEFINED KANEDYN_BUILD_PYTHON AND NOT KANEDYN_BUILD_PYTHON)
+    message(FATAL_ERROR "KANEDYN_REQUIRE_ALL_TESTS: KANEDYN_BUILD_PYTHON=OFF drops the Python tests")
+  endif()
+elseif(NOT KANEDYN_SANITIZE AND NOT (Python3_FOUND AND pybind11_FOUND))
+  message(WARNING "pybind11 or Python 3's development files not found (Debian: pybind11-dev python3-dev): "
+                  "no Python package, and no Python tests in ctest")
+endif()
 include(CMakeDependentOption)
 # Not with KANEDYN_SANITIZE: an instrumented extension does not load into a plain interpreter.
 cmake_dependent_option(KANEDYN_BUILD_PYTHON "Build the Python package" ON

@@ -83,3 +83,56 @@ add_test(NAME install.consumer
                  -DBUILD_TYPE=$<CONFIG>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 ENVIRONMENT "${KANEDYN_TEST_ENVIRONMENT}")
+
+# The viewer's own tests (web/, docs/viewer.md), one ctest per file: the Node unit tests
+# (web.unit.<name>, `node --test`) and the browser tests in headless Chromium (web.browser.<name>);
+# tests/web opens the program's pages in the same browser. A missing tool fails them, with its
+# Debian package named, or fails the configure under KANEDYN_REQUIRE_ALL_TESTS: never a skip.
+# -DKANEDYN_NODE=..., -DKANEDYN_CHROMIUM=... choose other programs.
+find_program(KANEDYN_NODE node)
+find_program(KANEDYN_NPM npm)
+find_program(KANEDYN_CHROMIUM NAMES chromium chromium-browser)
+# What each kind needs: the unit tests node and web/node_modules (esbuild), the browser tests
+# Chromium and puppeteer-core too; npm installs web/node_modules (scripts/setup).
+set(unit_missing "")
+if(NOT KANEDYN_NODE OR NOT EXISTS "${KANEDYN_NODE}")
+  list(APPEND unit_missing "node (Debian: apt-get install nodejs)")
+endif()
+if(NOT EXISTS ${CMAKE_SOURCE_DIR}/web/node_modules/esbuild OR NOT EXISTS ${CMAKE_SOURCE_DIR}/web/node_modules/puppeteer-core)
+  list(APPEND unit_missing "web/node_modules (run `npm ci --no-audit --no-fund` in web/; scripts/setup does)")
+endif()
+set(browser_missing ${unit_missing})
+if(NOT KANEDYN_CHROMIUM OR NOT EXISTS "${KANEDYN_CHROMIUM}")
+  list(APPEND browser_missing "chromium (Debian: apt-get install chromium)")
+endif()
+set(all_missing ${browser_missing})
+if(NOT KANEDYN_NPM OR NOT EXISTS "${KANEDYN_NPM}")
+  list(APPEND all_missing "npm (Debian: apt-get install npm)")
+endif()
+if(all_missing)
+  list(JOIN all_missing "; " text)
+  if(KANEDYN_REQUIRE_ALL_TESTS)
+    message(FATAL_ERROR "KANEDYN_REQUIRE_ALL_TESTS: the viewer's tests (web.*, tests/web) need ${text}")
+  endif()
+  message(WARNING "the viewer's tests (web.*, tests/web) that need them will fail: missing ${text}")
+endif()
+file(GLOB KANEDYN_WEB_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/test/unit/*.test.mjs
+     ${CMAKE_SOURCE_DIR}/web/test/browser/*.test.mjs)
+foreach(t ${KANEDYN_WEB_TESTS})
+  get_filename_component(kind ${t} DIRECTORY)
+  get_filename_component(kind ${kind} NAME)
+  get_filename_component(name ${t} NAME)
+  string(REGEX REPLACE "\\.test\\.mjs$" "" name ${name})
+  set(missing ${${kind}_missing})
+  if(missing)
+    list(JOIN missing "; " text)
+    add_test(NAME web.${kind}.${name} COMMAND ${CMAKE_COMMAND} "-DMESSAGE=web.${kind}.${name} cannot run: missing ${text}"
+                                              -P ${CMAKE_CURRENT_SOURCE_DIR}/web/missing_tool.cmake)
+  else()
+    add_test(NAME web.${kind}.${name} COMMAND ${KANEDYN_NODE} --test ${t} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/web)
+  endif()
+  set_tests_properties(web.${kind}.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "KANEDYN_CHROMIUM=${KANEDYN_CHROMIUM}")
+endforeach()
+if(TARGET test_web)
+  target_compile_definitions(test_web PRIVATE KANEDYN_CHROMIUM_PATH="${KANEDYN_CHROMIUM}")
+endif()

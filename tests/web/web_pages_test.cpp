@@ -19,10 +19,15 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 const fs::path kSource = KANEDYN_SOURCE_DIR;
 
+// Node, Chromium (KANEDYN_CHROMIUM, else the one CMake found) and web/node_modules, or why not. A
+// missing tool is a failure, never a skip (tests/CMakeLists.txt; KANEDYN_REQUIRE_ALL_TESTS stops the
+// configure first).
 bool have_browser_tools(std::string& why) {
-  if (std::system("node --version > /dev/null 2>&1") != 0) why = "node not found";
-  else if (!fs::exists(std::getenv("KANEDYN_CHROMIUM") ? std::getenv("KANEDYN_CHROMIUM") : "/usr/bin/chromium"))
-    why = "chromium not found (/usr/bin/chromium or KANEDYN_CHROMIUM)";
+  if (!std::getenv("KANEDYN_CHROMIUM")) setenv("KANEDYN_CHROMIUM", KANEDYN_CHROMIUM_PATH, 1);  // for node
+  const std::string chromium = std::getenv("KANEDYN_CHROMIUM");
+  if (std::system("node --version > /dev/null 2>&1") != 0) why = "node not found (Debian: apt-get install nodejs)";
+  else if (chromium.empty() || !fs::exists(chromium))
+    why = "chromium not found ('" + chromium + "'; Debian: apt-get install chromium, or set KANEDYN_CHROMIUM)";
   else if (!fs::exists(kSource / "web/node_modules/puppeteer-core"))
     why = "web/node_modules missing (run npm ci in web/, or scripts/setup)";
   return why.empty();
@@ -65,7 +70,7 @@ json positions(const kanedyn::CompiledModel& m, const std::vector<double>& q, do
 
 TEST(WebPages, FourbarImpactRimlessWheelAttitudeInChromium) {
   std::string why;
-  if (!have_browser_tools(why)) GTEST_SKIP() << "browser test skipped: " << why;
+  ASSERT_TRUE(have_browser_tools(why)) << "the browser test cannot run: " << why;
   const fs::path out = fs::path(KANEDYN_CLI).parent_path().parent_path() / "web_pages";
   fs::create_directories(out);
   const std::string cli = KANEDYN_CLI;
