@@ -35,8 +35,24 @@ foreach(f ${KANEDYN_PYTHON_FILES})
 endforeach()
 
 # The pytest suite (tests/python), one ctest per file (ctest -R python), run by Debian's python3 on
-# the package in the build tree.
+# the package in the build tree. KANEDYN_NO_SKIP=1: a skipped test fails (tests/python/conftest.py);
+# KANEDYN_CLI: the built program, for the tests that compare Python with the command line.
 if(KANEDYN_BUILD_TESTS)
+  # What the tests import or run, by Debian package: checked here under KANEDYN_REQUIRE_ALL_TESTS.
+  if(KANEDYN_REQUIRE_ALL_TESTS)
+    foreach(pair numpy:python3-numpy pytest:python3-pytest matplotlib:python3-matplotlib
+                 nbconvert:jupyter-nbconvert ipykernel:python3-ipykernel)
+      string(REPLACE ":" ";" pair ${pair})
+      list(GET pair 0 module)
+      list(GET pair 1 package)
+      execute_process(COMMAND ${Python3_EXECUTABLE} -c "import ${module}" RESULT_VARIABLE failed OUTPUT_QUIET
+                      ERROR_QUIET)
+      if(failed)
+        message(FATAL_ERROR "KANEDYN_REQUIRE_ALL_TESTS: ${Python3_EXECUTABLE} cannot import ${module} "
+                            "(Debian: apt-get install ${package}), needed by tests/python")
+      endif()
+    endforeach()
+  endif()
   file(GLOB KANEDYN_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/python/test_*.py)
   foreach(t ${KANEDYN_PYTHON_TESTS})
     get_filename_component(name ${t} NAME_WE)
@@ -44,6 +60,6 @@ if(KANEDYN_BUILD_TESTS)
     add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/python)
     set_tests_properties(python.${name} PROPERTIES TIMEOUT 300
-                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;KANEDYN_NO_SKIP=1;KANEDYN_CLI=$<TARGET_FILE:kanedyn_cli>")
   endforeach()
 endif()
