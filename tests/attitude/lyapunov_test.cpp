@@ -1,7 +1,7 @@
 // Controller 3's Lyapunov function: the derivative identity at random states, and V never
 // increasing along runs with random full inertia matrices and random initial states.
-#include "kanedyn/attitude/linearization.hpp"
 #include "kanedyn/attitude/lyapunov.hpp"
+#include "kanedyn/attitude/linearization.hpp"
 #include "kanedyn/attitude/metrics.hpp"
 #include "kanedyn/attitude/monte_carlo.hpp"
 

@@ -1,6 +1,6 @@
 // The gnuplot wrapper (io/plot): formats by extension, several panels and series, clear errors.
-#include "kanedyn/error.hpp"
 #include "kanedyn/io/plot.hpp"
+#include "kanedyn/error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // The sampled controller (zero-order hold, star-tracker noise): its ZOH-discretized linearization
 // against the sampled nonlinear simulation, the sampled inertia bound against the continuous one,
 // and the steady error the noise leaves (discrete Lyapunov equation against simulation).
+#include "kanedyn/attitude/sampled.hpp"
 #include "kanedyn/attitude/design.hpp"
 #include "kanedyn/attitude/metrics.hpp"
-#include "kanedyn/attitude/sampled.hpp"
 #include "kanedyn/attitude/simulate.hpp"
 
 #include "example_laws.hpp"
