@@ -245,7 +245,11 @@ simulate:
     EXPECT_GE((*at)->time, t_Z - 2 * (2 * v_cut / (g * (1 - b.e))) - 1e-9) << b.contact;
   }
   // Energy falls at every impact; neither ball goes through the floor; both end at rest on it.
-  for (const auto* h : events(r, "impact")) EXPECT_LT(h->energy_after, h->energy_before) << h->time;
+  // Each ball bounces until its rebound e^k v0 is below v_cut: k = log(v_cut / v0) / log(e), 56
+  // and 24 impacts; a few fewer is a cut a little early, far fewer a run that stopped bouncing.
+  const auto impacts = events(r, "impact");
+  ASSERT_GT(impacts.size(), 60u);
+  for (const auto* h : impacts) EXPECT_LT(h->energy_after, h->energy_before) << h->time;
   for (const auto& s : r.samples) {
     ASSERT_GE(s.q[0], -10 * atol) << "t = " << s.t;
     ASSERT_GE(s.q[1], -10 * atol) << "t = " << s.t;
