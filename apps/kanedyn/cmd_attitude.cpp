@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include "kanedyn/api/attitude_tasks.hpp"
 #include "kanedyn/attitude/design.hpp"
 #include "kanedyn/attitude/scenario.hpp"
 #include "kanedyn/attitude/study.hpp"
@@ -9,6 +10,7 @@
 #include "kanedyn/io/html_report.hpp"
 #include "kanedyn/io/plot.hpp"
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -66,28 +68,21 @@ void run_attitude(const AttitudeOptions& o) {
   const attitude::Scenario sc = io::load_scenario(o.scenario);
   if (o.monte_carlo > 0) {
     if (!o.csv.empty()) throw Error("--csv writes time histories of single runs; omit it with --monte-carlo");
-    attitude::MonteCarloSpec spec = sc.monte_carlo;
-    spec.runs = o.monte_carlo;
-    spec.seed = o.seed;
-    std::vector<io::MonteCarloReport> reports;
+    const std::array<double, 2>& moments = sc.monte_carlo.principal_moments;
     for (const auto& c : sc.controllers) {
-      if (const auto bound = attitude::inertia_bound_formula(c.law); bound && spec.principal_moments[1] >= *bound)
+      if (const auto bound = attitude::inertia_bound_formula(c.law); bound && moments[1] >= *bound)
         std::cerr << "kanedyn: warning: controller '" << c.name << "' (" << attitude::type_name(c.law)
-                  << "): the sampled principal moments reach " << spec.principal_moments[1]
+                  << "): the sampled principal moments reach " << moments[1]
                   << " kg m^2, beyond its inertia bound J_max = " << *bound
                   << " kg m^2; those cases are expected to diverge\n";
-      warn_bounded_integrator(c, std::sqrt(3.0) * spec.max_disturbance, "the largest sampled disturbance");
-      attitude::IntegratorOptions io = sc.integrator;
-      io.output_step = std::max(io.output_step, sc.integrator.duration / 1000);  // settling resolution
-      auto samples = attitude::monte_carlo(sc.plant, c.law, io, sc.settling, spec, &std::cerr);
-      reports.push_back({c.name, c.law, samples, attitude::statistics(samples)});
+      warn_bounded_integrator(c, std::sqrt(3.0) * sc.monte_carlo.max_disturbance, "the largest sampled disturbance");
     }
-    const io::MonteCarloConditions conditions{sc.integrator.sampling, sc.plant.torque_limit_B};
-    if (o.json) std::cout << io::monte_carlo_json(spec, reports, conditions).dump(2) << "\n";
-    else io::print_monte_carlo(std::cout, spec, reports, conditions);
-    if (!o.plot.empty()) io::plot_monte_carlo(o.plot, reports);
+    const io::MonteCarloSummary mc = attitude_monte_carlo(sc, {o.monte_carlo, o.seed, &std::cerr});
+    if (o.json) std::cout << io::monte_carlo_json(mc).dump(2) << "\n";
+    else io::print_monte_carlo(std::cout, mc);
+    if (!o.plot.empty()) io::plot_monte_carlo(o.plot, mc.reports);
     // The page shows the scenario's own runs beside the scatter of the cases.
-    if (!o.html.empty()) io::write_view_page(o.html, io::attitude_view(sc, run_studies(sc), &spec, &reports));
+    if (!o.html.empty()) io::write_view_page(o.html, io::attitude_view(sc, run_studies(sc), &mc.spec, &mc.reports));
     return;
   }
   const std::vector<attitude::Study> studies = run_studies(sc);

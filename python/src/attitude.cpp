@@ -1,8 +1,9 @@
 // kanedyn.attitude's core: a scenario's studies (run, metrics, linearization, J_max by formula and
-// bisection) or its Monte Carlo summary, as the JSON the `attitude` command writes, plus each
-// study's time history as arrays.
+// bisection) or its Monte Carlo summary (kanedyn::attitude_monte_carlo, the pipeline the `attitude`
+// command runs), as the JSON the command writes, plus each study's time history as arrays.
 #include "errors.hpp"
 
+#include "kanedyn/api/attitude_tasks.hpp"
 #include "kanedyn/attitude/closed_loop.hpp"
 #include "kanedyn/attitude/study.hpp"
 #include "kanedyn/io/attitude_readers.hpp"
@@ -10,8 +11,6 @@
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
-
-#include <algorithm>
 
 namespace py = pybind11;
 using Eigen::Index;
@@ -58,22 +57,17 @@ void bind_attitude(py::module_& mod) {
       "attitude_monte_carlo",
       [](const std::string& source, bool is_text, const std::string& name, long runs, std::uint64_t seed) {
         const attitude::Scenario sc = scenario_of(source, is_text, name);
-        attitude::MonteCarloSpec spec = sc.monte_carlo;
-        spec.runs = runs;
-        spec.seed = seed;
-        std::vector<io::MonteCarloReport> reports;
-        for (const auto& c : sc.controllers) {
-          attitude::IntegratorOptions io = sc.integrator;
-          io.output_step = std::max(io.output_step, sc.integrator.duration / 1000);  // as the attitude command
-          {
-            py::gil_scoped_release release;
-            auto samples =
-                numeric([&] { return attitude::monte_carlo(sc.plant, c.law, io, sc.settling, spec, nullptr); });
-            reports.push_back({c.name, c.law, samples, attitude::statistics(samples)});
-          }
+        AttitudeMonteCarloOptions options{runs, seed};
+        options.after_controller = [] {  // Ctrl-C stops between controllers
+          py::gil_scoped_acquire acquire;
           if (interrupted()) throw Interrupted{};
+        };
+        io::MonteCarloSummary mc;
+        {
+          py::gil_scoped_release release;
+          mc = numeric([&] { return attitude_monte_carlo(sc, options); });
         }
-        return io::monte_carlo_json(spec, reports).dump();
+        return io::monte_carlo_json(mc).dump();
       },
       py::arg("source"), py::arg("is_text"), py::arg("name"), py::arg("runs"), py::arg("seed") = 1);
 }

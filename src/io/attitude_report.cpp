@@ -237,10 +237,11 @@ void plot_studies(const std::string& path, const Scenario& sc, const std::vector
   io::write_plot(fig, path);
 }
 
-json monte_carlo_json(const MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports,
-                      const MonteCarloConditions& conditions) {
+json monte_carlo_json(const MonteCarloSummary& summary) {
+  const MonteCarloSpec& spec = summary.spec;
+  const MonteCarloConditions& conditions = summary.conditions;
   json laws = json::array();
-  for (const auto& r : reports) {
+  for (const auto& r : summary.reports) {
     const MonteCarloStats& s = r.stats;
     laws.push_back(
         {{"name", r.name},
@@ -277,8 +278,9 @@ json monte_carlo_json(const MonteCarloSpec& spec, const std::vector<MonteCarloRe
             {"controllers", laws}}}};
 }
 
-void print_monte_carlo(std::ostream& os, const MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports,
-                       const MonteCarloConditions& conditions) {
+void print_monte_carlo(std::ostream& os, const MonteCarloSummary& summary) {
+  const MonteCarloSpec& spec = summary.spec;
+  const MonteCarloConditions& conditions = summary.conditions;
   os << "Monte Carlo: " << spec.runs << " runs, seed " << spec.seed << "; principal moments uniform in ["
      << spec.principal_moments[0] << ", " << spec.principal_moments[1]
      << "] kg m^2 with random axes; attitude uniform on SO(3); "
@@ -293,7 +295,7 @@ void print_monte_carlo(std::ostream& os, const MonteCarloSpec& spec, const std::
      << "settle max" << std::setw(14) << "peak |u_i|" << std::setw(16) << "unwound/eta0<0" << std::setw(16)
      << "max turn [deg]"
      << "\n";
-  for (const auto& r : reports) {
+  for (const auto& r : summary.reports) {
     const MonteCarloStats& s = r.stats;
     const auto bound = inertia_bound_formula(r.law);
     os << std::left << std::setw(12) << r.name << std::right << std::setw(11)

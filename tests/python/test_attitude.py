@@ -1,10 +1,15 @@
-"""kanedyn.attitude: a scenario from a file and from a dict, J_max by formula and bisection."""
+"""kanedyn.attitude: a scenario from a file and from a dict, J_max by formula and bisection, the
+Monte Carlo summary; each against the `kanedyn attitude` command's JSON."""
+
+import json
+import math
+import subprocess
 
 import numpy as np
 import pytest
 
 import kanedyn
-from conftest import EXAMPLES
+from conftest import CLI, EXAMPLES
 
 # A small scenario (a short run keeps the suite fast): velocity-free PD, whose closed loop is
 # stable for every inertia (no J_max), and the PI law, which has one.
@@ -45,12 +50,80 @@ def test_run_from_dict():
     np.testing.assert_allclose(np.sum(h[:, 1:5] ** 2, axis=1), 1, atol=1e-12)
 
 
-def test_run_from_file_and_monte_carlo():
+def cli_json(*args):
+    done = subprocess.run([CLI, "attitude", *map(str, args), "--json"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-3000:]
+    return json.loads(done.stdout)
+
+
+def without_histories(report):
+    return {**report, "runs": [{k: v for k, v in run.items() if k != "history"} for run in report["runs"]]}
+
+
+def test_run_from_file_settles_and_equals_the_cli():
     path = EXAMPLES / "attitude" / "pd_vs_pi.yaml"
-    summary = kanedyn.attitude.monte_carlo(SCENARIO, runs=4, seed=3)
-    laws = summary["monte_carlo"]["controllers"]
-    assert [law["runs"] for law in laws] == [4, 4]
-    assert path.exists()
+    report = kanedyn.attitude.run(path)
+    # The same scenario through the command line: the same JSON, field by field (both dump the
+    # same doubles with nlohmann's shortest round-trip form, so equality is exact).
+    assert without_histories(report) == cli_json(path)
+    pd, pi = report["runs"]
+    assert [pd["name"], pi["name"]] == ["vfpd", "vfpi"]
+    # Under the constant disturbance d the velocity-free PD settles where kp eps = d: a principal
+    # angle of 2 asin(|d| / kp) it cannot remove (docs/attitude.md: 0.8103 deg). Its slowest mode
+    # (tau = 14.8 s) leaves e^(-300/14.8) ~ 2e-9 of the 2 rad start after 300 s: 1e-6 deg.
+    d, kp = np.array([0.005, -0.003, 0.004]), 1.0
+    assert pd["steady_state_error_deg"] == pytest.approx(math.degrees(2 * math.asin(np.linalg.norm(d) / kp)),
+                                                        abs=1e-6)
+    # The PI's integral state cancels d: settled (0.5 deg, 1e-4 rad/s) before the end, its error
+    # far below the PD's (0.0022 deg after 300 s, still falling with tau = 26.6 s).
+    assert pi["settling_time"] is not None and pi["settling_time"] < 300
+    assert pi["steady_state_error_deg"] < 0.01 * pd["steady_state_error_deg"]
+    assert pi["within_inertia_bound"] is True
+    h = pi["history"]
+    assert h[-1, 0] == pytest.approx(300) and h.shape[1] == len(kanedyn.attitude.HISTORY_COLUMNS)
+    # The history's last row is the reported final state.
+    np.testing.assert_array_equal(h[-1, 1:5], pi["final"]["quaternion"])
+
+
+# A sampled, torque-limited study (docs/attitude.md, "Flight hardware", shortened): a digital
+# controller at 10 Hz reading a 5 arcsec star tracker, through 0.2 N m wheels.
+FLIGHT = {
+    "kanedyn": 1,
+    "name": "sampled and saturated",
+    "attitude": {
+        "inertia": [[20, 1.2, 0.9], [1.2, 17, 1.4], [0.9, 1.4, 15]],
+        "initial": {"axis": [1, 1, 1], "angle": 2.0, "rates": [0.05, -0.05, 0.02]},
+        "disturbance": {"constant": [0.005, -0.003, 0.004]},
+        "saturation": 0.2,
+        "duration": 200,
+        "step": 0.1,
+        "sampling": {"rate": 10, "noise_arcsec": 5, "seed": 1},
+        "controllers": [
+            {"name": "vfpi-aw", "type": "velocity-free-pi-bounded", "kp": 1, "kd": 10, "ki": 0.05, "a": 1, "b": 1,
+             "xi_max": 2},
+        ],
+        "monte_carlo": {"principal_moments": [10, 30], "rates": 0.05, "disturbance": 0.005},
+    },
+}
+
+
+def test_monte_carlo_reports_its_conditions_as_the_cli(tmp_path):
+    path = tmp_path / "flight.yaml"
+    path.write_text(json.dumps(FLIGHT))  # JSON is YAML
+    python = kanedyn.attitude.monte_carlo(path, runs=6, seed=3)
+    assert kanedyn.attitude.monte_carlo(FLIGHT, runs=6, seed=3) == python  # a dict reads as the file
+    # One pipeline (kanedyn::attitude_monte_carlo) behind both: the same report, every number.
+    assert python == cli_json(path, "--monte-carlo", 6, "--seed", 3)
+    mc = python["monte_carlo"]
+    # The conditions the cases ran under are the scenario's, not "continuous, unsaturated".
+    assert mc["sampling"] == {"rate": 10, "noise_arcsec": 5, "seed": 1}
+    assert mc["torque_limit"] == [0.2, 0.2, 0.2]
+    assert [mc["runs"], mc["seed"], mc["principal_moments"]] == [6, 3, [10, 30]]
+    (law,) = mc["controllers"]
+    assert law["runs"] == 6
+    # The wheels saturate: every case starts up to 180 deg off, where kp |eps| ~ 1 N m asks for
+    # five times the limit, and no torque beyond the limit is ever applied.
+    assert law["peak_torque_max"] == pytest.approx(0.2, rel=0, abs=1e-15)
 
 
 def test_scenario_errors_are_located():

@@ -35,10 +35,15 @@ struct MonteCarloConditions {
   attitude::Sampling sampling = {};
   std::optional<Eigen::Vector3d> torque_limit_B = std::nullopt;
 };
-nlohmann::json monte_carlo_json(const attitude::MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports,
-                                const MonteCarloConditions& conditions = {});
-void print_monte_carlo(std::ostream& os, const attitude::MonteCarloSpec& spec,
-                       const std::vector<MonteCarloReport>& reports, const MonteCarloConditions& conditions = {});
+// A Monte Carlo study as reported: its ranges, runs and seed, each controller's cases, and the
+// conditions they ran under (made by kanedyn::attitude_monte_carlo, api/attitude_tasks.hpp).
+struct MonteCarloSummary {
+  attitude::MonteCarloSpec spec;
+  std::vector<MonteCarloReport> reports;
+  MonteCarloConditions conditions;
+};
+nlohmann::json monte_carlo_json(const MonteCarloSummary& summary);
+void print_monte_carlo(std::ostream& os, const MonteCarloSummary& summary);
 // Histogram of the final error, and final error against λ_max(J) with J_max marked.
 void plot_monte_carlo(const std::string& path, const std::vector<MonteCarloReport>& reports);
 
