@@ -1,27 +1,51 @@
 """The four-bar linkage struck by a particle of Bajodah, Hodges & Chen (2004), from Python."""
 
+import math
+
 import numpy as np
 import pytest
 
 import kanedyn
 from conftest import EXAMPLES
 
-# The paper prints 8 significant digits: u1 = 3.9289369, u2 = -1.3287821, u3 = 1.6205241 and the
-# impact impulse R = 5.1493803. 1e-6 is above that rounding (5e-8 relative to ~4) and far below
-# any modelling error.
-EXPECTED_U = {"u1": 3.9289369, "u2": -1.3287821, "u3": 1.6205241}
-EXPECTED_R = 5.1493803
-PRINTED = 1e-6
+# The Note (Bajodah, Hodges & Chen 2004) prints 4 decimals: u1 = 3.9290, u2 = -1.3288,
+# u3 = 1.6205 and the impact impulse R = 5.1492, computed with cos q1 rounded to 0.9801
+# (cos 0.2 = 0.98006658; README). The program uses cos 0.2 exactly.
+NOTE_U = {"u1": 3.9290, "u2": -1.3288, "u3": 1.6205}
+NOTE_R = 5.1492
+NOTE_COS_Q1 = 0.9801
+HALF_LAST_DIGIT = 5e-5  # the printed values' rounding
+
+
+def closed_form(c, r):
+    """Eq. (59)-(61) and (72) with cos q1 = c: Q~ u1 = c R and R = (1 + e) 5 - c u1 (m3 = 1,
+    u4 = 5 before, e = 0.8), so u1 = 9 c / (Q~ + c^2) and u2, u3 = A u1, with the program's A
+    (Eq. 46) and Q~ (Eq. 70) at its configuration."""
+    a = -r.T[:2, 0]  # T's constraint rows are [-A_i, 1 at u_(i+1)]: u_D = A u1
+    q_tilde = 1 + a @ a  # Q~ = m1 + m2 |A|^2, m1 = m2 = 1 in the file
+    u1 = 9 * c / (q_tilde + c * c)
+    return {"u1": u1, "u2": a[0] * u1, "u3": a[1] * u1}, 9 - c * u1
 
 
 @pytest.mark.parametrize("method", ["nonminimal", "minimal"])
-def test_paper_numbers_by_both_methods(fourbar, method):
+def test_note_numbers_by_both_methods(fourbar, method):
     r = fourbar.impulse(method=method)
     assert r.method == method
-    after = r.as_dict()["speeds_after"]
-    for name, value in EXPECTED_U.items():
-        assert after[name] == pytest.approx(value, abs=PRINTED)
-    assert r.as_dict()["impulses"]["R"] == pytest.approx(EXPECTED_R, abs=PRINTED)
+    after, R = r.as_dict()["speeds_after"], r.as_dict()["impulses"]["R"]
+    nonminimal = fourbar.impulse(method="nonminimal")  # T of Eq. (56) for the closed form
+    exact_u, exact_R = closed_form(math.cos(0.2), nonminimal)
+    note_u, note_R = closed_form(NOTE_COS_Q1, nonminimal)
+    # The program equals the closed form at cos 0.2 to round-off (condition ~1: 1e-12).
+    for name in NOTE_U:
+        assert after[name] == pytest.approx(exact_u[name], abs=1e-12)
+    assert R == pytest.approx(exact_R, abs=1e-12)
+    # Moved by what the Note's rounding of cos q1 changes (0.9801 for 0.98006658: +1.9e-5 in u1,
+    # -1.5e-4 in R), the program's numbers round to the printed ones.
+    for name, printed in NOTE_U.items():
+        assert after[name] + (note_u[name] - exact_u[name]) == pytest.approx(printed, abs=HALF_LAST_DIGIT)
+    assert R + (note_R - exact_R) == pytest.approx(NOTE_R, abs=HALF_LAST_DIGIT)
+    # Unmoved, R misses the printed value by more than its rounding: the 0.9801 matters there.
+    assert abs(R - NOTE_R) > HALF_LAST_DIGIT
     assert isinstance(r.speeds_after, np.ndarray) and r.speeds_after.shape == (4,)
     assert r.impulses.shape == (1,)
 
@@ -38,7 +62,11 @@ def test_result_arrays_are_consistent(fourbar):
     r = fourbar.impulse()
     # T u_after = E by construction of the nonminimal form (round-off of one LU solve).
     np.testing.assert_allclose(r.T @ r.speeds_after, r.E, atol=1e-12)
-    assert 1 <= r.condition < 1e6
+    # cond(T) by an independent route: NumPy's SVD of the returned T (LAPACK against Eigen's
+    # JacobiSVD; both backward stable, so equal to ~1e-15 relative at cond ~1), and the 1.13 the
+    # README prints (3 digits).
+    assert r.condition == pytest.approx(np.linalg.cond(r.T), rel=1e-12)
+    assert r.condition == pytest.approx(1.13, abs=5e-3)
     before, after = r.kinetic_energy
     # e = 0.8 < 1: the impact dissipates energy.
     assert after < before
