@@ -1,7 +1,7 @@
 """examples/python/fourbar.ipynb runs end to end (jupyter nbconvert --execute)."""
 
+import importlib.util
 import os
-import shutil
 import subprocess
 import sys
 
@@ -11,8 +11,10 @@ from conftest import EXAMPLES, ROOT
 
 
 def test_notebook_executes(tmp_path):
-    if shutil.which("jupyter-nbconvert") is None and shutil.which("jupyter") is None:
-        pytest.skip("jupyter-nbconvert is not installed (Debian: apt-get install jupyter-nbconvert python3-ipykernel)")
+    # What the command below runs: this interpreter's nbconvert and its ipykernel. Missing, the
+    # test skips, which under ctest (KANEDYN_NO_SKIP=1, conftest.py) is a failure.
+    if importlib.util.find_spec("nbconvert") is None or importlib.util.find_spec("ipykernel") is None:
+        pytest.skip("nbconvert or ipykernel is not installed (Debian: apt-get install jupyter-nbconvert python3-ipykernel)")
     env = dict(os.environ)
     env["KANEDYN_EXAMPLES"] = str(EXAMPLES)
     env["MPLBACKEND"] = "Agg"
