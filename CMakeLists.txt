@@ -76,9 +76,9 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG QUIET)
-# Every test the suite has, or no configure: a missing pybind11, Python, Node, npm or Chromium is an
-# error naming its Debian package instead of tests that silently drop out (scripts/setup turns it on;
-# KanedynTestTools.cmake checks the tools the tests run).
+# Every test the suite has, or no configure: a missing pybind11, Python, Node, npm, Chromium or
+# gnuplot is an error naming its Debian package instead of tests that silently drop out (scripts/setup
+# turns it on; tests/CMakeLists.txt and python/CMakeLists.txt check the tools their tests run).
 option(KANEDYN_REQUIRE_ALL_TESTS "Fail the configure when a tool of the test suite is missing (ON in scripts/setup)"
        OFF)
 if(KANEDYN_REQUIRE_ALL_TESTS AND NOT KANEDYN_SANITIZE)  # the sanitized build has no Python (below)

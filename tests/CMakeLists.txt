@@ -84,6 +84,14 @@ add_test(NAME install.consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 ENVIRONMENT "${KANEDYN_TEST_ENVIRONMENT}")
 
+# The plot tests (tests/attitude, tests/dynamics) run gnuplot: missing, they fail, and
+# KANEDYN_REQUIRE_ALL_TESTS stops the configure.
+find_program(KANEDYN_GNUPLOT gnuplot)
+if(KANEDYN_REQUIRE_ALL_TESTS AND NOT KANEDYN_GNUPLOT)
+  message(FATAL_ERROR "KANEDYN_REQUIRE_ALL_TESTS: gnuplot not found (Debian: apt-get install gnuplot-nox), "
+                      "which the plot tests run")
+endif()
+
 # The viewer's own tests (web/, docs/viewer.md), one ctest per file: the Node unit tests
 # (web.unit.<name>, `node --test`) and the browser tests in headless Chromium (web.browser.<name>);
 # tests/web opens the program's pages in the same browser. A missing tool fails them, with its

@@ -135,7 +135,9 @@ TEST(DynamicsCli, ErrorsExitNonZeroWithAMessage) {
 }
 
 TEST(DynamicsCli, PlotsThroughGnuplot) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  // A missing gnuplot fails the test (as tests/attitude/plot_test.cpp), never skips it.
+  ASSERT_EQ(std::system("command -v gnuplot > /dev/null 2>&1"), 0)
+      << "gnuplot is not installed (Debian: apt-get install gnuplot-nox)";
   const std::string svg = testing::TempDir() + "ball.svg";
   std::remove(svg.c_str());
   const CliRun r = cli("simulate " + kExamples + "bouncing_ball.yaml --plot " + svg + " --signals y,energy");
