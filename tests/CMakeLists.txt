@@ -124,8 +124,13 @@ if(all_missing)
   endif()
   message(WARNING "the viewer's tests (web.*, tests/web) that need them will fail: missing ${text}")
 endif()
-file(GLOB KANEDYN_WEB_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/test/unit/*.test.mjs
-     ${CMAKE_SOURCE_DIR}/web/test/browser/*.test.mjs)
+# The Node tests run no kanedyn code: the sanitized tree (scripts/test-sanitize, after scripts/test)
+# would repeat them as they are.
+set(KANEDYN_WEB_TESTS "")
+if(NOT KANEDYN_SANITIZE)
+  file(GLOB KANEDYN_WEB_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/test/unit/*.test.mjs
+       ${CMAKE_SOURCE_DIR}/web/test/browser/*.test.mjs)
+endif()
 foreach(t ${KANEDYN_WEB_TESTS})
   get_filename_component(kind ${t} DIRECTORY)
   get_filename_component(kind ${kind} NAME)
