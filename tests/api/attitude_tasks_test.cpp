@@ -1,0 +1,76 @@
+// kanedyn::attitude_monte_carlo, the one Monte Carlo pipeline of the CLI and Python: the report's
+// conditions are the scenario's, its runs and seed the options', and its cases those of the stage
+// function run on the scenario's plant with the settling resolution.
+#include "kanedyn/api/attitude_tasks.hpp"
+
+#include "kanedyn/io/attitude_readers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <string>
+
+namespace {
+
+using namespace kanedyn;
+
+const std::string kFlight = R"(kanedyn: 1
+name: sampled and saturated
+attitude:
+  inertia: [[20, 1.2, 0.9], [1.2, 17, 1.4], [0.9, 1.4, 15]]
+  initial: {axis: [1, 1, 1], angle: 2.0}
+  saturation: [0.2, 0.3, 0.4]
+  duration: 100
+  step: 0.1
+  sampling: {rate: 10, noise_arcsec: 5, seed: 4}
+  controllers:
+    - {name: pd, type: velocity-free-pd, kp: 1, kd: 10, a: 1, b: 1}
+    - {name: pi, type: velocity-free-pi, kp: 1, kd: 10, ki: 0.05, a: 1, b: 1}
+  monte_carlo: {principal_moments: [10, 30], rates: 0.05, disturbance: 0.005}
+)";
+
+TEST(AttitudeMonteCarlo, ReportsTheScenariosConditionsAndTheOptionsRuns) {
+  const attitude::Scenario sc = io::load_scenario_from_string(kFlight, "flight.yaml");
+  int calls = 0;
+  const io::MonteCarloSummary mc = attitude_monte_carlo(sc, {3, 9, nullptr, [&] { ++calls; }});
+  EXPECT_EQ(calls, 2);  // once per controller
+  EXPECT_EQ(mc.spec.runs, 3);
+  EXPECT_EQ(mc.spec.seed, 9u);
+  EXPECT_EQ(mc.spec.principal_moments, (std::array<double, 2>{10, 30}));
+  // The conditions the cases ran under, which the Python binding used to drop.
+  EXPECT_EQ(mc.conditions.sampling.rate, 10);
+  EXPECT_EQ(mc.conditions.sampling.noise, sc.integrator.sampling.noise);
+  EXPECT_GT(mc.conditions.sampling.noise, 0);
+  ASSERT_TRUE(mc.conditions.torque_limit_B.has_value());
+  EXPECT_EQ(*mc.conditions.torque_limit_B, Eigen::Vector3d(0.2, 0.3, 0.4));
+  const nlohmann::json j = io::monte_carlo_json(mc)["monte_carlo"];
+  EXPECT_EQ(j["torque_limit"], nlohmann::json({0.2, 0.3, 0.4}));
+  EXPECT_EQ(j["sampling"]["rate"], 10);
+  EXPECT_EQ(j["sampling"]["seed"], 4);
+
+  // Each controller's cases are the stage function's on the same plant, spec and integrator
+  // (the output step raised to duration / 1000 = 0.1 s, here the step itself): bit for bit.
+  ASSERT_EQ(mc.reports.size(), 2u);
+  attitude::IntegratorOptions integrator = sc.integrator;
+  integrator.output_step = std::max(integrator.output_step, sc.integrator.duration / 1000);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto direct =
+        attitude::monte_carlo(sc.plant, sc.controllers[i].law, integrator, sc.settling, mc.spec, nullptr);
+    const io::MonteCarloReport& r = mc.reports[i];
+    EXPECT_EQ(r.name, sc.controllers[i].name);
+    ASSERT_EQ(r.samples.size(), 3u);
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(r.samples[k].metrics.steady_state_error_deg, direct[k].metrics.steady_state_error_deg) << k;
+      EXPECT_EQ(r.samples[k].metrics.peak_torque, direct[k].metrics.peak_torque) << k;
+      EXPECT_EQ(r.samples[k].lambda_max, direct[k].lambda_max) << k;
+    }
+    // No axis ever commands more than its limit; random attitudes (up to 180 deg off) ask up to
+    // kp |eps_i| ~ 1 N m of an axis, so the wheels saturate: at least the smallest limit is reached.
+    EXPECT_LE(r.stats.peak_torque_max, 0.4);
+    EXPECT_GE(r.stats.peak_torque_max, 0.2);
+    EXPECT_EQ(r.stats.runs, 3);
+  }
+}
+
+}  // namespace
