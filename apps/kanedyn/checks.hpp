@@ -5,7 +5,7 @@
 #include "kanedyn/api/checks.hpp"
 #include "kanedyn/error.hpp"
 #include "kanedyn/model/description.hpp"
-#include "kanedyn/sensitivity/batch.hpp"
+#include "kanedyn/api/tasks.hpp"
 
 #include <string>
 #include <vector>

@@ -4,7 +4,6 @@
 #include "model.hpp"
 
 #include "errors.hpp"
-#include "kanedyn/sensitivity/batch.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -44,16 +43,12 @@ void bind_batch(py::class_<Model, std::shared_ptr<Model>>& cls) {
       [](Model& m, const std::vector<std::string>& names,
          const py::array_t<double, py::array::c_style | py::array::forcecast>& values, const StateView* state,
          std::size_t threads) {
-        const std::vector<sensitivity::Variable> all = sensitivity_variables(m.compiled);
-        std::vector<sensitivity::Variable> vars;
-        for (const auto& n : names)
-          vars.push_back(sensitivity::state_variable(m.system(), m.compiled.tangents(), all, n, "impulse_batch"));
-        if (values.ndim() != 2 || static_cast<std::size_t>(values.shape(1)) != vars.size())
+        if (values.ndim() != 2 || static_cast<std::size_t>(values.shape(1)) != names.size())
           throw py::value_error("impulse_batch: values must be an n x (number of variables) array");
         if (!state && !m.file_state)
           throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
         const kane::State start = state ? state->state : *m.file_state;
-        const std::size_t n = static_cast<std::size_t>(values.shape(0)), nv = vars.size();
+        const std::size_t n = static_cast<std::size_t>(values.shape(0)), nv = names.size();
         Eigen::MatrixXd points(static_cast<Index>(n), static_cast<Index>(nv));
         for (std::size_t i = 0; i < n; ++i)
           for (std::size_t j = 0; j < nv; ++j) points(Index(i), Index(j)) = values.data()[i * nv + j];
@@ -70,8 +65,7 @@ void bind_batch(py::class_<Model, std::shared_ptr<Model>>& cls) {
         {
           py::gil_scoped_release release;
           r = numeric([&] {
-            return sensitivity::batch(m.system(), m.compiled.impulse(), m.compiled.tangents(), start, vars, points,
-                                      options);
+            return kanedyn::batch(m.compiled, start, names, points, options);
           });
         }
         if (r.cancelled) throw py::error_already_set();

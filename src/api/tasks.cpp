@@ -66,6 +66,16 @@ sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& ra
                             derivatives);
 }
 
+sensitivity::BatchResult batch(const CompiledModel& model, const kane::State& state,
+                               const std::vector<std::string>& names, const Eigen::MatrixXd& values,
+                               const sensitivity::BatchOptions& options) {
+  const std::vector<sensitivity::Variable> all = sensitivity_variables(model);
+  std::vector<sensitivity::Variable> vars;
+  for (const auto& n : names)
+    vars.push_back(sensitivity::state_variable(model.system(), model.tangents(), all, n, options.context));
+  return sensitivity::batch(model.system(), model.impulse(), model.tangents(), state, vars, values, options);
+}
+
 std::vector<std::size_t> solved_coordinates(const CompiledModel& model) {
   const model::Description& d = model.description();
   std::vector<std::size_t> out = model::solved_coordinate_indices(d);

@@ -58,6 +58,14 @@ struct DesignStudy {
 sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& range, const std::string& option,
                                std::size_t threads, bool derivatives);
 
+// The impulse problem at each row of `values` (a column per name of `names`: independent
+// coordinates, parameters, independent speeds before) from `state`: the loop of every sweep and
+// batch (sensitivity::batch), with its checks and warnings. Needs CompileOptions::tangents.
+// `options.context` names the caller in messages ("impulse_batch at point 3 (q1 = 0.2): ...").
+sensitivity::BatchResult batch(const CompiledModel& model, const kane::State& state,
+                               const std::vector<std::string>& names, const Eigen::MatrixXd& values,
+                               const sensitivity::BatchOptions& options);
+
 // Linearization (needs CompileOptions::linearization): the coordinates the state's `solve:`
 // determines, the selection of the file's `linearize:` section, the linear model at `state`, and
 // the linear models on a grid "NAME=FROM:TO:COUNT" of a parameter, coordinate or speed.

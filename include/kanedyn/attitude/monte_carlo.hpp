@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace kanedyn::attitude {
@@ -53,5 +54,27 @@ struct MonteCarloStats {
   double travelled_max_deg = 0;
 };
 MonteCarloStats statistics(const std::vector<MonteCarloSample>& samples);
+
+// One controller's Monte Carlo cases and their statistics, as the reports (io/attitude_report.hpp) take them.
+struct MonteCarloReport {
+  std::string name;
+  Controller law;
+  std::vector<MonteCarloSample> samples;
+  MonteCarloStats stats;
+};
+
+// How the cases ran beyond their ranges (reported beside them): the controller's sampling and
+// sensor noise, and the torque limit (none: unsaturated).
+struct MonteCarloConditions {
+  Sampling sampling = {};
+  std::optional<Eigen::Vector3d> torque_limit_B = std::nullopt;
+};
+// A Monte Carlo study as reported: its ranges, runs and seed, each controller's cases, and the
+// conditions they ran under (made by kanedyn::attitude_monte_carlo, api/attitude_tasks.hpp).
+struct MonteCarloSummary {
+  MonteCarloSpec spec;
+  std::vector<MonteCarloReport> reports;
+  MonteCarloConditions conditions;
+};
 
 }  // namespace kanedyn::attitude

@@ -13,14 +13,6 @@
 
 namespace kanedyn::io {
 
-// One controller's Monte Carlo cases and their statistics, as the reports below take them.
-struct MonteCarloReport {
-  std::string name;
-  attitude::Controller law;
-  std::vector<attitude::MonteCarloSample> samples;
-  attitude::MonteCarloStats stats;
-};
-
 nlohmann::json studies_json(const attitude::Scenario& scenario, const std::vector<attitude::Study>& studies);
 void print_studies(std::ostream& os, const attitude::Scenario& scenario, const std::vector<attitude::Study>& studies);
 // Long format: one row per (controller, sample).
@@ -29,16 +21,14 @@ void write_csv(const std::string& path, const std::vector<attitude::Study>& stud
 void plot_studies(const std::string& path, const attitude::Scenario& scenario,
                   const std::vector<attitude::Study>& studies);
 
-// How the cases ran beyond their ranges (reported beside them): the controller's sampling and
-// sensor noise, and the torque limit (none: unsaturated).
-struct MonteCarloConditions {
-  attitude::Sampling sampling = {};
-  std::optional<Eigen::Vector3d> torque_limit_B = std::nullopt;
-};
-nlohmann::json monte_carlo_json(const attitude::MonteCarloSpec& spec, const std::vector<MonteCarloReport>& reports,
-                                const MonteCarloConditions& conditions = {});
-void print_monte_carlo(std::ostream& os, const attitude::MonteCarloSpec& spec,
-                       const std::vector<MonteCarloReport>& reports, const MonteCarloConditions& conditions = {});
+// The Monte Carlo types are the attitude stage's (attitude/monte_carlo.hpp), named here as the
+// reports always named them.
+using attitude::MonteCarloConditions;
+using attitude::MonteCarloReport;
+using attitude::MonteCarloSummary;
+
+nlohmann::json monte_carlo_json(const MonteCarloSummary& summary);
+void print_monte_carlo(std::ostream& os, const MonteCarloSummary& summary);
 // Histogram of the final error, and final error against λ_max(J) with J_max marked.
 void plot_monte_carlo(const std::string& path, const std::vector<MonteCarloReport>& reports);
 
