@@ -1,7 +1,8 @@
 // Internal to the model loader (not installed): the reader of one model file. Its members are
-// defined by stage: yaml_primitives.cpp (expressions, vectors, names, numbers),
-// mechanism_sections.cpp (parameters ... state), impulse_section.cpp, loads_section.cpp,
-// simulate_section.cpp, and model_loader.cpp (the order of the sections).
+// defined by stage: yaml_primitives.cpp (expressions, vectors, names, numbers), one
+// <section>_section.cpp per section of the file (parameters, coordinates, speeds, definitions,
+// frames, points, particles, bodies, constraints, state, impulse, loads, simulate, linearize), and
+// model_loader.cpp (the order of the sections).
 #pragma once
 
 #include "kanedyn/io/model_loader.hpp"
@@ -87,34 +88,52 @@ class ModelReader {
   // The text of a scalar, with its value when it is an expression ("e = 1.5"; "1.5" as it is).
   static std::string value_text(const YAML::Node& node, double value);
   void required(const YAML::Node& map, const char* key, const std::string& what, const std::string& form);
-
-  // ---- the mechanism (mechanism_sections.cpp) ----
-  void parameters(const YAML::Node& node);
-  void coordinates(const YAML::Node& node);
-  void add_speed(const YAML::Node& where, const std::string& name);
-  void speed_names(const YAML::Node& root);
-  void definitions(const YAML::Node& node);
-  model::Rotation rotation(const YAML::Node& node, const std::string& what);
   std::string reference(const YAML::Node& node, const std::string& what, const std::string& kind) const;
   void check_nonzero_normal(const YAML::Node& node, const model::Vector& normal, const std::string& what) const;
-  void check_expanded_size(const YAML::Node& node, const std::string& name, const GiNaC::ex& value) const;
   std::vector<std::size_t> topological(const std::vector<std::string>& names, const std::vector<std::string>& deps,
                                        const std::vector<Location>& where, const std::string& kind,
                                        const std::vector<std::string>& known_before);
-  void frames(const YAML::Node& node);
-  void points(const YAML::Node& node);
-  model::DiscContact disc_contact(const YAML::Node& node, const std::string& what);
+  Expr mass(const YAML::Node& node, const std::string& what);
+
+  // ---- parameters: (parameters_section.cpp) ----
+  void parameters(const YAML::Node& node);
+
+  // ---- coordinates: (coordinates_section.cpp) ----
+  void coordinates(const YAML::Node& node);
+
+  // ---- speeds: and kinematics: (speeds_section.cpp) ----
+  void add_speed(const YAML::Node& where, const std::string& name);
+  void speed_names(const YAML::Node& root);
   void speed_definitions(const YAML::Node& root);
   static bool has_body_node(const YAML::Node& root, const std::string& name);
-  Expr mass(const YAML::Node& node, const std::string& what);
+
+  // ---- definitions: (definitions_section.cpp) ----
+  void definitions(const YAML::Node& node);
+  void check_expanded_size(const YAML::Node& node, const std::string& name, const GiNaC::ex& value) const;
+
+  // ---- frames: (frames_section.cpp) ----
+  void frames(const YAML::Node& node);
+  model::Rotation rotation(const YAML::Node& node, const std::string& what);
+
+  // ---- points: (points_section.cpp) ----
+  void points(const YAML::Node& node);
+  model::DiscContact disc_contact(const YAML::Node& node, const std::string& what);
+
+  // ---- particles: (particles_section.cpp) ----
   void particles(const YAML::Node& node);
+
+  // ---- bodies: (bodies_section.cpp) ----
   void bodies(const YAML::Node& node);
   void inertia(const YAML::Node& node, model::Body& b, const std::string& what);
+
+  // ---- constraints: (constraints_section.cpp) ----
+  model::ConstraintSet constraint_set(const YAML::Node& node, const std::string& what, bool is_base);
   std::vector<model::Constraint> constraint_list(const YAML::Node& node, const std::string& kind,
                                                  symbolic::KindMask allowed, std::size_t first_number);
   void statement_constraints(const YAML::Node& node, const std::string& name, bool named, const std::string& kind,
                              std::size_t first_number, std::vector<model::Constraint>& out);
-  model::ConstraintSet constraint_set(const YAML::Node& node, const std::string& what, bool is_base);
+
+  // ---- state: (state_section.cpp) ----
   void state(const YAML::Node& node);
   // A state value given as an expression (y3: L1*sin(q1)): its value at the parameters and the
   // state coordinates known so far (`known`); `solved` are found later by the Newton solve.

@@ -1,15 +1,18 @@
-// YAML primitives of the model reader: located expressions, vectors, unit axes, known names,
-// symbols and constant values. (The public building blocks shared with other readers are in
+// YAML primitives of the model reader: located expressions, vectors, unit axes, known names and
+// references, symbols, constant values and masses, nonzero normals, and the order of items that
+// refer to each other. (The public building blocks shared with other readers are in
 // yaml.cpp.)
 #include "model_reader.hpp"
 
 #include "kanedyn/io/yaml.hpp"
+#include "kanedyn/model/validate.hpp"
 #include "kanedyn/suggest.hpp"
 #include "kanedyn/symbolic/guard.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <set>
 #include <sstream>
 
 namespace kanedyn::io::detail {
@@ -126,6 +129,64 @@ std::string ModelReader::value_text(const YAML::Node& node, double value) {
 
 void ModelReader::required(const YAML::Node& map, const char* key, const std::string& what, const std::string& form) {
   if (!map[key]) throw Error(at(map), what + " needs '" + key + ":' (expected " + form + ")");
+}
+
+// The name of another frame or point: a non-empty scalar (an empty one would read as "no parent").
+std::string ModelReader::reference(const YAML::Node& node, const std::string& what, const std::string& kind) const {
+  if (!node.IsScalar() || node.Scalar().empty())
+    throw Error(at(node), what + " must name a " + kind + ", got an empty value");
+  return node.Scalar();
+}
+
+// A normal that is identically zero has no direction to normalise (the impulse solver divides by
+// its length): refuse it here, where its line is known.
+void ModelReader::check_nonzero_normal(const YAML::Node& node, const model::Vector& normal,
+                                       const std::string& what) const {
+  for (const auto& c : normal.components)
+    if (!c.value.is_zero()) return;
+  throw Error(at(node), what + ": the normal is zero; give its direction, e.g. [0, 1, 0]");
+}
+
+// Order in which items can be built so that each one's dependency comes first; reports unknown
+// names and cycles. (Indices only: yaml-cpp nodes must never be assigned, which rewrites them.)
+std::vector<std::size_t> ModelReader::topological(const std::vector<std::string>& names,
+                                                  const std::vector<std::string>& deps,
+                                                  const std::vector<Location>& where, const std::string& kind,
+                                                  const std::vector<std::string>& known_before) {
+  std::vector<std::size_t> order;
+  std::set<std::string> placed(known_before.begin(), known_before.end());
+  std::vector<bool> done(names.size(), false);
+  std::vector<std::string> all = known_before;
+  all.insert(all.end(), names.begin(), names.end());
+  while (order.size() < names.size()) {
+    bool progress = false;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (done[i] || !(deps[i].empty() || placed.count(deps[i]))) continue;
+      done[i] = true;
+      placed.insert(names[i]);
+      order.push_back(i);
+      progress = true;
+    }
+    if (progress) continue;
+    std::size_t i = 0;
+    while (done[i]) ++i;
+    if (std::find(all.begin(), all.end(), deps[i]) == all.end())
+      throw Error(where[i], kind + " '" + names[i] + "' refers to unknown " + kind + " '" + deps[i] + "'" +
+                                did_you_mean(deps[i], all));
+    throw Error(where[i], kind + " '" + names[i] + "' is part of a cycle of " + kind + "s (through '" + deps[i] + "')");
+  }
+  return order;
+}
+
+Expr ModelReader::mass(const YAML::Node& node, const std::string& what) {
+  Expr e = expression(node, kConstant, what);
+  GiNaC::exmap values;
+  for (std::size_t i = 0; i < d_.parameters.size(); ++i) values[d_.parameters[i]] = d_.parameter_values[i];
+  const double x = symbolic::number_at(e.value, values, e.where, what);
+  if (std::isnan(x)) throw Error(e.where, what + " must evaluate to a number");
+  if (const std::string problem = model::mass_problem(x); !problem.empty())
+    throw Error(e.where, what + problem + ", got " + std::to_string(x) + " (\"" + e.text + "\")");
+  return e;
 }
 
 }  // namespace kanedyn::io::detail
