@@ -31,39 +31,52 @@ ex tidy(const kane::Derivation& derivation, const ex& e) {
   return r.normal();
 }
 
-// Kinematics, partial velocities, Q and the constraint matrices (the impulse relations' terms).
-static void print_engine_quantities(std::ostream& os, const CompiledModel& compiled, EquationStyle style) {
-  const kane::System& s = compiled.system();
-  const auto& d = s.description();
-  const auto& der = compiled.symbolic().derivation;
-  const bool tex = style == EquationStyle::latex;
-  const std::string eq = tex ? " &= " : " = ";
-  const std::string end = tex ? " \\\\\n" : "\n";
-  auto begin_block = [&](const std::string& title) {
+namespace {
+// One block of the report in either style: a title line, then `lhs = rhs` lines (an align*
+// environment in LaTeX).
+struct Blocks {
+  std::ostream& os;
+  EquationStyle style;
+  bool tex = style == EquationStyle::latex;
+  std::string eq = tex ? " &= " : " = ";
+  std::string end = tex ? " \\\\\n" : "\n";
+
+  void begin(const std::string& title) const {
     os << (tex ? "% " : "") << title << "\n";
     if (tex) os << "\\begin{align*}\n";
-  };
-  auto end_block = [&] { os << (tex ? "\\end{align*}\n\n" : "\n"); };
-  auto speed_tex = [&](const std::string& name) { return name; };
+  }
+  void finish() const { os << (tex ? "\\end{align*}\n\n" : "\n"); }
+  std::string comment() const { return tex ? "% " : ""; }
+};
 
-  os << (tex ? "% " : "") << d.name << "\n"
-     << (tex ? "% " : "") << s.nq() << " coordinates, " << s.nu() << " speeds, " << s.num_constraints()
-     << " constraints (" << s.num_holonomic() << " holonomic), " << s.nu() - s.num_constraints()
-     << " degrees of freedom\n\n";
+void print_header(const Blocks& out, const kane::System& s) {
+  out.os << out.comment() << s.description().name << "\n"
+         << out.comment() << s.nq() << " coordinates, " << s.nu() << " speeds, " << s.num_constraints()
+         << " constraints (" << s.num_holonomic() << " holonomic), " << s.nu() - s.num_constraints()
+         << " degrees of freedom\n\n";
+}
 
-  begin_block("Kinematical equations q' = W u + X");
+void print_kinematical_equations(const Blocks& out, const kane::System& s, const kane::Derivation& der) {
+  const auto& d = s.description();
+  out.begin("Kinematical equations q' = W u + X");
   for (std::size_t i = 0; i < s.nq(); ++i) {
     ex rhs = der.X[i];
     for (std::size_t r = 0; r < s.nu(); ++r) rhs += der.W[i][r] * d.speeds[r];
-    os << "  " << render(d.rates[i], style) << eq << render(tidy(der, rhs), style) << end;
+    out.os << "  " << render(d.rates[i], out.style) << out.eq << render(tidy(der, rhs), out.style) << out.end;
   }
-  end_block();
+  out.finish();
+}
 
-  begin_block("Holonomic partial velocities v_r (N components) of particles and mass centers");
+bool vanishes(const kane::Vec3& v) { return v[0].is_zero() && v[1].is_zero() && v[2].is_zero(); }
+
+void print_partial_velocities(const Blocks& out, const kane::System& s, const kane::Derivation& der) {
+  const auto& d = s.description();
+  const bool tex = out.tex;
+  out.begin("Holonomic partial velocities v_r (N components) of particles and mass centers");
   auto vec = [&](const kane::Vec3& v) {
-    std::string out = tex ? "\\left(" : "[";
-    for (int i = 0; i < 3; ++i) out += (i ? ", " : "") + render(tidy(der, v[i]), style);
-    return out + (tex ? "\\right)" : "]");
+    std::string text = tex ? "\\left(" : "[";
+    for (int i = 0; i < 3; ++i) text += (i ? ", " : "") + render(tidy(der, v[i]), out.style);
+    return text + (tex ? "\\right)" : "]");
   };
   std::vector<std::size_t> massive;
   for (const auto& p : d.particles) massive.push_back(static_cast<std::size_t>(d.point_index(p.point)));
@@ -71,71 +84,86 @@ static void print_engine_quantities(std::ostream& os, const CompiledModel& compi
   for (std::size_t k : massive) {
     const auto& v = der.points[k].v_NP_N;
     for (std::size_t r = 0; r < s.nu(); ++r) {
-      if (v.partial[r][0].is_zero() && v.partial[r][1].is_zero() && v.partial[r][2].is_zero()) continue;
-      os << "  "
-         << (tex ? "v_{" + std::to_string(r + 1) + "}^{" + d.points[k].name + "}"
-                 : "v_" + d.speed_names[r] + "(" + d.points[k].name + ")")
-         << eq << vec(v.partial[r]) << end;
+      if (vanishes(v.partial[r])) continue;
+      out.os << "  "
+             << (tex ? "v_{" + std::to_string(r + 1) + "}^{" + d.points[k].name + "}"
+                     : "v_" + d.speed_names[r] + "(" + d.points[k].name + ")")
+             << out.eq << vec(v.partial[r]) << out.end;
     }
   }
   for (std::size_t b = 0; b < d.bodies.size(); ++b) {
     const auto& w = der.bodies[b].w_NB_B;
     for (std::size_t r = 0; r < s.nu(); ++r) {
-      if (w.partial[r][0].is_zero() && w.partial[r][1].is_zero() && w.partial[r][2].is_zero()) continue;
-      os << "  "
-         << (tex ? "\\omega_{" + std::to_string(r + 1) + "}^{" + d.bodies[b].name + "}"
-                 : "w_" + d.speed_names[r] + "(" + d.bodies[b].name + ", body components)")
-         << eq << vec(w.partial[r]) << end;
+      if (vanishes(w.partial[r])) continue;
+      out.os << "  "
+             << (tex ? "\\omega_{" + std::to_string(r + 1) + "}^{" + d.bodies[b].name + "}"
+                     : "w_" + d.speed_names[r] + "(" + d.bodies[b].name + ", body components)")
+             << out.eq << vec(w.partial[r]) << out.end;
     }
   }
-  end_block();
+  out.finish();
+}
 
-  if (s.nu() <= kMaxSymbolicSize) {
-    begin_block("Generalized mass matrix Q (F* = -Q u' - L; P(u2) - P(u1) = Q (u2 - u1), Eq. 27)");
-    for (std::size_t r = 0; r < s.nu(); ++r)
-      for (std::size_t c = r; c < s.nu(); ++c) {
-        ex q = 0;
-        auto dot = [](const kane::Vec3& a, const kane::Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-        for (const auto& p : d.particles) {
-          const auto& v = der.points[d.point_index(p.point)].v_NP_N.partial;
-          q += p.mass.value * dot(v[r], v[c]);
-        }
-        for (std::size_t b = 0; b < d.bodies.size(); ++b) {
-          const auto& body = d.bodies[b];
-          const auto& v = der.points[d.point_index(body.mass_center)].v_NP_N.partial;
-          const auto& w = der.bodies[b].w_NB_B.partial;
-          const auto& I = body.inertia;
-          const kane::Vec3 Iw{I[0].value * w[c][0] + I[3].value * w[c][1] + I[5].value * w[c][2],
-                              I[3].value * w[c][0] + I[1].value * w[c][1] + I[4].value * w[c][2],
-                              I[5].value * w[c][0] + I[4].value * w[c][1] + I[2].value * w[c][2]};
-          q += body.mass.value * dot(v[r], v[c]) + dot(w[r], Iw);
-        }
-        q = tidy(der, q);
-        if (q.is_zero()) continue;
-        os << "  "
-           << (tex ? "Q_{" + std::to_string(r + 1) + std::to_string(c + 1) + "}"
-                   : "Q[" + speed_tex(d.speed_names[r]) + "," + d.speed_names[c] + "]")
-           << eq << render(q, style) << end;
-      }
-    end_block();
-  } else {
-    os << (tex ? "% " : "") << "Q: " << s.nu() << " x " << s.nu()
-       << ", assembled numerically from the compiled partial velocities\n\n";
+// Q_rc = sum over particles m v_r . v_c + sum over bodies (m v_r . v_c + w_r . I w_c), tidied.
+ex mass_matrix_entry(const model::Description& d, const kane::Derivation& der, std::size_t r, std::size_t c) {
+  auto dot = [](const kane::Vec3& a, const kane::Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  ex q = 0;
+  for (const auto& p : d.particles) {
+    const auto& v = der.points[d.point_index(p.point)].v_NP_N.partial;
+    q += p.mass.value * dot(v[r], v[c]);
   }
+  for (std::size_t b = 0; b < d.bodies.size(); ++b) {
+    const auto& body = d.bodies[b];
+    const auto& v = der.points[d.point_index(body.mass_center)].v_NP_N.partial;
+    const auto& w = der.bodies[b].w_NB_B.partial;
+    const auto& I = body.inertia;
+    const kane::Vec3 Iw{I[0].value * w[c][0] + I[3].value * w[c][1] + I[5].value * w[c][2],
+                        I[3].value * w[c][0] + I[1].value * w[c][1] + I[4].value * w[c][2],
+                        I[5].value * w[c][0] + I[4].value * w[c][1] + I[2].value * w[c][2]};
+    q += body.mass.value * dot(v[r], v[c]) + dot(w[r], Iw);
+  }
+  return tidy(der, q);
+}
 
-  if (s.num_constraints() == 0) return;
-  begin_block("Constraints, velocity form C u + c = 0 (holonomic ones differentiated)");
+void print_mass_matrix(const Blocks& out, const kane::System& s, const kane::Derivation& der) {
+  const auto& d = s.description();
+  if (s.nu() > kMaxSymbolicSize) {
+    out.os << out.comment() << "Q: " << s.nu() << " x " << s.nu()
+           << ", assembled numerically from the compiled partial velocities\n\n";
+    return;
+  }
+  out.begin("Generalized mass matrix Q (F* = -Q u' - L; P(u2) - P(u1) = Q (u2 - u1), Eq. 27)");
+  for (std::size_t r = 0; r < s.nu(); ++r)
+    for (std::size_t c = r; c < s.nu(); ++c) {
+      const ex q = mass_matrix_entry(d, der, r, c);
+      if (q.is_zero()) continue;
+      out.os << "  "
+             << (out.tex ? "Q_{" + std::to_string(r + 1) + std::to_string(c + 1) + "}"
+                         : "Q[" + d.speed_names[r] + "," + d.speed_names[c] + "]")
+             << out.eq << render(q, out.style) << out.end;
+    }
+  out.finish();
+}
+
+void print_constraint_rows(const Blocks& out, const kane::System& s, const kane::Derivation& der) {
+  const auto& d = s.description();
+  out.begin("Constraints, velocity form C u + c = 0 (holonomic ones differentiated)");
   for (std::size_t i = 0; i < s.num_constraints(); ++i) {
     ex row = der.c[i];
     for (std::size_t r = 0; r < s.nu(); ++r) row += der.C[i][r] * d.speeds[r];
-    os << "  " << (tex ? "\\text{" + der.constraint_names[i] + "}" : der.constraint_names[i]) << ":  "
-       << render(der.graph.inline_all(row), style) << (tex ? " &= 0" : " = 0") << end;
+    out.os << "  " << (out.tex ? "\\text{" + der.constraint_names[i] + "}" : der.constraint_names[i]) << ":  "
+           << render(der.graph.inline_all(row), out.style) << (out.tex ? " &= 0" : " = 0") << out.end;
   }
-  end_block();
+  out.finish();
+}
 
+// u_D = A u_I + B from C_D u_D + C_I u_I + c = 0, solved symbolically while it stays small.
+void print_constraint_matrices(const Blocks& out, const kane::System& s, const kane::Derivation& der) {
+  const auto& d = s.description();
+  const bool tex = out.tex;
   const std::size_t m = s.num_constraints();
   if (m > 4 || s.nu() > kMaxSymbolicSize) {
-    os << (tex ? "% " : "") << "A, B: evaluated numerically (u_D = A u_I + B, " << m << " dependent speeds)\n";
+    out.os << out.comment() << "A, B: evaluated numerically (u_D = A u_I + B, " << m << " dependent speeds)\n";
     return;
   }
   GiNaC::matrix CD(m, m), CI(m, s.nu() - m), c(m, 1);
@@ -147,26 +175,42 @@ static void print_engine_quantities(std::ostream& os, const CompiledModel& compi
   }
   const ex det = CD.determinant();
   if (det.normal().is_zero()) {
-    os << "  (the constraints cannot be solved for the dependent speeds anywhere: det C_D = 0)\n";
+    out.os << "  (the constraints cannot be solved for the dependent speeds anywhere: det C_D = 0)\n";
     return;
   }
   const GiNaC::matrix CDinv = CD.inverse();
   const GiNaC::matrix A = CDinv.mul(CI).mul_scalar(-1);
   const GiNaC::matrix B = CDinv.mul(c);
-  begin_block("Constraint matrices of Eq. (17): u_D = A u_I + B");
+  out.begin("Constraint matrices of Eq. (17): u_D = A u_I + B");
   for (std::size_t i = 0; i < m; ++i)
     for (std::size_t k = 0; k < s.independent().size(); ++k)
-      os << "  "
-         << (tex ? "A_{" + std::to_string(i + 1) + std::to_string(k + 1) + "}"
-                 : "A[" + d.speed_names[s.dependent()[i]] + "," + d.speed_names[s.independent()[k]] + "]")
-         << eq << render(A(i, k).normal(), style) << end;
+      out.os << "  "
+             << (tex ? "A_{" + std::to_string(i + 1) + std::to_string(k + 1) + "}"
+                     : "A[" + d.speed_names[s.dependent()[i]] + "," + d.speed_names[s.independent()[k]] + "]")
+             << out.eq << render(A(i, k).normal(), out.style) << out.end;
   for (std::size_t i = 0; i < m; ++i)
-    os << "  " << (tex ? "B_{" + std::to_string(i + 1) + "}" : "B[" + d.speed_names[s.dependent()[i]] + "]") << eq
-       << render(B(i, 0).normal(), style) << end;
-  end_block();
-  os << (tex ? "% " : "")
-     << "Impulse relations (Eq. 29-32): T = [A1; A2 Q], A1 = [-A I], A2 = [I A^T], E = [A1 u(t1); A2 (Q u(t1) + I)]\n";
+    out.os << "  " << (tex ? "B_{" + std::to_string(i + 1) + "}" : "B[" + d.speed_names[s.dependent()[i]] + "]")
+           << out.eq << render(B(i, 0).normal(), out.style) << out.end;
+  out.finish();
+  out.os
+      << out.comment()
+      << "Impulse relations (Eq. 29-32): T = [A1; A2 Q], A1 = [-A I], A2 = [I A^T], E = [A1 u(t1); A2 (Q u(t1) + I)]\n";
 }
+
+// Kinematics, partial velocities, Q and the constraint matrices (the impulse relations' terms).
+void print_engine_quantities(std::ostream& os, const CompiledModel& compiled, EquationStyle style) {
+  const kane::System& s = compiled.system();
+  const auto& der = compiled.symbolic().derivation;
+  const Blocks out{os, style};
+  print_header(out, s);
+  print_kinematical_equations(out, s, der);
+  print_partial_velocities(out, s, der);
+  print_mass_matrix(out, s, der);
+  if (s.num_constraints() == 0) return;
+  print_constraint_rows(out, s, der);
+  print_constraint_matrices(out, s, der);
+}
+}  // namespace
 
 // Continuous motion: F from the loads, L of F* = -Q u' - L, and the nonminimal equations.
 static void print_dynamics(std::ostream& os, const CompiledModel& compiled, EquationStyle style,
