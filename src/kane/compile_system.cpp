@@ -39,150 +39,221 @@ struct Tree {
   std::vector<TreeSpeed> speeds;
 };
 
-std::optional<Tree> hinge_tree(const model::Description& d, const Derivation& der) {
-  const std::size_t nq = der.nq, nu = der.nu, nf = d.frames.size(), np = d.points.size();
-  if (nq != nu) return std::nullopt;
-  for (std::size_t j = 0; j < nq; ++j) {
-    if (!der.X[j].is_zero()) return std::nullopt;
-    for (std::size_t r = 0; r < nu; ++r)
-      if (!(der.W[j][r] - (j == r ? 1 : 0)).is_zero()) return std::nullopt;
+// q' = u: W the identity and X zero.
+bool rates_are_speeds(const Derivation& der) {
+  if (der.nq != der.nu) return false;
+  for (std::size_t j = 0; j < der.nq; ++j) {
+    if (!der.X[j].is_zero()) return false;
+    for (std::size_t r = 0; r < der.nu; ++r)
+      if (!(der.W[j][r] - (j == r ? 1 : 0)).is_zero()) return false;
   }
-  auto has_coordinate = [&](const GiNaC::ex& e) {
-    for (const auto& q : d.coordinates)
-      if (e.has(q)) return true;
-    return false;
-  };
-  std::vector<std::optional<std::size_t>> frame_of(nq);  // the frame each coordinate turns
-  std::vector<std::size_t> parent(nf, 0), depth(nf, 0);
+  return true;
+}
+
+bool has_coordinate(const model::Description& d, const GiNaC::ex& e) {
+  for (const auto& q : d.coordinates)
+    if (e.has(q)) return true;
+  return false;
+}
+
+// The frames' tree and the frame each coordinate turns (as the angle of its axis-angle rotation).
+struct FrameTree {
+  std::vector<std::optional<std::size_t>> frame_of;     // per coordinate
+  std::vector<std::size_t> parent, depth;               // per frame
+  bool within(std::size_t f, std::size_t root) const {  // f in the subtree of root
+    while (depth[f] > depth[root]) f = parent[f];
+    return f == root;
+  }
+};
+
+// Nothing when a coordinate appears in a rotation other than as one frame's axis-angle angle.
+std::optional<FrameTree> frame_tree(const model::Description& d) {
+  const std::size_t nf = d.frames.size();
+  FrameTree t;
+  t.frame_of.resize(d.coordinates.size());
+  t.parent.assign(nf, 0);
+  t.depth.assign(nf, 0);
   for (std::size_t f = 1; f < nf; ++f) {
     const model::Rotation& rot = d.frames[f].rotation;
-    parent[f] = static_cast<std::size_t>(d.frame_index(d.frames[f].parent));
-    depth[f] = depth[parent[f]] + 1;
+    t.parent[f] = static_cast<std::size_t>(d.frame_index(d.frames[f].parent));
+    t.depth[f] = t.depth[t.parent[f]] + 1;
     bool depends = false;
-    for (const auto& e : rot.angles) depends = depends || has_coordinate(e.value);
-    for (const auto& e : rot.quaternion) depends = depends || has_coordinate(e.value);
+    for (const auto& e : rot.angles) depends = depends || has_coordinate(d, e.value);
+    for (const auto& e : rot.quaternion) depends = depends || has_coordinate(d, e.value);
     if (rot.type != model::Rotation::Type::axis_angle) {
       if (depends) return std::nullopt;
       continue;
     }
-    if (!has_coordinate(rot.angle.value)) continue;
+    if (!has_coordinate(d, rot.angle.value)) continue;
     std::optional<std::size_t> j;
-    for (std::size_t k = 0; k < nq; ++k)
+    for (std::size_t k = 0; k < d.coordinates.size(); ++k)
       if (rot.angle.value.is_equal(d.coordinates[k])) j = k;
-    if (!j || frame_of[*j]) return std::nullopt;
-    frame_of[*j] = f;
+    if (!j || t.frame_of[*j]) return std::nullopt;
+    t.frame_of[*j] = f;
   }
+  return t;
+}
+
+// No point slides: no disc contact, no coordinate in a position.
+bool points_rigid(const model::Description& d) {
   for (const auto& pt : d.points) {
-    if (pt.disc_contact) return std::nullopt;
+    if (pt.disc_contact) return false;
     for (const auto& c : pt.position.components)
-      if (has_coordinate(c.value)) return std::nullopt;
+      if (has_coordinate(d, c.value)) return false;
   }
-  auto within = [&](std::size_t f, std::size_t root) {  // f in the subtree of root
-    while (depth[f] > depth[root]) f = parent[f];
-    return f == root;
-  };
-  std::vector<std::size_t> point_frame(np, 0);
-  std::vector<bool> zero_position(np, false);
+  return true;
+}
+
+// Per point: the frame its position is given in and whether that position is zero; the mass
+// points: particles, then bodies' mass centers (the members' order).
+struct PointFacts {
+  std::vector<std::size_t> frame;
+  std::vector<bool> zero_position;
+  std::vector<std::size_t> mass_point;
+  std::size_t n_particles = 0;
+};
+
+PointFacts point_facts(const model::Description& d) {
+  const std::size_t np = d.points.size();
+  PointFacts pf;
+  pf.frame.assign(np, 0);
+  pf.zero_position.assign(np, false);
   for (std::size_t k = 0; k < np; ++k) {
     const auto& pos = d.points[k].position;
-    point_frame[k] = pos.frame.empty() ? 0 : static_cast<std::size_t>(d.frame_index(pos.frame));
-    zero_position[k] =
+    pf.frame[k] = pos.frame.empty() ? 0 : static_cast<std::size_t>(d.frame_index(pos.frame));
+    pf.zero_position[k] =
         pos.components[0].value.is_zero() && pos.components[1].value.is_zero() && pos.components[2].value.is_zero();
   }
-  // Mass points: particles, then bodies' mass centers (the members' order).
-  std::vector<std::size_t> mass_point;
-  for (const auto& p : d.particles) mass_point.push_back(static_cast<std::size_t>(d.point_index(p.point)));
-  for (const auto& b : d.bodies) mass_point.push_back(static_cast<std::size_t>(d.point_index(b.mass_center)));
-  const std::size_t nm = mass_point.size(), n_particles = d.particles.size();
+  for (const auto& p : d.particles) pf.mass_point.push_back(static_cast<std::size_t>(d.point_index(p.point)));
+  for (const auto& b : d.bodies) pf.mass_point.push_back(static_cast<std::size_t>(d.point_index(b.mass_center)));
+  pf.n_particles = d.particles.size();
+  return pf;
+}
 
-  Tree tree;
-  tree.speeds.resize(nu);
-  std::vector<std::vector<bool>> moves(nu, std::vector<bool>(nm, false));
+// The mass points speed r moves (r turns frame F), all rigidly about one pivot, which it sets in
+// `speed`. Nothing when a point moves otherwise, when a body's frame turns without its mass
+// center (or the reverse), or when the pivots differ.
+std::optional<std::vector<bool>> moved_rigidly(const model::Description& d, const FrameTree& ft, const PointFacts& pf,
+                                               std::size_t F, TreeSpeed& speed) {
   enum class State { still, turned, broken };
-  for (std::size_t r = 0; r < nu; ++r) {
-    if (!frame_of[r]) continue;  // moves nothing: q_r is in no rotation or position
-    const std::size_t F = *frame_of[r];
-    tree.speeds[r].frame = F;
-    // Per point, in `from` order: still, turned rigidly about pivot[k], or moved otherwise.
-    std::vector<State> state(np, State::still);
-    std::vector<std::optional<std::size_t>> pivot(np);
-    for (std::size_t k = 0; k < np; ++k) {
-      const model::Point& pt = d.points[k];
-      const std::optional<std::size_t> from =
-          pt.from.empty() ? std::nullopt : std::optional<std::size_t>(static_cast<std::size_t>(d.point_index(pt.from)));
-      const State base = from ? state[*from] : State::still;
-      if (zero_position[k] || base == State::broken) {
-        state[k] = base;
-        if (from) pivot[k] = pivot[*from];
-      } else if (within(point_frame[k], F)) {
-        state[k] = State::turned;
-        pivot[k] = base == State::turned ? pivot[*from] : from;
-      } else {
-        state[k] = base == State::turned ? State::broken : State::still;
-      }
+  const std::size_t np = d.points.size(), nm = pf.mass_point.size();
+  // Per point, in `from` order: still, turned rigidly about pivot[k], or moved otherwise.
+  std::vector<State> state(np, State::still);
+  std::vector<std::optional<std::size_t>> pivot(np);
+  for (std::size_t k = 0; k < np; ++k) {
+    const model::Point& pt = d.points[k];
+    const std::optional<std::size_t> from =
+        pt.from.empty() ? std::nullopt : std::optional<std::size_t>(static_cast<std::size_t>(d.point_index(pt.from)));
+    const State base = from ? state[*from] : State::still;
+    if (pf.zero_position[k] || base == State::broken) {
+      state[k] = base;
+      if (from) pivot[k] = pivot[*from];
+    } else if (ft.within(pf.frame[k], F)) {
+      state[k] = State::turned;
+      pivot[k] = base == State::turned ? pivot[*from] : from;
+    } else {
+      state[k] = base == State::turned ? State::broken : State::still;
     }
-    std::optional<std::optional<std::size_t>> common;
-    for (std::size_t i = 0; i < nm; ++i) {
-      const std::size_t k = mass_point[i];
-      if (state[k] == State::broken) return std::nullopt;
-      // A body turns with its frame: the frame must be turned exactly when its mass center is.
-      const bool body_turns =
-          i >= n_particles && within(static_cast<std::size_t>(d.frame_index(d.bodies[i - n_particles].frame)), F);
-      if (i >= n_particles && body_turns != (state[k] == State::turned)) return std::nullopt;
-      if (state[k] != State::turned) continue;
-      if (common && *common != pivot[k]) return std::nullopt;
-      common = pivot[k];
-      moves[r][i] = true;
-    }
-    if (common) tree.speeds[r].pivot = *common;
   }
-  // Parents: the speed of the nearest enclosing turned frame. Sets must nest along parents and
-  // be disjoint otherwise.
-  CompositeLayout& cl = tree.layout;
+  std::vector<bool> moves(nm, false);
+  std::optional<std::optional<std::size_t>> common;
+  for (std::size_t i = 0; i < nm; ++i) {
+    const std::size_t k = pf.mass_point[i];
+    if (state[k] == State::broken) return std::nullopt;
+    // A body turns with its frame: the frame must be turned exactly when its mass center is.
+    const bool is_body = i >= pf.n_particles;
+    const bool body_turns =
+        is_body && ft.within(static_cast<std::size_t>(d.frame_index(d.bodies[i - pf.n_particles].frame)), F);
+    if (is_body && body_turns != (state[k] == State::turned)) return std::nullopt;
+    if (state[k] != State::turned) continue;
+    if (common && *common != pivot[k]) return std::nullopt;
+    common = pivot[k];
+    moves[i] = true;
+  }
+  if (common) speed.pivot = *common;
+  return moves;
+}
+
+// Parents: the speed of the nearest enclosing turned frame that moves some mass; `order` the
+// speeds that move mass.
+void link_parents(const FrameTree& ft, const std::vector<std::vector<bool>>& moves, CompositeLayout& cl) {
+  const std::size_t nu = moves.size();
   cl.speeds.resize(nu);
-  std::vector<std::optional<std::size_t>> speed_of_frame(nf);
+  std::vector<std::optional<std::size_t>> speed_of_frame(ft.parent.size());
   for (std::size_t r = 0; r < nu; ++r)
-    if (frame_of[r]) speed_of_frame[*frame_of[r]] = r;
+    if (ft.frame_of[r]) speed_of_frame[*ft.frame_of[r]] = r;
   auto any_mass = [&](std::size_t r) { return std::find(moves[r].begin(), moves[r].end(), true) != moves[r].end(); };
   for (std::size_t r = 0; r < nu; ++r) {
-    if (!frame_of[r] || !any_mass(r)) continue;
+    if (!ft.frame_of[r] || !any_mass(r)) continue;
     cl.order.push_back(r);
     cl.speeds[r].parent = r;
-    for (std::size_t f = *frame_of[r]; f != 0;) {
-      f = parent[f];
+    for (std::size_t f = *ft.frame_of[r]; f != 0;) {
+      f = ft.parent[f];
       if (speed_of_frame[f] && any_mass(*speed_of_frame[f])) {
         cl.speeds[r].parent = *speed_of_frame[f];
         break;
       }
     }
   }
+}
+
+// The sets of moved mass points nest along parents and are disjoint otherwise.
+bool sets_nest(const std::vector<std::vector<bool>>& moves, const CompositeLayout& cl) {
   auto ancestor = [&](std::size_t a, std::size_t r) {  // a's set encloses r's along parents
     for (;; r = cl.speeds[r].parent) {
       if (r == a) return true;
       if (cl.speeds[r].parent == r) return false;
     }
   };
+  const std::size_t nm = moves.empty() ? 0 : moves[0].size();
   for (std::size_t a : cl.order)
     for (std::size_t b : cl.order) {
       if (a == b) continue;
       const bool encloses = ancestor(a, b);
       for (std::size_t i = 0; i < nm; ++i)
-        if (moves[b][i] && !moves[a][i] && encloses) return std::nullopt;
-        else if (moves[b][i] && moves[a][i] && !encloses && !ancestor(b, a)) return std::nullopt;
+        if (moves[b][i] && !moves[a][i] && encloses) return false;
+        else if (moves[b][i] && moves[a][i] && !encloses && !ancestor(b, a)) return false;
     }
+  return true;
+}
+
+// Parents before children; each moved mass point a member of its innermost set.
+void place_members(const FrameTree& ft, const PointFacts& pf, const std::vector<std::vector<bool>>& moves,
+                   CompositeLayout& cl) {
+  const auto depth_of = [&](std::size_t r) { return ft.depth[*ft.frame_of[r]]; };
   std::stable_sort(cl.order.begin(), cl.order.end(),
-                   [&](std::size_t a, std::size_t b) { return depth[*frame_of[a]] < depth[*frame_of[b]]; });
-  for (std::size_t i = 0; i < nm; ++i) {
+                   [&](std::size_t a, std::size_t b) { return depth_of(a) < depth_of(b); });
+  for (std::size_t i = 0; i < pf.mass_point.size(); ++i) {
     std::optional<std::size_t> inner;
     for (std::size_t r : cl.order)
-      if (moves[r][i] && (!inner || depth[*frame_of[r]] > depth[*frame_of[*inner]])) inner = r;
+      if (moves[r][i] && (!inner || depth_of(r) > depth_of(*inner))) inner = r;
     if (!inner) continue;
     CompositeMember mb;
-    mb.body = i >= n_particles;
-    mb.index = mb.body ? i - n_particles : i;
+    mb.body = i >= pf.n_particles;
+    mb.index = mb.body ? i - pf.n_particles : i;
     mb.speed = *inner;
     cl.members.push_back(mb);
   }
+}
+
+std::optional<Tree> hinge_tree(const model::Description& d, const Derivation& der) {
+  if (!rates_are_speeds(der)) return std::nullopt;
+  const std::optional<FrameTree> ft = frame_tree(d);
+  if (!ft || !points_rigid(d)) return std::nullopt;
+  const PointFacts pf = point_facts(d);
+  Tree tree;
+  tree.speeds.resize(der.nu);
+  std::vector<std::vector<bool>> moves(der.nu, std::vector<bool>(pf.mass_point.size(), false));
+  for (std::size_t r = 0; r < der.nu; ++r) {
+    if (!ft->frame_of[r]) continue;  // moves nothing: q_r is in no rotation or position
+    tree.speeds[r].frame = *ft->frame_of[r];
+    std::optional<std::vector<bool>> moved = moved_rigidly(d, *ft, pf, *ft->frame_of[r], tree.speeds[r]);
+    if (!moved) return std::nullopt;
+    moves[r] = std::move(*moved);
+  }
+  link_parents(*ft, moves, tree.layout);
+  if (!sets_nest(moves, tree.layout)) return std::nullopt;
+  place_members(*ft, pf, moves, tree.layout);
   return tree;
 }
 
