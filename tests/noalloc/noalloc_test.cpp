@@ -1,4 +1,4 @@
-// An impulse solve and a right-hand side of the equations of motion allocate no heap memory after
+// An impulse solve, a right-hand side of the equations of motion and a linearization allocate no heap memory after
 // warm-up (the issues: "no symbolic work and no heap allocation per evaluation"; "no allocation
 // per right-hand side or per solve"). Global operator new/delete are replaced
 // to count allocations; Eigen allocates with malloc, not new, so malloc and its relatives are
@@ -246,6 +246,34 @@ TEST_P(NoAllocFallingChain, RhsAfterWarmUp) {
 INSTANTIATE_TEST_SUITE_P(Accelerations, NoAllocFallingChain,
                          ::testing::Values(dynamics::Accelerations::articulated_body,
                                            dynamics::Accelerations::factorization));
+
+// A linearization fills its workspace and its result in place: a second one at the same state
+// allocates nothing (plain, with solved coordinates, with nonholonomic constraints).
+class NoAllocLinearize : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(NoAllocLinearize, SecondCallOnTheSameWorkspace) {
+  const CompiledModel m =
+      load(std::string(KANEDYN_SOURCE_DIR) + "/examples/" + GetParam(), {}, CompileOptions{.linearization = true});
+  const kane::State state = file_state(m);
+  const std::vector<std::size_t> solved = solved_coordinates(m);
+  const linearize::Selection selection = file_selection(m);
+  linearize::LinearizeWorkspace ws(m.equations(), m.linearization());
+  linearize::LinearModel lm;
+  linearize::linearize(m.equations(), m.linearization(), ws, state, solved, selection, lm);  // warm-up
+  const linearize::LinearModel first = lm;
+  const Counts c = count([&] {
+    for (int i = 0; i < 3; ++i)
+      linearize::linearize(m.equations(), m.linearization(), ws, state, solved, selection, lm);
+  });
+  EXPECT_EQ(c.news, 0) << GetParam();
+  EXPECT_EQ(c.mallocs, 0) << GetParam();
+  EXPECT_EQ(lm.A, first.A);  // the same numbers, to the bit
+  EXPECT_EQ(lm.eigenvalues, first.eigenvalues);
+  EXPECT_EQ(lm.states, first.states);
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, NoAllocLinearize,
+                         ::testing::Values("pendulum.yaml", "fourbar_gravity.yaml", "bicycle.yaml"));
 
 }  // namespace
 }  // namespace kanedyn

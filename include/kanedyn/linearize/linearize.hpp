@@ -49,14 +49,57 @@ struct LinearModel {
   std::string kept_rate_worst;
 };
 
-// Scratch for one thread's linearizations.
+// The independent states z = [q_I; u_I] and their indices into y = [q; u].
+struct IndependentStates {
+  std::vector<std::size_t> q_ind;   // coordinates not solved from the holonomic constraints
+  std::vector<std::size_t> u_ind;   // independent speeds (System::independent())
+  std::vector<std::size_t> u_dep;   // dependent speeds (System::dependent())
+  std::vector<std::size_t> z_to_y;  // nz = |q_ind| + |u_ind|: position in y of each z
+  std::vector<std::string> names;   // nz: the coordinate or speed name of each z
+};
+
+// Scratch for one thread's linearizations, sized once for the system and the tangents: a second
+// linearize at the same state allocates nothing. nq, nu: coordinates and speeds; m, mh: constraint
+// rows and holonomic ones; ny = nq + nu; nb = Linearization::bases(); nz: independent states;
+// ni = nu - m: independent speeds; k: kept states. Each field is filled by the step of linearize
+// named after it.
 struct LinearizeWorkspace {
   LinearizeWorkspace(const dynamics::Equations& eq, const Linearization& lin);
-  dynamics::DynamicsWorkspace dyn;  // right-hand side, Q, C, multipliers at the state  (linearize)
-  Eigen::VectorXd inputs;           // [q | t | parameters | u | u' | mu]                (linearize)
-  std::vector<double> slots;        // tangent tape registers                            (linearize)
-  Eigen::VectorXd out;              // tangent outputs, rows() x bases() column-major     (linearize)
-  Eigen::VectorXd ydot;             // nq + nu: [q'; u'] at the state                     (linearize)
+  // The motion at the state and the tangent tape (motion).
+  dynamics::DynamicsWorkspace dyn;  // right-hand side, Q, C, multipliers at the state
+  Eigen::VectorXd y;                // ny: [q; u] at the state
+  Eigen::VectorXd ydot;             // ny: [q'; u'] at the state
+  Eigen::VectorXd inputs;           // [q | t | parameters | u | u' | mu]
+  std::vector<double> slots;        // tangent tape registers
+  Eigen::VectorXd out;              // tangent outputs, rows() x nb column-major
+  // J = d[q'; u']/d[q; u; parameters] (jacobian).
+  Eigen::MatrixXd C;                         // m x nu: the constraint rows' dC/du
+  Eigen::MatrixXd KKT;                       // (nu + m) x (nu + m): [Q -C^T; C 0]
+  Eigen::PartialPivLU<Eigen::MatrixXd> kkt;  // KKT's factorization
+  Eigen::MatrixXd rhs;                       // (nu + m) x nb: [dR; -dG]
+  Eigen::MatrixXd dmotion;                   // (nu + m) x nb: [du'; dmu]
+  Eigen::MatrixXd J;                         // ny x nb
+  // The tangent of the constraint manifold, [q; u] = P z, and N = du/du_I at fixed q (tangent_space).
+  IndependentStates part;
+  Eigen::MatrixXd P;                         // ny x nz
+  Eigen::MatrixXd H_D, H_I, dq_D;            // mh x mh, mh x nz, mh x nz: df/dq_D, df/dq_I, dq_D/dz
+  Eigen::PartialPivLU<Eigen::MatrixXd> h_d;  // H_D's factorization
+  Eigen::MatrixXd N;                         // nu x ni
+  Eigen::MatrixXd C_D, C_I, G;               // m x m, m x ni, m x nq: dC/du_D, dC/du_I, d(C u + c)/dq
+  Eigen::PartialPivLU<Eigen::MatrixXd> c_d;  // C_D's factorization
+  Eigen::MatrixXd dc, du_D, A_dep;           // m x nz, m x nz, m x ni
+  // A in z and the kept states (state_matrix, kept_states).
+  Eigen::MatrixXd JP;                         // ny x nz: J P
+  Eigen::MatrixXd A_z;                        // nz x nz
+  std::vector<bool> on;                       // nz: still kept by the automatic rule
+  std::vector<std::size_t> keep;              // k: kept positions in z, ascending
+  std::vector<std::size_t> input_cols;        // columns of J of the inputs (reduce)
+  Eigen::EigenSolver<Eigen::MatrixXd> eigen;  // of A (k x k) (eigenvalues)
+  std::vector<std::complex<double>> sorted;   // k: the eigenvalues being sorted (eigenvalues)
+  // The second-order form (second_order_form).
+  std::vector<std::size_t> kq, ku;  // rows of A of the kept coordinates and speeds
+  Eigen::MatrixXd NtQ, M_I;         // ni x nu, ni x ni: N^T Q and N^T Q N
+  Eigen::MatrixXd A21, A22, B2;     // n2 x n2, n2 x n2, n2 x inputs
 };
 
 // Linearizes at `state` (on the constraint manifold: file_state or with_value). `solved`: the
@@ -64,6 +107,10 @@ struct LinearizeWorkspace {
 // unknown or dependent name in the selection, or when a kept state depends on a dropped one.
 LinearModel linearize(const dynamics::Equations& eq, const Linearization& lin, LinearizeWorkspace& ws,
                       const kane::State& state, const std::vector<std::size_t>& solved, const Selection& selection);
+// The same into `out`, reusing its storage (no allocation once `ws` and `out` have their sizes).
+void linearize(const dynamics::Equations& eq, const Linearization& lin, LinearizeWorkspace& ws,
+               const kane::State& state, const std::vector<std::size_t>& solved, const Selection& selection,
+               LinearModel& out);
 
 // Damping ratio -Re/|lambda| (0 for lambda = 0) and frequency |Im| (rad/s).
 double damping_ratio(std::complex<double> lambda);
