@@ -39,8 +39,8 @@ std::int32_t TapeBuilder::emit(Op op, std::int32_t a, std::int32_t b) {
 std::int32_t TapeBuilder::power(std::int32_t base, const GiNaC::ex& exponent) {
   if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
     const auto& n = GiNaC::ex_to<GiNaC::numeric>(exponent);
-    // Integers beyond the int range (R^555555555551, a fuzz find) go to the generic pow below:
-    // to_int would throw CLN's own exception, which is no kanedyn::Error.
+    // Integers beyond the int range (R^555555555551) go to the generic pow below: to_int would
+    // throw CLN's own exception, which is no kanedyn::Error (docs/reliability.md).
     if (n.is_integer() && GiNaC::abs(n) <= GiNaC::numeric(1 << 30)) {
       const int k = n.to_int();
       if (k == 1) return base;

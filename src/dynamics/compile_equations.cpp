@@ -36,9 +36,9 @@ bool recursion_applies(const kane::System& s, const kane::Derivation& der) {
 // Estimated work of the two: the tape's interpreted terms of each mass point's acceleration and
 // weight against its partial velocities (per speed of its support, and of a body's angular
 // support), against the recursion's fixed work per speed, per member and per body's inertia.
-// Calibrated on the chain (bench_dynamics BM_ChainRhsRecursion against BM_ChainRhsTape, CPU
-// time): even at N = 2 (274 against 277 ns), 15 % faster at N = 4, 22 % at N = 8; so the
-// recursion is chosen from about three speeds' support on.
+// Calibrated on the chain (bench_dynamics BM_ChainRhsRecursion against BM_ChainRhsTape; figures in
+// docs/performance.md, "Figures behind choices in the code"): the two are even at two speeds and
+// the recursion gains from there on, so it is chosen from about three speeds' support on.
 bool recursion_is_cheaper(const kane::System& s) {
   constexpr std::size_t kTapePerSpeed = 50, kRecursionPerSpeed = 40, kRecursionPerMember = 40, kRecursionPerBody = 40;
   std::size_t tape = 0;
@@ -52,9 +52,9 @@ bool recursion_is_cheaper(const kane::System& s) {
 }
 
 // The articulated-body pass against assembling Q and factoring it, calibrated on the chain
-// (bench_dynamics, CPU time; docs/performance.md "Articulated-body accelerations"): the unrolled
-// LU of DenseLU's fixed sizes beats the pass (N = 4: factored 522 ns, pass 620 ns), they are even at
-// N = 8, and Cholesky above is slower (N = 16: 3.63 against 3.07 µs, N = 32: 12.2 against 7.9 µs).
+// (bench_dynamics; figures in docs/performance.md, "Figures behind choices in the code"): the
+// unrolled LU of DenseLU's fixed sizes beats the pass, the two are even at N = 8, and Cholesky
+// above DenseLU's sizes is slower than the pass.
 bool articulated_is_cheaper(const kane::System& s) { return use_cholesky(Eigen::Index(s.nu())); }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // SUNDIALS ARKODE ERKStep: the Dormand–Prince 5(4) pair with adaptive steps, roots by ARKODE's
 // root finder on its Hermite interpolant. For non-stiff motion: no Jacobian, no nonlinear solve,
 // six right-hand sides per step (first same as last). Dormand–Prince, not ARKODE's Verner 6(5):
-// on the whipping chain of bench_dynamics at rtol 1e-8 Verner took twice the steps (14 979
-// against 6 737 for 8 links) and conserved energy 600 times worse (docs/performance.md).
+// on the whipping chain of bench_dynamics Verner takes more steps and conserves energy worse
+// (docs/performance.md, "Figures behind choices in the code").
 #include "sundials_driver.hpp"
 
 #include "kanedyn/error.hpp"

@@ -65,8 +65,7 @@ class Parser {
   // overflow inside it becomes an error at the operator, not an "internal error" later.
   // f(), with GiNaC's and CLN's exceptions located at `at`. A complex number is refused where it
   // appears: every quantity of a model is real, and a complex exponent escapes the range test of
-  // constant powers (3^3^20000023^3^2^-cos(pi)^6. asked CLN for more memory than there is: a
-  // fuzz_expression find).
+  // constant powers, so that CLN would be asked for an unbounded number (docs/reliability.md).
   template <class F>
   GiNaC::ex evaluate(std::size_t at, const char* what, F&& f) const {
     GiNaC::ex result;
@@ -96,11 +95,11 @@ class Parser {
   // gigabytes. Refuse any constant power beyond the double range, where it could not be used anyway.
   // GiNaC throws for 0^0 and 0^-1 from inside the power it is building, and leaks it: refuse them first.
   // 0^x with x not a number is 0 where x > 0 and undefined elsewhere, and its derivative builds
-  // 0^(x-1) and log(0), which GiNaC cannot: refuse it too (fuzz_options: `u1/1-0^R-1^  u4`).
+  // 0^(x-1) and log(0), which GiNaC cannot: refuse it too.
   // (-c)^x likewise: its derivative has log(-c), complex ("internal check failed" in the compiler).
   // GiNaC also raises a product's numeric factor to a numeric power exactly, (c*x)^n = c^n * x^n
-  // (atan(1) is pi/4: atan(1)^3e71 threw inside CLN and leaked, a fuzz_options find): the same
-  // range test on c^n.
+  // (atan(1) is pi/4, so atan(1)^3e71 is such a c^n, beyond what CLN can hold): the same range
+  // test on c^n.
   void check_constant_power(std::size_t at, const GiNaC::ex& base, const GiNaC::ex& exponent) const {
     if (base.is_zero() && !GiNaC::is_a<GiNaC::numeric>(exponent))
       fail(at, "0 to a power that is not a number: 0^x is 0 where x > 0 and undefined elsewhere; write 0");
@@ -126,8 +125,8 @@ class Parser {
   }
 
   // GiNaC's sign tests recurse into both the base and the exponent of a power, so they take time
-  // exponential in the depth of nested powers: abs(3^3^...^3^q1) with 22 threes did not end (a
-  // fuzz_expression find). No mechanism needs more than a few levels; refuse more than
+  // exponential in the depth of nested powers (abs(3^3^...^3^q1) with 22 threes does not end). No
+  // mechanism needs more than a few levels; refuse more than
   // kMaxPowerNesting where a power is made ('^', sqrt). The depth is counted over the expression's
   // tree without recursion, each shared subtree (a definition used twice) once.
   static int power_nesting(const GiNaC::ex& root) {
@@ -344,9 +343,8 @@ class Parser {
 
   // |x| for a real x. GiNaC's abs, made for complex symbols, writes |b^e| = |b|^real_part(e) when
   // b > 0 or e is real, and |exp(a)| = exp(real_part(a)); a real part expands (a + i b)^n for
-  // every integer power inside: abs(222^2^m^21222) ran past the fuzzer's 20 s (a fuzz_expression
-  // find; 1.3 s in a release build for m^10000, growing as n^2.5). With real symbols those real
-  // parts are the expressions themselves. (A power of a base not known positive to an exponent
+  // every integer power inside, in time growing as n^2.5 (docs/reliability.md). With real symbols
+  // those real parts are the expressions themselves. (A power of a base not known positive to an exponent
   // not known real stays abs(b^e), as in GiNaC: b^e may be undefined, and |b|^e would hide that.)
   static GiNaC::ex real_abs(const GiNaC::ex& x) {
     if (GiNaC::is_exactly_a<GiNaC::power>(x) &&

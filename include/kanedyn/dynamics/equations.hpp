@@ -72,7 +72,7 @@ class Equations {
 
   // Energy tape (the dynamics tape's inputs): V, the potential energy of gravity and springs. Apart
   // from the dynamics tape because no right-hand side needs it: only samples and energy checks
-  // evaluate it (on a 16-link chain it was a quarter of the dynamics tape and half its sines).
+  // evaluate it, and on a chain it is a large share of the tape's instructions and sines.
   const compile::Tape& energy_tape() const { return energy_tape_; }
   const std::vector<SwitchRow>& rows() const { return rows_; }
   bool has_loads() const { return has_loads_; }
