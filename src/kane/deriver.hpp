@@ -61,6 +61,9 @@ class Deriver {
   void rate_form_along(const MeasuredField& m, const std::array<ex, 3>& axis, std::vector<ex>& Y_row, ex& Z);
   std::vector<std::vector<ex>> unmix_motion_variables(GiNaC::matrix& Y);
   void kinematical_equations();
+  void written_kinematics();
+  void speed_rows(GiNaC::matrix& Y, GiNaC::matrix& Z);
+  void inverted_speed_definitions();
   GiNaC::matrix inverse(const GiNaC::matrix& Y);
 
   // ---- constraints (constraint_rows.cpp) ----

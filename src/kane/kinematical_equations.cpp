@@ -90,34 +90,35 @@ std::vector<std::vector<ex>> Deriver::unmix_motion_variables(GiNaC::matrix& Y) {
 }
 
 void Deriver::kinematical_equations() {
+  out_.W.assign(out_.nq, std::vector<ex>(out_.nu, 0));
+  out_.X.assign(out_.nq, 0);
+  if (!d_.kinematics.empty()) written_kinematics();
+  else inverted_speed_definitions();
+}
+
+// q' = W u + X as written under kinematics:, which must be linear in the speeds.
+void Deriver::written_kinematics() {
   const std::size_t nq = out_.nq, nu = out_.nu;
-  out_.W.assign(nq, std::vector<ex>(nu, 0));
-  out_.X.assign(nq, 0);
-  if (!d_.kinematics.empty()) {
-    GiNaC::exmap zero_speeds;
-    for (const auto& u : d_.speeds) zero_speeds[u] = 0;
-    for (std::size_t i = 0; i < nq; ++i) {
-      const model::Expr& k = d_.kinematics[i];
-      for (std::size_t r = 0; r < nu; ++r) {
-        ex w = k.value.diff(d_.speeds[r]);
-        for (const auto& u : d_.speeds)
-          if (w.has(u))
-            throw Error(k.where, "kinematics of " + d_.coordinate_names[i] +
-                                     "' must be linear in the speeds (q' = W u + X); it is not linear in '" +
-                                     d_.speed_names[r] + "' in \"" + k.text + "\"");
-        out_.W[i][r] = name(w, "W");
-      }
-      out_.X[i] = name(k.value.subs(zero_speeds), "X");
+  GiNaC::exmap zero_speeds;
+  for (const auto& u : d_.speeds) zero_speeds[u] = 0;
+  for (std::size_t i = 0; i < nq; ++i) {
+    const model::Expr& k = d_.kinematics[i];
+    for (std::size_t r = 0; r < nu; ++r) {
+      ex w = k.value.diff(d_.speeds[r]);
+      for (const auto& u : d_.speeds)
+        if (w.has(u))
+          throw Error(k.where, "kinematics of " + d_.coordinate_names[i] +
+                                   "' must be linear in the speeds (q' = W u + X); it is not linear in '" +
+                                   d_.speed_names[r] + "' in \"" + k.text + "\"");
+      out_.W[i][r] = name(w, "W");
     }
-    return;
+    out_.X[i] = name(k.value.subs(zero_speeds), "X");
   }
-  if (d_.speeds.size() != nq)
-    throw Error(
-        Location{d_.file, 1, 1},
-        "there are " + std::to_string(nu) + " speeds for " + std::to_string(nq) +
-            " coordinates; with 'speeds:' definitions each coordinate needs one speed (use 'kinematics:' for more coordinates than speeds)");
-  // u = Y q' + Z, then q' = Y^-1 (u - Z).
-  GiNaC::matrix Y(nu, nq), Z(nu, 1);
+}
+
+// The rows of u = Y q' + Z from the speeds' definitions: each linear in the rates and involving one.
+void Deriver::speed_rows(GiNaC::matrix& Y, GiNaC::matrix& Z) {
+  const std::size_t nq = out_.nq, nu = out_.nu;
   GiNaC::exmap zero_rates;
   for (const auto& r : rates_) zero_rates[r] = 0;
   for (std::size_t i = 0; i < nu; ++i) {
@@ -149,6 +150,18 @@ void Deriver::kinematical_equations() {
                       "' does not involve any coordinate rate, so the speeds do not determine q'; define it "
                       "with the rate of a coordinate (as u = q') or as a motion variable of a moving frame or point");
   }
+}
+
+// u = Y q' + Z, then q' = Y^-1 (u - Z), with Y^-1 = Y'^-1 M^-1 (unmix_motion_variables).
+void Deriver::inverted_speed_definitions() {
+  const std::size_t nq = out_.nq, nu = out_.nu;
+  if (d_.speeds.size() != nq)
+    throw Error(
+        Location{d_.file, 1, 1},
+        "there are " + std::to_string(nu) + " speeds for " + std::to_string(nq) +
+            " coordinates; with 'speeds:' definitions each coordinate needs one speed (use 'kinematics:' for more coordinates than speeds)");
+  GiNaC::matrix Y(nu, nq), Z(nu, 1);
+  speed_rows(Y, Z);
   const std::vector<std::vector<ex>> M_inv = unmix_motion_variables(Y);
   const GiNaC::matrix Y_inv = inverse(Y);
   for (std::size_t i = 0; i < nq; ++i) {
