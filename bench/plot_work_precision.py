@@ -2,13 +2,14 @@
 # The work-precision figure of docs/performance.md from the JSON output of bench_mujoco:
 #   build/bench/bench_mujoco --benchmark_out=mj.json --benchmark_out_format=json
 #   python3 bench/plot_work_precision.py mj.json docs/img/work_precision_chain.svg
-# (gnuplot; prints the points as text too).
+# (gnuplot; prints the points as text too). With repetitions, each point is the median.
 import collections, json, os, subprocess, sys, tempfile
 j = json.load(open(sys.argv[1]))
 series = collections.defaultdict(list)
+medians = any(b.get("aggregate_name") == "median" for b in j["benchmarks"])
 for b in j["benchmarks"]:
-    name = b["name"]
-    if b.get("run_type") == "aggregate": continue
+    name = b.get("run_name", b["name"])
+    if medians != (b.get("aggregate_name") == "median"): continue
     cpu = b["cpu_time"] / 1000.0 if b["time_unit"] == "ms" else b["cpu_time"]  # s
     if name.startswith("BM_MujocoRk4_10s/"):
         n, k = name.split("/")[1:3]
