@@ -33,7 +33,7 @@ attitude:
 TEST(AttitudeMonteCarlo, ReportsTheScenariosConditionsAndTheOptionsRuns) {
   const attitude::Scenario sc = io::load_scenario_from_string(kFlight, "flight.yaml");
   int calls = 0;
-  const io::MonteCarloSummary mc = attitude_monte_carlo(sc, {3, 9, nullptr, [&] { ++calls; }});
+  const attitude::MonteCarloSummary mc = attitude_monte_carlo(sc, {3, 9, nullptr, [&] { ++calls; }});
   EXPECT_EQ(calls, 2);  // once per controller
   EXPECT_EQ(mc.spec.runs, 3);
   EXPECT_EQ(mc.spec.seed, 9u);
