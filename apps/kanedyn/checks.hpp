@@ -3,9 +3,9 @@
 #pragma once
 
 #include "kanedyn/api/checks.hpp"
+#include "kanedyn/api/tasks.hpp"
 #include "kanedyn/error.hpp"
 #include "kanedyn/model/description.hpp"
-#include "kanedyn/api/tasks.hpp"
 
 #include <string>
 #include <vector>

@@ -43,6 +43,7 @@ void bind_batch(py::class_<Model, std::shared_ptr<Model>>& cls) {
       [](Model& m, const std::vector<std::string>& names,
          const py::array_t<double, py::array::c_style | py::array::forcecast>& values, const StateView* state,
          std::size_t threads) {
+        const std::vector<sensitivity::Variable> vars = batch_variables(m.compiled, names, "impulse_batch");
         if (values.ndim() != 2 || static_cast<std::size_t>(values.shape(1)) != names.size())
           throw py::value_error("impulse_batch: values must be an n x (number of variables) array");
         if (!state && !m.file_state)
@@ -64,9 +65,7 @@ void bind_batch(py::class_<Model, std::shared_ptr<Model>>& cls) {
         sensitivity::BatchResult r;
         {
           py::gil_scoped_release release;
-          r = numeric([&] {
-            return kanedyn::batch(m.compiled, start, names, points, options);
-          });
+          r = numeric([&] { return kanedyn::batch(m.compiled, start, vars, points, options); });
         }
         if (r.cancelled) throw py::error_already_set();
         const impulse::Problem& p = m.compiled.impulse();

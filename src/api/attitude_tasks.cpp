@@ -4,7 +4,8 @@
 
 namespace kanedyn {
 
-attitude::MonteCarloSummary attitude_monte_carlo(const attitude::Scenario& sc, const AttitudeMonteCarloOptions& options) {
+attitude::MonteCarloSummary attitude_monte_carlo(const attitude::Scenario& sc,
+                                                 const AttitudeMonteCarloOptions& options) {
   attitude::MonteCarloSummary summary;
   summary.spec = sc.monte_carlo;
   summary.spec.runs = options.runs;

@@ -66,14 +66,19 @@ sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& ra
                             derivatives);
 }
 
-sensitivity::BatchResult batch(const CompiledModel& model, const kane::State& state,
-                               const std::vector<std::string>& names, const Eigen::MatrixXd& values,
-                               const sensitivity::BatchOptions& options) {
+std::vector<sensitivity::Variable> batch_variables(const CompiledModel& model, const std::vector<std::string>& names,
+                                                   const std::string& context) {
   const std::vector<sensitivity::Variable> all = sensitivity_variables(model);
   std::vector<sensitivity::Variable> vars;
   for (const auto& n : names)
-    vars.push_back(sensitivity::state_variable(model.system(), model.tangents(), all, n, options.context));
-  return sensitivity::batch(model.system(), model.impulse(), model.tangents(), state, vars, values, options);
+    vars.push_back(sensitivity::state_variable(model.system(), model.tangents(), all, n, context));
+  return vars;
+}
+
+sensitivity::BatchResult batch(const CompiledModel& model, const kane::State& state,
+                               const std::vector<sensitivity::Variable>& variables, const Eigen::MatrixXd& values,
+                               const sensitivity::BatchOptions& options) {
+  return sensitivity::batch(model.system(), model.impulse(), model.tangents(), state, variables, values, options);
 }
 
 std::vector<std::size_t> solved_coordinates(const CompiledModel& model) {

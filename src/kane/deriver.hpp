@@ -12,9 +12,11 @@
 #include <string>
 #include <vector>
 
-namespace kanedyn::kane::detail {
-
+namespace kanedyn::kane {
 namespace vec3 = symbolic::vec3;
+}  // namespace kanedyn::kane
+
+namespace kanedyn::kane::detail {
 
 class Deriver {
  public:

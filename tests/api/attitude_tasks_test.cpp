@@ -2,6 +2,7 @@
 // conditions are the scenario's, its runs and seed the options', and its cases those of the stage
 // function run on the scenario's plant with the settling resolution.
 #include "kanedyn/api/attitude_tasks.hpp"
+#include "kanedyn/io/attitude_report.hpp"
 
 #include "kanedyn/io/attitude_readers.hpp"
 

@@ -3,8 +3,8 @@
 // and kanedyn.attitude both call it, so their reports cannot differ.
 #pragma once
 
-#include "kanedyn/attitude/scenario.hpp"
 #include "kanedyn/attitude/monte_carlo.hpp"
+#include "kanedyn/attitude/scenario.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -24,6 +24,6 @@ struct AttitudeMonteCarloOptions {
 // `runs` and `seed` from the options, and the conditions the cases ran under (the scenario's
 // sampling and torque limit), ready for io::monte_carlo_json / io::print_monte_carlo.
 attitude::MonteCarloSummary attitude_monte_carlo(const attitude::Scenario& scenario,
-                                           const AttitudeMonteCarloOptions& options);
+                                                 const AttitudeMonteCarloOptions& options);
 
 }  // namespace kanedyn

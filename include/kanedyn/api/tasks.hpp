@@ -63,8 +63,12 @@ sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& ra
 // batch (sensitivity::batch), with its checks and warnings. Needs CompileOptions::tangents.
 // `options.context` names the caller in messages ("impulse_batch at point 3 (q1 = 0.2): ...").
 sensitivity::BatchResult batch(const CompiledModel& model, const kane::State& state,
-                               const std::vector<std::string>& names, const Eigen::MatrixXd& values,
+                               const std::vector<sensitivity::Variable>& variables, const Eigen::MatrixXd& values,
                                const sensitivity::BatchOptions& options);
+// The variables of a batch by name; throws kanedyn::Error naming what a name is instead (a solved
+// coordinate, a dependent speed, unknown: with the nearest name), `context` first.
+std::vector<sensitivity::Variable> batch_variables(const CompiledModel& model, const std::vector<std::string>& names,
+                                                   const std::string& context);
 
 // Linearization (needs CompileOptions::linearization): the coordinates the state's `solve:`
 // determines, the selection of the file's `linearize:` section, the linear model at `state`, and
