@@ -4,6 +4,7 @@
 // wherever it appears. tests/python/test_doors.py runs the same cases through Python.
 #include "../support/run_cli.hpp"
 #include "kanedyn/kane/configuration.hpp"
+#include "../support/error_of.hpp"
 #include "kanedyn/kanedyn.hpp"
 #include "kanedyn/model/description.hpp"
 
@@ -21,15 +22,7 @@ const std::string kSource = KANEDYN_SOURCE_DIR;
 const std::string kJointLock = kSource + "/examples/joint_lock.yaml";
 const std::string kWall = kSource + "/tests/data/doors/wall_restitution.yaml";
 
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    (void)f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing_support::error_of;
 
 // The text from the file name on: what every door must print alike (a door may add its context,
 // "sweep at point 0 (q1 = 0.2): ", before it).

@@ -1,6 +1,7 @@
 // The library's own checks of results and of values that bypass the reader (api/checks.hpp): a
 // program or a Python caller of solve_impulse, jacobians or sweep gets a kanedyn::Error naming the
 // value, never inf in a result or a negative mass solved (the command line only adds its --set list).
+#include "../support/error_of.hpp"
 #include "kanedyn/kanedyn.hpp"
 
 #include <gtest/gtest.h>
@@ -14,16 +15,7 @@ using namespace kanedyn;
 
 const std::string kFourbar = std::string(KANEDYN_SOURCE_DIR) + "/examples/fourbar.yaml";
 
-// The message of the kanedyn::Error f throws, or "" when it returns.
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    (void)f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing_support::error_of;
 
 // The kinetic energy before the impact is quadratic in the speeds, T = c u4^2 with the four-bar's
 // c of order 1 (measured at u4 = 5): finite at u4 = 1e150 (c 1e300), beyond the double range at
