@@ -27,8 +27,7 @@ void run_simulate(const SimulateOptions& o) {
   warn_missing_speeds(compiled.description());
   const dynamics::Equations& eq = compiled.equations();
   const model::Description& d = compiled.description();
-  dynamics::DynamicsWorkspace ws(eq);
-  const kane::State start = dynamics::initial_state(eq, ws);
+  const double t0 = d.state ? d.state->time : 0.0;
 
   // Progress on stderr, only once a run has taken more than a second.
   const auto t_start = std::chrono::steady_clock::now();
@@ -40,10 +39,10 @@ void run_simulate(const SimulateOptions& o) {
     if (elapsed < next_report) return;
     next_report = elapsed + 0.5;
     shown = true;
-    std::cerr << "\rkanedyn simulate: t = " << t << " of " << start.t + d.simulate->duration << " ("
-              << static_cast<int>(100 * (t - start.t) / d.simulate->duration) << "%)" << std::flush;
+    std::cerr << "\rkanedyn simulate: t = " << t << " of " << t0 + d.simulate->duration << " ("
+              << static_cast<int>(100 * (t - t0) / d.simulate->duration) << "%)" << std::flush;
   };
-  const dynamics::Result result = dynamics::simulate(eq, start, options);
+  const dynamics::Result result = kanedyn::simulate(compiled, options);
   if (shown) std::cerr << "\n";
 
   if (!o.csv.empty()) {
