@@ -91,10 +91,7 @@ void set_mode(const Equations& eq, DynamicsWorkspace& ws, Mode mode) {
     ws.partition.dependent.push_back(ws.mode.dependent[i]);
     ws.partition.row_names.push_back(eq.rows()[ws.mode.rows[i]].name);
   }
-  ws.partition.independent.clear();
-  for (std::size_t r = 0; r < s.nu(); ++r)
-    if (std::find(ws.partition.dependent.begin(), ws.partition.dependent.end(), r) == ws.partition.dependent.end())
-      ws.partition.independent.push_back(r);
+  ws.partition.independent = kane::independent_speeds(ws.partition.dependent, s.nu());
   const Index m = idx(ws.partition.dependent.size()), nu = idx(s.nu());
   ws.C_all = Eigen::MatrixXd::Zero(m, nu);
   ws.c_all = Eigen::VectorXd::Zero(m);
@@ -164,17 +161,14 @@ void evaluate_rhs(const Equations& eq, DynamicsWorkspace& ws, double t, const do
       ws.c_all[m0 + idx(i)] = ws.out[at + nu];
       ws.g_all[m0 + idx(i)] = ws.out[at + nu + 1];
     }
-    for (Index i = 0; i < m; ++i) p.C_D.col(i) = ws.C_all.col(idx(dep[i]));
-    for (std::size_t k = 0; k < ind.size(); ++k) p.C_I.col(idx(k)) = ws.C_all.col(idx(ind[k]));
-    p.lu.compute(p.C_D);
-    if (!(p.lu.pivot_ratio() > kSingularPivotRatio))
-      throw Error("at t = " + std::to_string(t) + ": " +
-                  kane::diagnose_singular_constraints(ws.C_all, ws.partition, s.description().speed_names));
-    if (!ind.empty()) {  // empty when the constraints take every speed (a ball resting on the ground)
-      p.lu.solve_columns(p.C_I, p.A);
-      p.A *= -1.0;
+    // The one partition of the constraints (kane::partition_constraints), with g in place of c:
+    // its B = -C_D^-1 g, so top = C_D^-1 g is -B (exactly: a negation twice).
+    try {
+      kane::partition_constraints(ws.C_all, ws.g_all, ws.partition, s.description().speed_names, p);
+    } catch (const Error& e) {
+      throw Error("at t = " + std::to_string(t) + ": " + e.message());
     }
-    p.lu.solve(ws.g_all, ws.top);
+    ws.top = -p.B;
   }
   // Rows of A1 (dependent speeds), then of A2 Q: row k of A2 is e_ind(k) + sum_i A(i, k) e_dep(i).
   const auto& Q = ws.kin.Q;

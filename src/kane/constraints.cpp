@@ -52,8 +52,10 @@ void partition_constraints(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eig
     s.C_I.col(static_cast<Eigen::Index>(k)) = C.col(static_cast<Eigen::Index>(p.independent[k]));
   s.lu.compute(s.C_D);
   if (!(s.lu.pivot_ratio() > kSingularPivotRatio)) throw Error(diagnose_singular_constraints(C, p, speed_names));
-  s.lu.solve_columns(s.C_I, s.A);
-  s.A *= -1.0;
+  if (!p.independent.empty()) {  // empty when the constraints take every speed (a ball resting on the ground)
+    s.lu.solve_columns(s.C_I, s.A);
+    s.A *= -1.0;
+  }
   s.lu.solve(c, s.B);
   s.B *= -1.0;
 }

@@ -2,9 +2,9 @@
 // solve is refused with the same located message by the C++ api's single solve, its Jacobians,
 // its sweep, a caller's own workspace (the stage itself) and the command line; a parameter acts
 // wherever it appears. tests/python/test_doors.py runs the same cases through Python.
+#include "../support/error_of.hpp"
 #include "../support/run_cli.hpp"
 #include "kanedyn/kane/configuration.hpp"
-#include "../support/error_of.hpp"
 #include "kanedyn/kanedyn.hpp"
 #include "kanedyn/model/description.hpp"
 
