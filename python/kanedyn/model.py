@@ -44,6 +44,15 @@ def _fill(base: np.ndarray, names: list[str], values: Values, what: str) -> np.n
     return arr.copy()
 
 
+def _given(names: list[str], values: Values) -> list[str]:
+    """The names a call sets itself (a mapping's keys; every name for a full array)."""
+    if values is None:
+        return []
+    if isinstance(values, Mapping):
+        return [str(k) for k in values]
+    return list(names)
+
+
 class Model:
     """A compiled model (immutable; safe to share between threads).
 
@@ -102,14 +111,15 @@ class Model:
             _fill(base.u, self.speeds, u, "speed"),
             base.t if t is None else float(t),
             _fill(base.parameters, self._core.parameter_names, parameters, "parameter"),
-            "solve" if solve else "check")
+            "solve" if solve else "check", _given(self.coordinates, q) + _given(self.speeds, u))
 
     def _at(self, q: Values, t: Optional[float] = None, parameters: Values = None):
         # Kinematic quantities exist at any q: the constraints need not hold there.
         base = self._core.base_state()
         return self._core.make_state(
             _fill(base.q, self.coordinates, q, "coordinate"), base.u, base.t if t is None else float(t),
-            _fill(base.parameters, self._core.parameter_names, parameters, "parameter"), "speeds")
+            _fill(base.parameters, self._core.parameter_names, parameters, "parameter"), "speeds",
+            _given(self.coordinates, q))
 
     def mass_matrix(self, q: Values = None, t: Optional[float] = None, parameters: Values = None) -> np.ndarray:
         """The generalized mass matrix Q (nu x nu) at configuration ``q``."""

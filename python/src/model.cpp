@@ -279,7 +279,7 @@ void bind_model(py::module_& mod) {
       .def(
           "make_state",
           [](Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& u, double t, const Eigen::VectorXd& p,
-             const std::string& prepare) {
+             const std::string& prepare, const std::vector<std::string>& given) {
             kane::State st;
             st.q = sized(q, m.system().nq(), "q");
             st.u = sized(u, m.system().nu(), "u");
@@ -290,10 +290,13 @@ void bind_model(py::module_& mod) {
                           : prepare == "check"  ? P::check
                           : prepare == "speeds" ? P::speeds_only
                                                 : throw py::value_error("prepare must be solve, check or speeds");
-            m.prepare(st, *m.kinematics_workspace(), how);
+            auto ws = m.kinematics_workspace();
+            kane::follow_state_expressions(m.system(), *ws, st, given);
+            m.prepare(st, *ws, how);
             return StateView{std::move(st), m.names};
           },
-          py::arg("q"), py::arg("u"), py::arg("t"), py::arg("parameters"), py::arg("prepare") = "solve")
+          py::arg("q"), py::arg("u"), py::arg("t"), py::arg("parameters"), py::arg("prepare") = "solve",
+          py::arg("given") = std::vector<std::string>{})
       .def(
           "impulse",
           [](Model& m, const StateView* state, const std::optional<std::string>& method) {

@@ -136,9 +136,10 @@ class ModelReader {
   // ---- state: (state_section.cpp) ----
   void state(const YAML::Node& node);
   // A state value given as an expression (y3: L1*sin(q1)): its value at the parameters and the
-  // state coordinates known so far (`known`); `solved` are found later by the Newton solve.
+  // state coordinates known so far (`known`); `solved` are found later by the Newton solve. The
+  // expression itself into *expr when given.
   double state_value(const YAML::Node& node, const std::string& what, const std::map<std::string, double>& known,
-                     const std::vector<std::string>& solved);
+                     const std::vector<std::string>& solved, Expr* expr = nullptr);
 
   // ---- linearize: (linearize_section.cpp) ----
   void linearize(const YAML::Node& node);

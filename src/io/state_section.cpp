@@ -41,8 +41,11 @@ void ModelReader::state(const YAML::Node& node) {
                              std::to_string(d_.constraints.holonomic.size()) +
                              " holonomic constraint(s); list one coordinate per constraint");
   }
-  for (const auto& [name, value] : coordinate_expressions)
-    s.coordinates[name] = state_value(value, "state coordinate '" + name + "'", s.coordinates, s.solve);
+  for (const auto& [name, value] : coordinate_expressions) {
+    model::Expr e;
+    s.coordinates[name] = state_value(value, "state coordinate '" + name + "'", s.coordinates, s.solve, &e);
+    s.expressions.push_back({name, false, std::move(e)});
+  }
   if (const YAML::Node v = node["speeds"]) {
     if (!v.IsMap()) throw Error(at(v), "state speeds must be a mapping name: value");
     for (const auto& kv : v) {
@@ -52,9 +55,13 @@ void ModelReader::state(const YAML::Node& node) {
         throw Error(at(kv.first),
                     "state speeds: '" + name +
                         "' is a dependent speed; it follows from the constraints, give only independent speeds");
-      s.speeds[name] = is_number(kv.second)
-                           ? read_number(kv.second, "state speed '" + name + "'", file_)
-                           : state_value(kv.second, "state speed '" + name + "'", s.coordinates, s.solve);
+      if (is_number(kv.second)) {
+        s.speeds[name] = read_number(kv.second, "state speed '" + name + "'", file_);
+      } else {
+        model::Expr e;
+        s.speeds[name] = state_value(kv.second, "state speed '" + name + "'", s.coordinates, s.solve, &e);
+        s.expressions.push_back({name, true, std::move(e)});
+      }
     }
   }
   for (const auto& name : d_.speed_names)
@@ -70,13 +77,16 @@ void ModelReader::state(const YAML::Node& node) {
             independent + "), so set those instead");
       }
       s.speeds[name] = *o;
+      std::erase_if(s.expressions, [&](const auto& e) { return e.speed && e.name == name; });
     }
   d_.state = std::move(s);
 }
 
 double ModelReader::state_value(const YAML::Node& node, const std::string& what,
-                                const std::map<std::string, double>& known, const std::vector<std::string>& solved) {
+                                const std::map<std::string, double>& known, const std::vector<std::string>& solved,
+                                Expr* expr) {
   const Expr e = expression(node, kConstant | mask(Kind::coordinate), what);
+  if (expr) *expr = e;
   GiNaC::exmap values;
   for (std::size_t i = 0; i < d_.parameters.size(); ++i) values[d_.parameters[i]] = d_.parameter_values[i];
   for (std::size_t j = 0; j < d_.coordinates.size(); ++j) {

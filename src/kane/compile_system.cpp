@@ -387,6 +387,15 @@ CompiledSystem SystemCompiler::run(std::shared_ptr<const model::Description> des
     }
     sys.composite_ = std::move(cl);
   }
+  if (d.state) {
+    compile::Outputs state_values;
+    for (const auto& e : d.state->expressions) {
+      state_values.place(e.value.value);
+      const int i = e.speed ? d.speed_index(e.name) : d.coordinate_index(e.name);
+      sys.state_targets_.push_back({e.speed, static_cast<std::size_t>(i)});
+    }
+    sys.state_tape_ = compile::TapeBuilder::from(tape_inputs(d), &der.graph, state_values);
+  }
   sys.kinematic_size_ = out.kinematic.size();
   sys.kinematic_tape_ = compile::TapeBuilder::from(tape_inputs(d), &der.graph, out.kinematic);
   return out;

@@ -6,6 +6,7 @@
 #include "kanedyn/kane/constraints.hpp"
 #include "kanedyn/linalg.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -156,6 +157,23 @@ NewtonReport solve_configuration(const System& s, KinematicsWorkspace& ws, State
     throw Error(s.description().state ? s.description().state->where : Location{}, os.str());
   }
   return report;
+}
+
+void follow_state_expressions(const System& s, KinematicsWorkspace& ws, State& st,
+                              const std::vector<std::string>& given) {
+  const auto& targets = s.state_targets();
+  if (targets.empty()) return;
+  const model::Description& d = s.description();
+  // Each expression uses only values before it in the file: evaluated in order, each sees the
+  // ones it uses already followed.
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const auto& name = d.state->expressions[k].name;
+    if (std::find(given.begin(), given.end(), name) != given.end()) continue;
+    load_inputs(s, ws, st);
+    s.state_tape().evaluate({ws.inputs.data(), static_cast<std::size_t>(ws.inputs.size())}, ws.state_slots,
+                            {ws.state_out.data(), static_cast<std::size_t>(ws.state_out.size())});
+    (targets[k].speed ? st.u : st.q)[static_cast<Index>(targets[k].index)] = ws.state_out[static_cast<Index>(k)];
+  }
 }
 
 void require_unit_quaternions(const System& s, const State& st) {

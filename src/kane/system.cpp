@@ -24,6 +24,8 @@ KinematicsWorkspace::KinematicsWorkspace(const System& s)
       f(Eigen::VectorXd::Zero(s.num_holonomic())),
       dq(Eigen::VectorXd::Zero(s.num_holonomic())),
       q_trial(Eigen::VectorXd::Zero(s.nq())),
+      state_slots(s.state_tape().make_slots()),
+      state_out(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.state_tape().num_outputs()))),
       set_mass(Eigen::VectorXd::Zero(s.nu())),
       set_center(Eigen::Matrix3Xd::Zero(3, s.nu())),
       set_inertia(Eigen::MatrixXd::Zero(3, 3 * s.nu())) {

@@ -1,5 +1,6 @@
 #include "kanedyn/sensitivity/batch.hpp"
 
+#include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/sensitivity/move.hpp"
 
 #include <algorithm>
@@ -81,6 +82,8 @@ BatchResult batch(const kane::System& s, const impulse::Problem& p, const Tangen
       impulse::Result& res = J.result;
       kane::State st = state;
       std::vector<double> point(vars.size());
+      std::vector<std::string> names;
+      for (const Variable& v : vars) names.push_back(v.name);
       if (first < last) seed(s, ws, st, t, vars, o.seed_step, values.row(first).transpose());
       for (; i < last && !stop.load(std::memory_order_relaxed); ++i) {
         if (calling && o.cancel && (i - first) % kBlock == kBlock - 1 && o.cancel()) {
@@ -90,6 +93,12 @@ BatchResult batch(const kane::System& s, const impulse::Problem& p, const Tangen
         }
         for (std::size_t j = 0; j < vars.size(); ++j) point[j] = values(i, Index(j));
         move_state(s, ws, st, t, vars, point);
+        if (!s.state_targets().empty()) {
+          // The state's expressions follow the point (as the file's state follows --set); the
+          // constraints are then solved again from there.
+          kane::follow_state_expressions(s, ws.impulse.kin, st, names);
+          move_state(s, ws, st, t, vars, point);
+        }
         if (o.derivatives) {
           jacobians(s, ws, st, p, t, {vars.data(), 1}, J);
           r.d_u_after.row(i) = J.d_speeds_after.col(0).transpose();

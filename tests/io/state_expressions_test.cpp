@@ -1,9 +1,12 @@
 // State values written as expressions of the parameters and of the coordinates given before them
 // (docs/model-format.md): a point placed at another point's position without pasted digits.
+#include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/kanedyn.hpp"
+#include "kanedyn/model/description.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -45,6 +48,32 @@ TEST(StateExpressions, FollowTheSetValuesOfWhatTheyUse) {
   EXPECT_NEAR(s.q[0], 0.3, 0);
   EXPECT_NEAR(s.q[3], 1.1 * std::sin(0.3), 1e-15);
   EXPECT_NEAR(s.u[3], 5.0, 1e-15);  // 2 L3, L3 = 2.5
+}
+
+// A state made after loading follows the expressions as the file's state follows --set: the sweep
+// and the batch over q1 (every door of a moving state) move y3 = L1 sin(q1) with it; a value the
+// caller gives itself is kept.
+TEST(StateExpressions, FollowAStateMadeAfterLoading) {
+  const CompiledModel m =
+      loads(fourbar_with_state("{q1: 0.2, q2: -1.9, q3: -1.6, y3: L1*sin(q1)}", "{u1: 0, u4: 2*L3}"), "fourbar.yaml",
+            {}, {.tangents = true});
+  kane::State st = file_state(m);
+  kane::KinematicsWorkspace ws(m.system());
+  st.q[0] = 0.5;
+  kane::follow_state_expressions(m.system(), ws, st, {});
+  EXPECT_NEAR(st.q[3], std::sin(0.5), 1e-15);  // GiNaC's sin in double precision
+  st.q[3] = 0.1;
+  kane::follow_state_expressions(m.system(), ws, st, {"y3"});
+  EXPECT_EQ(st.q[3], 0.1);
+  const auto& names = m.description().parameter_names;
+  const auto L3 = std::find(names.begin(), names.end(), "L3") - names.begin();
+  st = file_state(m);
+  st.parameters[L3] = 3.0;
+  kane::follow_state_expressions(m.system(), ws, st, {});
+  EXPECT_EQ(st.u[3], 6.0);  // u4 = 2 L3
+
+  const sensitivity::SweepResult r = sweep(m, "q1=0.1:0.3:3", "--vary", 1, false);
+  for (Eigen::Index i = 0; i < 3; ++i) EXPECT_NEAR(r.q(i, 3), std::sin(r.values[i]), 1e-15) << i;
 }
 
 Error load_error(const std::string& text) {

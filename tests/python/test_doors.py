@@ -137,3 +137,27 @@ def test_simulate_from_a_state_and_the_activation_impulse():
     faster = m.simulate(state=m.state(u={"u2": 4.0}), duration=1.0)
     lock2 = [e for e in faster.events if e["kind"] == "activate"][0]
     assert lock2["time"] < lock["time"]
+
+
+def test_state_expressions_follow_single_states_and_batches(tmp_path):
+    text = (ROOT / "examples" / "fourbar.yaml").read_text().replace(
+        "coordinates: {q1: 0.2, q2: -1.9, q3: -1.6, y3: 0.19866933}",
+        "coordinates: {q1: 0.2, q2: -1.9, q3: -1.6, y3: L1*sin(q1)}")
+    m = kanedyn.loads(text, "fourbar.yaml")
+    # P3 at P1's height for every crank angle, as `--set q1=...` places it (L1 = 1).
+    assert m.state(q={"q1": 0.5}).q[3] == pytest.approx(np.sin(0.5), abs=1e-15)
+    assert m.state(q={"q1": 0.5, "y3": 0.1}).q[3] == 0.1  # given: kept
+    q1 = np.linspace(0.1, 0.6, 6)
+    b = m.impulse_batch(q1=q1)
+    np.testing.assert_allclose(b["q"][:, 3], np.sin(q1), atol=1e-15)
+    # The command line's --set and Python's state give the same exit speeds.
+    path = tmp_path / "fourbar.yaml"
+    path.write_text(text)
+    run = cli("impulse", path, "--set", "q1=0.5", "--json")
+    assert run.returncode == 0, run.stderr
+    import json
+    out = json.loads(run.stdout)
+    assert out["coordinates"]["y3"] == pytest.approx(np.sin(0.5), abs=1e-15)
+    r = m.impulse(m.state(q={"q1": 0.5}))
+    for i, name in enumerate(m.speeds):
+        assert r.speeds_after[i] == pytest.approx(out["speeds_after"][name], abs=1e-12)

@@ -25,6 +25,13 @@ NewtonReport solve_configuration(const System& system, KinematicsWorkspace& ws, 
 // max |f(q, t)| over the holonomic constraints, and which constraint attains it.
 std::pair<double, std::size_t> holonomic_residual(const System& system, KinematicsWorkspace& ws, const State& state);
 
+// The state's values written as expressions in the model file (y3: L1*sin(q1), System::
+// state_targets()) evaluated again at `state`, in the file's order, each but those named in
+// `given` (the values a caller set itself): a state made after loading with other values of the
+// coordinates and parameters they use follows them, as the file's state follows --set.
+void follow_state_expressions(const System& system, KinematicsWorkspace& ws, State& state,
+                              const std::vector<std::string>& given);
+
 // Throws kanedyn::Error located at the frame when a quaternion rotation written with coordinates
 // (System::quaternions()) is not of unit norm within 1e-9 at `state` — the check prepare_state
 // makes of the file's state, for states made elsewhere (Python, a sweep, a batch).

@@ -124,6 +124,14 @@ class System {
   const CompositeLayout& composite() const { return composite_; }
   // The quaternion rotations written with coordinates as components.
   const std::vector<QuaternionLayout>& quaternions() const { return quaternions_; }
+  // The state's values written as expressions (model::StateSpec::expressions), one tape output
+  // each in the file's order, and the coordinate or speed each sets.
+  const compile::Tape& state_tape() const { return state_tape_; }
+  struct StateTarget {
+    bool speed = false;
+    std::size_t index = 0;  // into q, or into u
+  };
+  const std::vector<StateTarget>& state_targets() const { return state_targets_; }
 
  private:
   friend struct SystemCompiler;
@@ -140,6 +148,8 @@ class System {
   bool quadratic_kinetic_energy_ = false;
   CompositeLayout composite_;
   std::vector<QuaternionLayout> quaternions_;
+  compile::Tape state_tape_;
+  std::vector<StateTarget> state_targets_;
 };
 
 // The values a computation starts from: configuration, time, speeds and parameters.
@@ -176,9 +186,11 @@ struct KinematicsWorkspace {
   Eigen::VectorXd f, dq, q_trial;  // m_h, m_h, nq                         (configuration)
   // Per speed (composite_inertia): the mass, mass center p_NoG_N and central inertia (N
   // components) of the set the speed moves, summed from the leaves in  (assemble_mass_matrix).
-  Eigen::VectorXd set_mass;     // nu
-  Eigen::Matrix3Xd set_center;  // 3 x nu
-  Eigen::MatrixXd set_inertia;  // 3 x 3 nu, column-major 3 x 3 blocks
+  std::vector<double> state_slots;  // state tape registers             (follow_state_expressions)
+  Eigen::VectorXd state_out;        // state tape outputs               (follow_state_expressions)
+  Eigen::VectorXd set_mass;         // nu
+  Eigen::Matrix3Xd set_center;      // 3 x nu
+  Eigen::MatrixXd set_inertia;      // 3 x 3 nu, column-major 3 x 3 blocks
 };
 
 // Copies (q, t, parameters) into ws.inputs, the input vector of every tape.

@@ -127,6 +127,15 @@ struct StateSpec {
   std::map<std::string, double> coordinates;
   std::vector<std::string> solve;
   std::map<std::string, double> speeds;
+  // The values written as expressions (y3: L1*sin(q1)) and not replaced by --set, in the file's
+  // order: a state made after loading with other values of what they use follows them
+  // (kane::follow_state_expressions), as the file's state follows --set.
+  struct Expression {
+    std::string name;
+    bool speed = false;
+    Expr value;
+  };
+  std::vector<Expression> expressions;
   Location where;
 };
 

@@ -3,7 +3,10 @@
 // `kanedyn sweep`, `api::sweep` and Python's `Model.impulse_batch`. The points are cut into one
 // contiguous chunk per thread (std::thread, a SensitivityWorkspace each); each thread moves its own
 // copy of the state from point to point (move_state: the solved coordinates follow by Newton from
-// the previous point, the dependent speeds follow) and solves with every check of impulse::solve.
+// the previous point, the dependent speeds follow, and so do the state's values written as
+// expressions of what a point changes: kane::follow_state_expressions) and solves with every check
+// of impulse::solve. The derivatives hold those values fixed (they are the tangents of the
+// impulse problem at each point, not of the batch's path).
 // A chunk's first point is reached from the state by continuation in steps of at most
 // `seed_step` (per variable), so that every chunk stays on the state's assembly branch.
 #pragma once
