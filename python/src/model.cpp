@@ -5,8 +5,6 @@
 #include "errors.hpp"
 #include "kanedyn/api/checks.hpp"
 #include "kanedyn/io/equations_report.hpp"
-#include "kanedyn/kane/configuration.hpp"
-#include "kanedyn/kane/constraints.hpp"
 #include "kanedyn/model/description.hpp"
 
 #include <pybind11/eigen.h>
@@ -106,7 +104,6 @@ Model::Model(CompiledModel m) : compiled(std::move(m)), names(std::make_shared<N
   const model::Description& d = compiled.description();
   if (d.state) {
     file_state = kanedyn::file_state(compiled);
-    solve = model::solved_coordinate_indices(d);
   }
   if (compiled.has_impulse()) {
     const impulse::Problem& own = compiled.impulse();
@@ -130,13 +127,6 @@ Pool<kane::KinematicsWorkspace>::Handle Model::kinematics_workspace() {
 }
 
 kane::State Model::base_state() const { return file_state ? *file_state : kane::make_state(system()); }
-
-void Model::prepare(kane::State& st, kane::KinematicsWorkspace& ws, Preparation how) const {
-  numeric([&] {
-    if (how == Preparation::speeds_only) kane::complete_speeds(system(), ws, st);
-    else kane::complete_state(system(), ws, st, how == Preparation::solve ? solve : std::vector<std::size_t>{});
-  });
-}
 
 void bind_model(py::module_& mod) {
   py::class_<StateView>(mod, "State", "Configuration, speeds, time and parameters of a model.")
@@ -285,14 +275,13 @@ void bind_model(py::module_& mod) {
             st.u = sized(u, m.system().nu(), "u");
             st.t = t;
             st.parameters = sized(p, m.system().default_parameters().size(), "parameters");
-            using P = Model::Preparation;
-            const P how = prepare == "solve"    ? P::solve
-                          : prepare == "check"  ? P::check
-                          : prepare == "speeds" ? P::speeds_only
-                                                : throw py::value_error("prepare must be solve, check or speeds");
+            const Preparation how = prepare == "solve"   ? Preparation::solve
+                                    : prepare == "check" ? Preparation::check
+                                    : prepare == "speeds"
+                                        ? Preparation::speeds_only
+                                        : throw py::value_error("prepare must be solve, check or speeds");
             auto ws = m.kinematics_workspace();
-            kane::follow_state_expressions(m.system(), *ws, st, given);
-            m.prepare(st, *ws, how);
+            numeric([&] { prepare_state(m.compiled, *ws, st, how, given); });
             return StateView{std::move(st), m.names};
           },
           py::arg("q"), py::arg("u"), py::arg("t"), py::arg("parameters"), py::arg("prepare") = "solve",
@@ -318,34 +307,24 @@ void bind_model(py::module_& mod) {
           [](Model& m, const StateView& state) {
             // Q, C, c, A, B and the partial velocities at one configuration, from one evaluation.
             auto ws = m.kinematics_workspace();
-            const kane::System& s = m.system();
+            const Kinematics k = numeric([&] { return kinematics_at(m.compiled, *ws, state.state); });
             py::dict out;
-            numeric([&] {
-              kane::evaluate_kinematics(s, *ws, state.state);
-              kane::assemble_mass_matrix(s, *ws);
-              out["Q"] = Eigen::MatrixXd(ws->Q);
-              out["C"] = Eigen::MatrixXd(kane::C(s, *ws));
-              out["c"] = Eigen::VectorXd(kane::c(s, *ws));
-              if (s.num_constraints() > 0) {
-                kane::partition_constraints(s, *ws);
-                out["A"] = Eigen::MatrixXd(ws->constraints.A);
-                out["B"] = Eigen::VectorXd(ws->constraints.B);
-              }
-              // Monogram names: v_r of each point with N components; w_r of each body with B
-              // components (as the engine keeps them) and with N components (R_NB w_r_B).
-              py::dict points, bodies_B, bodies_N;
-              for (std::size_t i = 0; i < s.points().size(); ++i)
-                points[py::str(m.names->points[i])] = Eigen::MatrixXd(kane::J(s, *ws, i));
-              for (std::size_t b = 0; b < s.bodies().size(); ++b) {
-                const Eigen::Map<const Eigen::MatrixXd> w_r_B(ws->kin.data() + s.bodies()[b].Wb, 3, Index(s.nu()));
-                const Eigen::Map<const Eigen::Matrix3d> R_NB(ws->kin.data() + s.bodies()[b].R_NB);
-                bodies_B[py::str(m.names->bodies[b])] = Eigen::MatrixXd(w_r_B);
-                bodies_N[py::str(m.names->bodies[b])] = Eigen::MatrixXd(R_NB * w_r_B);
-              }
-              out["v_r_N"] = points;
-              out["w_r_B"] = bodies_B;
-              out["w_r_N"] = bodies_N;
-            });
+            out["Q"] = k.Q;
+            out["C"] = k.C;
+            out["c"] = k.c;
+            if (k.constrained) {
+              out["A"] = k.A;
+              out["B"] = k.B;
+            }
+            py::dict points, bodies_B, bodies_N;
+            for (std::size_t i = 0; i < k.v_r_N.size(); ++i) points[py::str(m.names->points[i])] = k.v_r_N[i];
+            for (std::size_t b = 0; b < k.w_r_B.size(); ++b) {
+              bodies_B[py::str(m.names->bodies[b])] = k.w_r_B[b];
+              bodies_N[py::str(m.names->bodies[b])] = k.w_r_N[b];
+            }
+            out["v_r_N"] = points;
+            out["w_r_B"] = bodies_B;
+            out["w_r_N"] = bodies_N;
             return out;
           },
           py::arg("state"))

@@ -59,7 +59,6 @@ struct Model {
   CompiledModel compiled;
   std::shared_ptr<const Names> names;
   std::optional<kane::State> file_state;            // when the model has a `state:` section
-  std::vector<std::size_t> solve;                   // the state's `solve:` coordinates
   std::optional<impulse::Problem> other_method;     // the impulse problem by the other method
   Pool<impulse::ImpulseWorkspace> impulse_pool[2];  // by impulse::Method
   Pool<kane::KinematicsWorkspace> kinematics_pool;
@@ -74,11 +73,6 @@ struct Model {
 
   // The file's state, or zeros with the default parameters when the model has no `state:`.
   kane::State base_state() const;
-  // kane::complete_state (solve: the `solve:` coordinates found from their values in st.q; check:
-  // none solved, the constraints checked) or, for kinematic queries at any q, kane::complete_speeds.
-  // Throws SolveFailure with the stage's message.
-  enum class Preparation { solve, check, speeds_only };
-  void prepare(kane::State& st, kane::KinematicsWorkspace& ws, Preparation how) const;
 };
 
 // A State with the names of its entries.

@@ -63,9 +63,11 @@ CompiledModel compile_model(model::Description description, const CompileOptions
 
     CompiledModel m;
     m.system_ = std::make_shared<const kane::System>(cs.system);
+    const bool tangents = options.tangents || (options.tangents_if_possible && d->impulse && d->state &&
+                                               d->state->solve.size() == d->constraints.holonomic.size());
     if (d->impulse) {
       impulse::CompiledProblem cp = impulse::compile_problem(*m.system_, symbolic->derivation, *d->impulse);
-      if (options.tangents)
+      if (tangents)
         m.tangents_ = std::make_shared<const sensitivity::Tangents>(
             sensitivity::compile_tangents(cs, cp, solved_coordinates(*d)));
       m.problem_ = std::make_shared<const impulse::Problem>(std::move(cp.problem));

@@ -2,6 +2,8 @@
 
 #include "kanedyn/api/checks.hpp"
 #include "kanedyn/kane/configuration.hpp"
+#include "kanedyn/kane/constraints.hpp"
+#include "kanedyn/kane/mass_matrix.hpp"
 #include "kanedyn/model/description.hpp"
 
 namespace kanedyn {
@@ -12,6 +14,40 @@ kane::State file_state(const CompiledModel& model) {
     throw Error(Location{d.file, 0, 0}, "the model has no 'state:' section giving the configuration at the impulse");
   kane::KinematicsWorkspace ws(model.system());
   return kane::prepare_state(model.system(), ws);
+}
+
+void prepare_state(const CompiledModel& model, kane::KinematicsWorkspace& ws, kane::State& st, Preparation how,
+                   const std::vector<std::string>& given) {
+  const kane::System& s = model.system();
+  kane::follow_state_expressions(s, ws, st, given);
+  if (how == Preparation::speeds_only) return kane::complete_speeds(s, ws, st);
+  kane::complete_state(
+      s, ws, st,
+      how == Preparation::solve ? model::solved_coordinate_indices(model.description()) : std::vector<std::size_t>{});
+}
+
+Kinematics kinematics_at(const CompiledModel& model, kane::KinematicsWorkspace& ws, const kane::State& state) {
+  const kane::System& s = model.system();
+  kane::evaluate_kinematics(s, ws, state);
+  kane::assemble_mass_matrix(s, ws);
+  Kinematics k;
+  k.Q = ws.Q;
+  k.C = kane::C(s, ws);
+  k.c = kane::c(s, ws);
+  if (s.num_constraints() > 0) {
+    kane::partition_constraints(s, ws);
+    k.constrained = true;
+    k.A = ws.constraints.A;
+    k.B = ws.constraints.B;
+  }
+  for (std::size_t i = 0; i < s.points().size(); ++i) k.v_r_N.emplace_back(kane::J(s, ws, i));
+  for (const kane::BodyLayout& b : s.bodies()) {
+    const Eigen::Map<const Eigen::MatrixXd> w_r_B(ws.kin.data() + b.Wb, 3, static_cast<Eigen::Index>(s.nu()));
+    const Eigen::Map<const Eigen::Matrix3d> R_NB(ws.kin.data() + b.R_NB);
+    k.w_r_B.emplace_back(w_r_B);
+    k.w_r_N.emplace_back(R_NB * w_r_B);
+  }
+  return k;
 }
 
 impulse::Result solve_impulse(const CompiledModel& model, const kane::State& state,

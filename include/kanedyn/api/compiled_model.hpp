@@ -20,9 +20,10 @@ namespace kanedyn {
 struct SymbolicModel;  // api/symbolic_model.hpp: the derivation, for printing the equations
 
 struct CompileOptions {
-  bool tangents = false;       // compile the sensitivity tangents (needs impulse: and state: solve:)
-  bool equations = false;      // compile the equations of motion even without a `simulate:` section
-  bool linearization = false;  // compile the linearization tangents (and the equations of motion)
+  bool tangents = false;              // compile the sensitivity tangents (needs impulse: and state: solve:)
+  bool tangents_if_possible = false;  // the tangents when the model has what they need (Python's Model)
+  bool equations = false;             // compile the equations of motion even without a `simulate:` section
+  bool linearization = false;         // compile the linearization tangents (and the equations of motion)
 };
 
 class CompiledModel {

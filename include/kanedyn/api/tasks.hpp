@@ -23,6 +23,27 @@ namespace kanedyn {
 // completed. Throws kanedyn::Error when the model has no `state:` section or it is inconsistent.
 kane::State file_state(const CompiledModel& model);
 
+// A state of a caller's values (Python, a program) made ready for a solve: the values the file's
+// `state:` writes as expressions followed (but those in `given`: kane::follow_state_expressions),
+// then kane::complete_state (solve: the `solve:` coordinates found by Newton from their values;
+// check: none solved, the constraints checked), or for kinematic quantities at any configuration
+// only the dependent speeds (kane::complete_speeds).
+enum class Preparation { solve, check, speeds_only };
+void prepare_state(const CompiledModel& model, kane::KinematicsWorkspace& ws, kane::State& state, Preparation how,
+                   const std::vector<std::string>& given = {});
+
+// Kane's kinematic quantities at one configuration, each named for its frames (monogram rule):
+// Q; C, c of C u + c = 0 and, with constraints, A, B of u_D = A u_I + B; per point its partial
+// velocities v_r in N with N components (3 x nu); per body its partial angular velocities w_r in N
+// with body components (w_r_B, as the engine keeps them) and with N components (w_r_N = R_NB w_r_B).
+struct Kinematics {
+  Eigen::MatrixXd Q, C, A;
+  Eigen::VectorXd c, B;
+  bool constrained = false;                          // A and B are set
+  std::vector<Eigen::MatrixXd> v_r_N, w_r_B, w_r_N;  // by point, by body, by body
+};
+Kinematics kinematics_at(const CompiledModel& model, kane::KinematicsWorkspace& ws, const kane::State& state);
+
 // The model's impulse problem solved at `state` (by `method` when given, else the file's).
 impulse::Result solve_impulse(const CompiledModel& model, const kane::State& state,
                               std::optional<impulse::Method> method = std::nullopt);
