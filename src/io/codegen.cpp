@@ -203,12 +203,7 @@ std::string generate_impulse_header(const CompiledModel& model, const CodegenOpt
   auto str = [](auto v) { return std::to_string(v); };
 
   // Newton's coordinates, when the state names one per holonomic constraint.
-  std::vector<std::size_t> solved;
-  if (d.state)
-    for (const std::string& c : d.state->solve) {
-      const auto it = std::find(d.coordinate_names.begin(), d.coordinate_names.end(), c);
-      if (it != d.coordinate_names.end()) solved.push_back(static_cast<std::size_t>(it - d.coordinate_names.begin()));
-    }
+  const std::vector<std::size_t> solved = model::solved_coordinate_indices(d);
   const bool can_assemble = solved.size() == s.num_holonomic();
 
   std::ostringstream os;

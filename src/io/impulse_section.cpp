@@ -12,12 +12,7 @@ void ModelReader::impulse(const YAML::Node& node) {
   check_keys(node, {"impacts", "applied", "activate", "method"}, "impulse", file_);
   model::ImpulseSpec spec;
   spec.where = at(node);
-  if (const YAML::Node m = node["method"]) {
-    const std::string method = m.as<std::string>();
-    if (method == "nonminimal") spec.method = impulse::Method::nonminimal;
-    else if (method == "minimal") spec.method = impulse::Method::minimal;
-    else throw Error(at(m), "impulse method '" + method + "': expected 'nonminimal' or 'minimal'");
-  }
+  if (const YAML::Node m = node["method"]) spec.method = impulse::parse_method(m.as<std::string>(), at(m));
   if (const YAML::Node list = node["impacts"]) {
     if (!list.IsSequence())
       throw Error(at(list), "impacts must be a list of {name, points: [A, B], normal, restitution}");

@@ -174,7 +174,11 @@ void solved_coordinates(const Linearization& lin, const std::vector<std::size_t>
       ws.H_I(idx(i), idx(k)) = tangent(ws, lin, lin.f_row() + i, part.q_ind[k]);
   }
   ws.h_d.compute(ws.H_D);
-  ws.dq_D = ws.h_d.solve(ws.H_I);
+  if (!(ws.h_d.pivot_ratio() > kSingularPivotRatio))
+    throw Error(
+        "linearize: the holonomic constraints do not determine the solved coordinates at the state (their "
+        "Jacobian in them is singular); linearize about another state, or solve for other coordinates");
+  ws.h_d.solve_columns(ws.H_I, ws.dq_D);
   for (std::size_t l = 0; l < mh; ++l) ws.P.row(idx(solved[l])) = -ws.dq_D.row(idx(l));
 }
 
@@ -187,13 +191,16 @@ void dependent_speeds(const kane::System& s, const Linearization& lin, Linearize
     for (std::size_t j = 0; j < nq; ++j) ws.G(idx(i), idx(j)) = tangent(ws, lin, lin.V_row() + i, j);
   }
   ws.c_d.compute(ws.C_D);
+  if (!(ws.c_d.pivot_ratio() > kSingularPivotRatio))  // the threshold of kane::partition_constraints
+    throw Error("linearize: " +
+                kane::diagnose_singular_constraints(ws.C, {part.u_dep, part.u_ind, {}}, s.description().speed_names));
   // C_D du_D = -(C_I du_I + G dq), over the whole tangent at once (the u_D rows of P are zero).
   ws.dc.noalias() = ws.C * ws.P.bottomRows(idx(nu));
   ws.dc.noalias() += ws.G * ws.P.topRows(idx(nq));
-  ws.du_D = ws.c_d.solve(ws.dc);
+  ws.c_d.solve_columns(ws.dc, ws.du_D);
   for (std::size_t l = 0; l < m; ++l) ws.P.row(idx(nq + part.u_dep[l])) = -ws.du_D.row(idx(l));
   for (std::size_t k = 0; k < part.u_ind.size(); ++k) ws.C_I.col(idx(k)) = ws.C.col(idx(part.u_ind[k]));
-  ws.A_dep = ws.c_d.solve(ws.C_I);
+  ws.c_d.solve_columns(ws.C_I, ws.A_dep);
   for (std::size_t l = 0; l < m; ++l) ws.N.row(idx(part.u_dep[l])) = -ws.A_dep.row(idx(l));
 }
 
@@ -332,12 +339,12 @@ LinearizeWorkspace::LinearizeWorkspace(const dynamics::Equations& eq, const Line
   H_D.resize(mh, mh);
   H_I.resize(mh, nz);
   dq_D.resize(mh, nz);
-  h_d = Eigen::PartialPivLU<MatrixXd>(mh);
+  h_d = DenseLU(static_cast<Eigen::Index>(mh));
   N.resize(nu, ni);
   C_D.resize(m, m);
   C_I.resize(m, ni);
   G.resize(m, nq);
-  c_d = Eigen::PartialPivLU<MatrixXd>(m);
+  c_d = DenseLU(static_cast<Eigen::Index>(m));
   dc.resize(m, nz);
   du_D.resize(m, nz);
   A_dep.resize(m, ni);

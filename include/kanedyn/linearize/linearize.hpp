@@ -14,6 +14,7 @@
 #pragma once
 
 #include "kanedyn/dynamics/equations_of_motion.hpp"
+#include "kanedyn/linalg.hpp"
 #include "kanedyn/linearize/linearization.hpp"
 
 #include <Eigen/Dense>
@@ -81,13 +82,13 @@ struct LinearizeWorkspace {
   Eigen::MatrixXd J;                         // ny x nb
   // The tangent of the constraint manifold, [q; u] = P z, and N = du/du_I at fixed q (tangent_space).
   IndependentStates part;
-  Eigen::MatrixXd P;                         // ny x nz
-  Eigen::MatrixXd H_D, H_I, dq_D;            // mh x mh, mh x nz, mh x nz: df/dq_D, df/dq_I, dq_D/dz
-  Eigen::PartialPivLU<Eigen::MatrixXd> h_d;  // H_D's factorization
-  Eigen::MatrixXd N;                         // nu x ni
-  Eigen::MatrixXd C_D, C_I, G;               // m x m, m x ni, m x nq: dC/du_D, dC/du_I, d(C u + c)/dq
-  Eigen::PartialPivLU<Eigen::MatrixXd> c_d;  // C_D's factorization
-  Eigen::MatrixXd dc, du_D, A_dep;           // m x nz, m x nz, m x ni
+  Eigen::MatrixXd P;                // ny x nz
+  Eigen::MatrixXd H_D, H_I, dq_D;   // mh x mh, mh x nz, mh x nz: df/dq_D, df/dq_I, dq_D/dz
+  DenseLU h_d;                      // H_D's factorization
+  Eigen::MatrixXd N;                // nu x ni
+  Eigen::MatrixXd C_D, C_I, G;      // m x m, m x ni, m x nq: dC/du_D, dC/du_I, d(C u + c)/dq
+  DenseLU c_d;                      // C_D's factorization
+  Eigen::MatrixXd dc, du_D, A_dep;  // m x nz, m x nz, m x ni
   // A in z and the kept states (state_matrix, kept_states).
   Eigen::MatrixXd JP;                         // ny x nz: J P
   Eigen::MatrixXd A_z;                        // nz x nz
