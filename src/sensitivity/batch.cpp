@@ -70,7 +70,15 @@ BatchResult batch(const kane::System& s, const impulse::Problem& p, const Tangen
   const std::size_t threads = std::clamp<std::size_t>(o.threads, 1, by_size);
   std::vector<std::exception_ptr> errors(threads);
   std::vector<std::vector<BatchWarning>> warnings(threads);
-  std::atomic<bool> stop{false};
+  std::atomic<bool> stop{false};  // cancelled
+  // The lowest point that failed so far: a chunk goes on while its points are below it, so the
+  // error reported is the first failing point's whatever the threads' timing.
+  std::atomic<Index> first_failure{n};
+  auto fail_at = [&](Index i) {
+    Index seen = first_failure.load();
+    while (i < seen && !first_failure.compare_exchange_weak(seen, i)) {
+    }
+  };
   std::atomic<std::size_t> done{0};
 
   auto run = [&](std::size_t chunk, bool calling) {
@@ -85,7 +93,8 @@ BatchResult batch(const kane::System& s, const impulse::Problem& p, const Tangen
       std::vector<std::string> names;
       for (const Variable& v : vars) names.push_back(v.name);
       if (first < last) seed(s, ws, st, t, vars, o.seed_step, values.row(first).transpose());
-      for (; i < last && !stop.load(std::memory_order_relaxed); ++i) {
+      for (; i < last && !stop.load(std::memory_order_relaxed) && i < first_failure.load(std::memory_order_relaxed);
+           ++i) {
         if (calling && o.cancel && (i - first) % kBlock == kBlock - 1 && o.cancel()) {
           r.cancelled = true;
           stop = true;
@@ -119,17 +128,17 @@ BatchResult batch(const kane::System& s, const impulse::Problem& p, const Tangen
       std::ostringstream os;
       os << o.context << " at point " << i << " (" << point_text(vars, values, i) << "): " << e.message();
       errors[chunk] = std::make_exception_ptr(Error(e.where(), os.str()));
-      stop = true;
+      fail_at(i);
     } catch (...) {
       errors[chunk] = std::current_exception();
-      stop = true;
+      fail_at(i);
     }
     ++done;
   };
   std::vector<std::thread> pool;
   for (std::size_t c = 1; c < threads; ++c) pool.emplace_back(run, c, false);
   run(0, true);
-  while (o.cancel && done.load() < threads && !stop.load()) {
+  while (o.cancel && done.load() < threads && !stop.load() && first_failure.load() == n) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     if (o.cancel()) r.cancelled = true, stop = true;
   }

@@ -49,7 +49,7 @@ struct BatchResult {
   bool cancelled = false;                 // stopped by BatchOptions::cancel: rows are partial
 };
 
-// Throws kanedyn::Error at a point whose move or solve fails (the first one found), naming it:
+// Throws kanedyn::Error at the first point whose move or solve fails (whatever the threads), naming it:
 // "CONTEXT at point i (NAME = VALUE, ...): what the stage said", located where the stage located it.
 BatchResult batch(const kane::System& system, const impulse::Problem& problem, const Tangents& tangents,
                   const kane::State& state, const std::vector<Variable>& variables, const Eigen::MatrixXd& values,
