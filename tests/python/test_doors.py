@@ -161,3 +161,53 @@ def test_state_expressions_follow_single_states_and_batches(tmp_path):
     r = m.impulse(m.state(q={"q1": 0.5}))
     for i, name in enumerate(m.speeds):
         assert r.speeds_after[i] == pytest.approx(out["speeds_after"][name], abs=1e-12)
+
+
+REGRESSION = ROOT / "tests" / "data" / "regression"
+# The command each corpus file is for (tests/reliability/regression_corpus_test.cpp): a file of
+# `simulate:` cases runs its simulation, the others their impulse problem.
+SIMULATE_CASES = {"ball_at0.yaml", "ball_below.yaml", "defs_bomb2_20.yaml", "derivative_overflow.yaml",
+                  "dup_toplevel.yaml", "expr_1e400.yaml", "expr_bigint_pow.yaml", "expr_divzero_const.yaml",
+                  "expr_paren_3e4.yaml", "expr_sin_nest_1e4.yaml", "expr_sin_nest_3e3.yaml", "expr_tower7.yaml",
+                  "expr_unary_1e5.yaml", "fuzz_leak_zero_pow_zero.yaml", "fuzz_oom_complex_exponent.yaml",
+                  "fuzz_timeout_abs_power_tower.yaml", "fuzz_timeout_abs_real_part.yaml", "l0_force.yaml",
+                  "mass_tower.yaml", "sim_ball_rs_1e-6.yaml", "sim_dur_1e12_out.yaml", "sim_rk4_step_tiny.yaml",
+                  "zero_pow_symbol.yaml"}
+PYTHON_DOOR = r"""
+import sys, kanedyn
+path, command = sys.argv[1], sys.argv[2]
+try:
+    m = kanedyn.load(path)
+    if command == "simulate":
+        m.simulate()
+    else:
+        m.impulse()
+except kanedyn.KanedynError as e:
+    print(e)
+    sys.exit(1)
+"""
+
+
+def said(text: str) -> str:
+    """The first error line without the program's prefix and the "error: " marker."""
+    line = next((l for l in text.splitlines() if "error" in l), text.strip())
+    line = line.replace("kanedyn: ", "", 1).replace(": error: ", ": ", 1).strip()
+    return line[len("error: "):] if line.startswith("error: ") else line
+
+
+@pytest.mark.parametrize("case", sorted(p.name for p in REGRESSION.glob("*.yaml") if not p.name.startswith("att_")))
+def test_regression_corpus_is_refused_alike_by_the_command_line_and_python(case):
+    """Each hostile file of the regression corpus ends the same way through the command line and
+    through Python: the same located message (or, for the physics cases that now run to their end,
+    success in both)."""
+    import os
+    import sys
+    command = "simulate" if case in SIMULATE_CASES else "impulse"
+    path = REGRESSION / case
+    run = cli(command, path)
+    env = dict(os.environ)
+    py = subprocess.run([sys.executable, "-c", PYTHON_DOOR, str(path), command], capture_output=True, text=True,
+                        timeout=120, env=env)
+    assert (run.returncode == 0) == (py.returncode == 0), (run.stdout + run.stderr, py.stdout + py.stderr)
+    if run.returncode != 0:
+        assert said(run.stderr) == said(py.stdout), (run.stderr, py.stdout)
