@@ -128,7 +128,10 @@ Pool<kane::KinematicsWorkspace>::Handle Model::kinematics_workspace() {
 
 kane::State Model::base_state() const { return file_state ? *file_state : kane::make_state(system()); }
 
-void bind_model(py::module_& mod) {
+namespace {
+using ModelClass = py::class_<Model, std::shared_ptr<Model>>;
+
+void bind_state(py::module_& mod) {
   py::class_<StateView>(mod, "State", "Configuration, speeds, time and parameters of a model.")
       .def_property_readonly(
           "q", [](const StateView& s) { return s.state.q; }, "coordinates (array)")
@@ -149,7 +152,9 @@ void bind_model(py::module_& mod) {
             return d;
           },
           "{'q': {name: value}, 'u': {...}, 't': t, 'parameters': {...}}");
+}
 
+void bind_impulse_result(py::module_& mod) {
   py::class_<ImpulseView>(mod, "ImpulseResult", "The solution of a model's impulse problem.")
       .def_property_readonly("method", [](const ImpulseView& r) { return method_name(r.result.method); })
       .def_property_readonly("speeds_before", [](const ImpulseView& r) { return r.result.u_before; })
@@ -184,7 +189,9 @@ void bind_model(py::module_& mod) {
         d["warnings"] = r.result.warnings;
         return d;
       });
+}
 
+void bind_jacobians(py::module_& mod) {
   py::class_<JacobiansView>(mod, "Jacobians", "Derivatives of the exit speeds and impulses (docs/sensitivity.md).")
       .def_readonly("variables", &JacobiansView::variables)
       .def_property_readonly(
@@ -199,7 +206,9 @@ void bind_model(py::module_& mod) {
       .def_property_readonly("result", [](const JacobiansView& j) {
         return ImpulseView{j.jac.result, j.names};
       });
+}
 
+void bind_simulation(py::module_& mod) {
   py::class_<SimulationView>(mod, "Simulation", "A run through time: samples at every output interval and events.")
       .def_property_readonly("t",
                              [](const SimulationView& s) {
@@ -240,9 +249,10 @@ void bind_model(py::module_& mod) {
           })
       .def_property_readonly("steps", [](const SimulationView& s) { return s.result.steps; })
       .def_property_readonly("projections", [](const SimulationView& s) { return s.result.projections; });
+}
 
-  py::class_<Model, std::shared_ptr<Model>> cls(mod, "Model",
-                                                "A compiled model (immutable; share it between threads).");
+// The names and what the model has.
+void bind_model_names(ModelClass& cls) {
   cls.def_property_readonly("name", [](const Model& m) { return m.names->model; })
       .def_property_readonly("file", [](const Model& m) { return m.names->file; })
       .def_property_readonly("coordinates", [](const Model& m) { return m.names->coordinates; })
@@ -261,11 +271,15 @@ void bind_model(py::module_& mod) {
                              })
       .def_property_readonly("has_state", [](const Model& m) { return m.file_state.has_value(); })
       .def_property_readonly("has_impulse", [](const Model& m) { return m.compiled.has_impulse(); })
-      .def_property_readonly("has_simulate", [](const Model& m) { return m.compiled.has_equations(); })
-      .def("base_state",
-           [](const Model& m) {
-             return StateView{m.base_state(), m.names};
-           })
+      .def_property_readonly("has_simulate", [](const Model& m) { return m.compiled.has_equations(); });
+}
+
+// States made from the file's or from a caller's values (api::prepare_state).
+void bind_model_states(ModelClass& cls) {
+  cls.def("base_state",
+          [](const Model& m) {
+            return StateView{m.base_state(), m.names};
+          })
       .def(
           "make_state",
           [](Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& u, double t, const Eigen::VectorXd& p,
@@ -285,23 +299,27 @@ void bind_model(py::module_& mod) {
             return StateView{std::move(st), m.names};
           },
           py::arg("q"), py::arg("u"), py::arg("t"), py::arg("parameters"), py::arg("prepare") = "solve",
-          py::arg("given") = std::vector<std::string>{})
-      .def(
-          "impulse",
-          [](Model& m, const StateView* state, const std::optional<std::string>& method) {
-            if (!m.compiled.has_impulse()) m.compiled.impulse();  // throws the located "no impulse:" error
-            if (!state && !m.file_state)
-              throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
-            const impulse::Method how = parse_method(method, m.compiled.impulse());
-            auto ws = m.impulse_workspace(how);
-            ImpulseView out{{}, m.names};
-            numeric([&] {
-              impulse::solve(m.system(), *ws, state ? state->state : *m.file_state, m.problem(how), out.result);
-            });
-            warn(out.result.warnings);
-            return out;
-          },
-          py::arg("state") = nullptr, py::arg("method") = std::nullopt)
+          py::arg("given") = std::vector<std::string>{});
+}
+
+// The impulse solve and the kinematics at a configuration.
+void bind_model_impulse(ModelClass& cls) {
+  cls.def(
+         "impulse",
+         [](Model& m, const StateView* state, const std::optional<std::string>& method) {
+           if (!m.compiled.has_impulse()) m.compiled.impulse();  // throws the located "no impulse:" error
+           if (!state && !m.file_state)
+             throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
+           const impulse::Method how = parse_method(method, m.compiled.impulse());
+           auto ws = m.impulse_workspace(how);
+           ImpulseView out{{}, m.names};
+           numeric([&] {
+             impulse::solve(m.system(), *ws, state ? state->state : *m.file_state, m.problem(how), out.result);
+           });
+           warn(out.result.warnings);
+           return out;
+         },
+         py::arg("state") = nullptr, py::arg("method") = std::nullopt)
       .def(
           "kinematics",
           [](Model& m, const StateView& state) {
@@ -327,63 +345,70 @@ void bind_model(py::module_& mod) {
             out["w_r_N"] = bodies_N;
             return out;
           },
-          py::arg("state"))
-      .def(
-          "jacobians",
-          [](Model& m, const StateView* state, const std::vector<std::string>& names) {
-            const std::vector<sensitivity::Variable> all = sensitivity_variables(m.compiled);
-            std::vector<sensitivity::Variable> chosen;
-            for (const auto& n : names) chosen.push_back(sensitivity::find_variable(all, n, "jacobians"));
-            if (chosen.empty()) chosen = all;
-            if (!state && !m.file_state)
-              throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
-            JacobiansView out{{}, {}, m.names};
-            for (const auto& v : chosen) out.variables.push_back(v.name);
-            const kane::State st = state ? state->state : *m.file_state;
-            {
-              py::gil_scoped_release release;
-              out.jac = numeric([&] { return kanedyn::jacobians(m.compiled, st, chosen); });
-            }
-            warn(out.jac.result.warnings);
-            return out;
-          },
-          py::arg("state") = nullptr, py::arg("variables") = std::vector<std::string>{})
-      .def_property_readonly("sensitivity_variables",
-                             [](const Model& m) {
-                               std::vector<std::string> out;
-                               for (const auto& v : sensitivity_variables(m.compiled)) out.push_back(v.name);
-                               return out;
-                             })
-      .def(
-          "linearize",
-          [](Model& m, const StateView* state, const std::vector<std::string>& keep,
-             const std::optional<std::vector<std::string>>& inputs) {
-            if (!state && !m.file_state)
-              throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
-            if (!m.linearizable) m.linearizable = std::make_shared<const CompiledModel>(with_linearization(m.compiled));
-            linearize::Selection sel = file_selection(*m.linearizable);
-            if (!keep.empty()) sel.keep = keep;
-            if (inputs) sel.inputs = *inputs;
-            const kane::State st = state ? state->state : *m.file_state;
-            const linearize::LinearModel lm = numeric([&] { return linearize_at(*m.linearizable, st, sel); });
-            py::dict out;
-            out["states"] = lm.states;
-            out["inputs"] = lm.inputs;
-            out["dropped"] = lm.dropped;
-            out["A"] = lm.A;
-            out["B"] = lm.B;
-            out["eigenvalues"] = Eigen::VectorXcd(lm.eigenvalues);
-            out["acceleration_residual"] = lm.acceleration_residual;
-            if (lm.second_order) {
-              out["coordinates"] = lm.coordinates;
-              out["M"] = lm.M;
-              out["C"] = lm.C;
-              out["K"] = lm.K;
-              out["F"] = lm.F;
-            }
-            return out;
-          },
-          py::arg("state") = nullptr, py::arg("keep") = std::vector<std::string>{}, py::arg("inputs") = std::nullopt)
+          py::arg("state"));
+}
+
+// Jacobians of the impulse problem.
+void bind_model_sensitivities(ModelClass& cls) {
+  cls.def(
+         "jacobians",
+         [](Model& m, const StateView* state, const std::vector<std::string>& names) {
+           const std::vector<sensitivity::Variable> all = sensitivity_variables(m.compiled);
+           std::vector<sensitivity::Variable> chosen;
+           for (const auto& n : names) chosen.push_back(sensitivity::find_variable(all, n, "jacobians"));
+           if (chosen.empty()) chosen = all;
+           if (!state && !m.file_state)
+             throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
+           JacobiansView out{{}, {}, m.names};
+           for (const auto& v : chosen) out.variables.push_back(v.name);
+           const kane::State st = state ? state->state : *m.file_state;
+           {
+             py::gil_scoped_release release;
+             out.jac = numeric([&] { return kanedyn::jacobians(m.compiled, st, chosen); });
+           }
+           warn(out.jac.result.warnings);
+           return out;
+         },
+         py::arg("state") = nullptr, py::arg("variables") = std::vector<std::string>{})
+      .def_property_readonly("sensitivity_variables", [](const Model& m) {
+        std::vector<std::string> out;
+        for (const auto& v : sensitivity_variables(m.compiled)) out.push_back(v.name);
+        return out;
+      });
+}
+
+// Linearization, simulation and the equations as text.
+void bind_model_runs(ModelClass& cls) {
+  cls.def(
+         "linearize",
+         [](Model& m, const StateView* state, const std::vector<std::string>& keep,
+            const std::optional<std::vector<std::string>>& inputs) {
+           if (!state && !m.file_state)
+             throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
+           if (!m.linearizable) m.linearizable = std::make_shared<const CompiledModel>(with_linearization(m.compiled));
+           linearize::Selection sel = file_selection(*m.linearizable);
+           if (!keep.empty()) sel.keep = keep;
+           if (inputs) sel.inputs = *inputs;
+           const kane::State st = state ? state->state : *m.file_state;
+           const linearize::LinearModel lm = numeric([&] { return linearize_at(*m.linearizable, st, sel); });
+           py::dict out;
+           out["states"] = lm.states;
+           out["inputs"] = lm.inputs;
+           out["dropped"] = lm.dropped;
+           out["A"] = lm.A;
+           out["B"] = lm.B;
+           out["eigenvalues"] = Eigen::VectorXcd(lm.eigenvalues);
+           out["acceleration_residual"] = lm.acceleration_residual;
+           if (lm.second_order) {
+             out["coordinates"] = lm.coordinates;
+             out["M"] = lm.M;
+             out["C"] = lm.C;
+             out["K"] = lm.K;
+             out["F"] = lm.F;
+           }
+           return out;
+         },
+         py::arg("state") = nullptr, py::arg("keep") = std::vector<std::string>{}, py::arg("inputs") = std::nullopt)
       .def(
           "simulate",
           [](Model& m, const StateView* state, std::optional<double> duration) {
@@ -411,6 +436,22 @@ void bind_model(py::module_& mod) {
             return os.str();
           },
           py::arg("latex") = false);
+}
+
+}  // namespace
+
+void bind_model(py::module_& mod) {
+  bind_state(mod);
+  bind_impulse_result(mod);
+  bind_jacobians(mod);
+  bind_simulation(mod);
+  py::class_<Model, std::shared_ptr<Model>> cls(mod, "Model",
+                                                "A compiled model (immutable; share it between threads).");
+  bind_model_names(cls);
+  bind_model_states(cls);
+  bind_model_impulse(cls);
+  bind_model_sensitivities(cls);
+  bind_model_runs(cls);
   bind_batch(cls);
   bind_timing(cls);
 }
