@@ -352,7 +352,8 @@ LinearizeWorkspace::LinearizeWorkspace(const dynamics::Equations& eq, const Line
   A_z.resize(nz, nz);
   on.resize(static_cast<std::size_t>(nz));
   keep.reserve(static_cast<std::size_t>(nz));
-  eigen = Eigen::EigenSolver<MatrixXd>(nz);
+  // `eigen` stays default-constructed: its first compute sizes it. Assigning a preallocated one
+  // would copy its unset ComputationInfo (UndefinedBehaviorSanitizer: an invalid enum load).
   sorted.reserve(static_cast<std::size_t>(nz));
   kq.reserve(static_cast<std::size_t>(nz));
   ku.reserve(static_cast<std::size_t>(nz));
