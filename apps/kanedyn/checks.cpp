@@ -19,11 +19,8 @@ void print_warnings(const std::vector<sensitivity::BatchWarning>& warnings, cons
     std::cerr << "kanedyn: warning: ... and " << warnings.size() - kShown << " more warnings at other grid points\n";
 }
 
-void warn_missing_speeds(const model::Description& d) {
-  if (!d.state || !d.state->speeds.empty() || d.speed_names.empty()) return;
-  std::cerr << "kanedyn: warning: " << d.state->where.str()
-            << ": the state gives no speeds, so every speed starts at 0 (write state: speeds: {"
-            << d.speed_names.front() << ": ...} to set them, or {" << d.speed_names.front() << ": 0} to say so)\n";
+void warn_missing_speeds(const CompiledModel& model) {
+  if (auto w = missing_speeds_warning(model)) print_warnings({*w});
 }
 
 }  // namespace kanedyn::app

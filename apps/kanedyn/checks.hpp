@@ -5,7 +5,6 @@
 #include "kanedyn/api/checks.hpp"
 #include "kanedyn/api/tasks.hpp"
 #include "kanedyn/error.hpp"
-#include "kanedyn/model/description.hpp"
 
 #include <string>
 #include <vector>
@@ -34,6 +33,6 @@ void print_warnings(const std::vector<sensitivity::BatchWarning>& warnings, cons
                     const Eigen::VectorXd& values, const std::string& option);
 
 // A warning on stderr when the model has speeds but its state: gives none (all start at 0).
-void warn_missing_speeds(const model::Description& d);
+void warn_missing_speeds(const CompiledModel& model);
 
 }  // namespace kanedyn::app

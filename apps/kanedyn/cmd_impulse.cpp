@@ -21,14 +21,14 @@ struct ImpulseOptions {
 
 void run_impulse(const ImpulseOptions& o) {
   const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets));
-  warn_missing_speeds(compiled.description());
-  const impulse::Problem problem =
-      o.method.empty() ? compiled.impulse() : compiled.impulse().with_method(impulse::parse_method(o.method));
+  warn_missing_speeds(compiled);
+  std::optional<impulse::Method> method;
+  if (!o.method.empty()) method = impulse::parse_method(o.method);
+  const impulse::Problem problem = impulse_problem(compiled, method);
   const kane::State state = kanedyn::file_state(compiled);
   const kane::System& system = compiled.system();
-  impulse::ImpulseWorkspace ws(system, problem);
-  const impulse::Result result = naming_sets(o.sets, [&] { return impulse::solve(system, ws, state, problem); });
-  if (!o.html.empty()) io::write_view_page(o.html, io::impulse_view(compiled, state, problem, result, ws));
+  const impulse::Result result = naming_sets(o.sets, [&] { return solve_impulse(compiled, state, problem); });
+  if (!o.html.empty()) io::write_view_page(o.html, io::impulse_view(compiled, state, problem, result));
   if (o.json) {
     std::cout << io::impulse_json(system, state, problem, result).dump(2) << "\n";
     print_warnings(result.warnings);

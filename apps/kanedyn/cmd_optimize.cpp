@@ -4,7 +4,6 @@
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/io/optimize_report.hpp"
 #include "kanedyn/kanedyn.hpp"
-#include "kanedyn/sensitivity/sweep.hpp"
 
 #include <iostream>
 #include <memory>
@@ -23,34 +22,17 @@ void run_optimize(const OptimizeCliOptions& o) {
   if (o.maximize.empty() == o.minimize.empty())
     throw Error("optimize: give exactly one of --maximize EXPR or --minimize EXPR");
   const DesignStudy study = design_study(o.model, io::parse_overrides(o.sets));
-  const std::string option = o.maximize.empty() ? "--minimize" : "--maximize";
-  const sensitivity::Objective objective(study.system, study.problem, o.maximize.empty() ? o.minimize : o.maximize,
-                                         option);
-  std::vector<sensitivity::Bound> bounds;
-  for (const auto& text : o.over) {
-    const sensitivity::Range range = sensitivity::parse_range(text, "--over", false);
-    const auto& var = sensitivity::state_variable(study.system, study.tangents, study.variables, range.name, "--over");
-    for (const auto& b : bounds)
-      if (b.variable.name == var.name) throw Error("--over " + text + ": '" + var.name + "' is given twice");
-    // The optimizer may evaluate anywhere between the bounds: a mass is checked on a grid of
-    // them (exact for masses and inertias linear in the parameter, as they usually are).
-    naming_sets(o.sets, [&] {
-      require_physical(study.system, study.state.parameters, var, Eigen::VectorXd::LinSpaced(65, range.from, range.to),
-                       "--over");
-    });
-    bounds.push_back({var, range.from, range.to});
-  }
-  sensitivity::OptimizeOptions opt;
-  opt.maximize = !o.maximize.empty();
-  opt.algorithm = o.algorithm;
-  const sensitivity::OptimizeResult r =
-      sensitivity::optimize(study.system, study.problem, study.tangents, study.state, objective, bounds, opt);
+  OptimizeRequest request{o.maximize.empty() ? o.minimize : o.maximize, !o.maximize.empty(), o.over, o.algorithm};
+  request.objective_option = o.maximize.empty() ? "--minimize" : "--maximize";
+  const Optimization opt = naming_sets(o.sets, [&] { return kanedyn::optimize(study, request); });
+  const sensitivity::OptimizeResult& r = opt.result;
 
-  if (o.json) std::cout << io::optimize_json(objective, bounds, opt, r).dump(2) << "\n";
-  else io::print_optimize(std::cout, objective, bounds, opt, r);
+  if (o.json) std::cout << io::optimize_json(opt.objective, opt.bounds, opt.options, r).dump(2) << "\n";
+  else io::print_optimize(std::cout, opt.objective, opt.bounds, opt.options, r);
   print_warnings(r.warnings, "at the optimum: ");
   if (!o.plot.empty())
-    io::plot_optimize(o.plot, study.system, study.problem, study.tangents, objective, bounds, opt, r, o.plot_points);
+    io::plot_optimize(o.plot, study.system, study.problem, study.tangents, opt.objective, opt.bounds, opt.options, r,
+                      o.plot_points);
 }
 }  // namespace
 

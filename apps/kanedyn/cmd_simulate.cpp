@@ -24,7 +24,7 @@ struct SimulateOptions {
 
 void run_simulate(const SimulateOptions& o) {
   const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets));
-  warn_missing_speeds(compiled.description());
+  warn_missing_speeds(compiled);
   const dynamics::Equations& eq = compiled.equations();
   const model::Description& d = compiled.description();
   const double t0 = d.state ? d.state->time : 0.0;

@@ -39,9 +39,11 @@ def run(scenario: Union[str, os.PathLike, Mapping[str, Any]]) -> dict[str, Any]:
 
 def monte_carlo(scenario: Union[str, os.PathLike, Mapping[str, Any]], runs: int = 100,
                 seed: int = 1) -> dict[str, Any]:
-    """The Monte Carlo summary of ``kanedyn attitude --monte-carlo RUNS --seed SEED --json``."""
-    if runs < 1:
-        raise ValueError("runs must be at least 1")
+    """The Monte Carlo summary of ``kanedyn attitude --monte-carlo RUNS --seed SEED --json``.
+
+    ``runs`` (cases per controller) must be 1 to 100000, as for the command; the command's warnings
+    (sampled inertias beyond a law's bound, disturbances its integrator cannot cancel) are issued
+    as ``kanedyn.KanedynWarning``."""
     text, is_text, name = _source(scenario)
     return json.loads(_kanedyn.attitude_monte_carlo(text, is_text, name, int(runs), int(seed)))
 

@@ -156,7 +156,10 @@ class Model:
         return self.state(q=q_guess, solve=True).q
 
     def jacobians(self, state=None, variables: Optional[list[str]] = None):
-        """Derivatives of the exit speeds and impulses with respect to ``variables`` (all when None)."""
+        """Derivatives of the exit speeds and impulses with respect to ``variables`` (all when None;
+        one name may be given as a string)."""
+        if isinstance(variables, str):
+            variables = [variables]
         return self._core.jacobians(state, list(variables or []))
 
     @property

@@ -1,11 +1,11 @@
-// kanedyn.attitude's core: a scenario's studies (run, metrics, linearization, J_max by formula and
-// bisection) or its Monte Carlo summary (kanedyn::attitude_monte_carlo, the pipeline the `attitude`
-// command runs), as the JSON the command writes, plus each study's time history as arrays.
+// kanedyn.attitude's core: a scenario's studies (kanedyn::attitude_studies: run, metrics,
+// linearization, J_max by formula and bisection) or its Monte Carlo summary
+// (kanedyn::attitude_monte_carlo), the pipelines the `attitude` command runs, as the JSON the
+// command writes, plus each study's time history as arrays; their warnings as KanedynWarning.
 #include "errors.hpp"
+#include "gil.hpp"
 
 #include "kanedyn/api/attitude_tasks.hpp"
-#include "kanedyn/attitude/closed_loop.hpp"
-#include "kanedyn/attitude/study.hpp"
 #include "kanedyn/io/attitude_readers.hpp"
 #include "kanedyn/io/attitude_report.hpp"
 
@@ -40,14 +40,17 @@ void bind_attitude(py::module_& mod) {
       "attitude_studies",
       [](const std::string& source, bool is_text, const std::string& name) {
         const attitude::Scenario sc = scenario_of(source, is_text, name);
+        AttitudeStudyOptions options;
+        options.after_controller = [] {  // Ctrl-C stops between controllers
+          AcquiredGil acquire;
+          if (interrupted()) throw Interrupted{};
+        };
         std::vector<attitude::Study> studies;
-        for (const auto& c : sc.controllers) {
-          {
-            py::gil_scoped_release release;
-            studies.push_back(numeric([&] { return attitude::run_study(sc, c); }));
-          }
-          if (interrupted()) throw Interrupted{};  // between controllers
+        {
+          ReleasedGil release;
+          studies = numeric([&] { return attitude_studies(sc, options); });
         }
+        for (const auto& s : studies) warn(s.warnings);
         py::list histories;
         for (const auto& s : studies) histories.append(history(s.run));
         return py::make_tuple(io::studies_json(sc, studies).dump(), histories);
@@ -59,14 +62,15 @@ void bind_attitude(py::module_& mod) {
         const attitude::Scenario sc = scenario_of(source, is_text, name);
         AttitudeMonteCarloOptions options{runs, seed};
         options.after_controller = [] {  // Ctrl-C stops between controllers
-          py::gil_scoped_acquire acquire;
+          AcquiredGil acquire;
           if (interrupted()) throw Interrupted{};
         };
         io::MonteCarloSummary mc;
         {
-          py::gil_scoped_release release;
+          ReleasedGil release;
           mc = numeric([&] { return attitude_monte_carlo(sc, options); });
         }
+        warn(mc.warnings);
         return io::monte_carlo_json(mc).dump();
       },
       py::arg("source"), py::arg("is_text"), py::arg("name"), py::arg("runs"), py::arg("seed") = 1);

@@ -4,6 +4,7 @@
 #include "model.hpp"
 
 #include "errors.hpp"
+#include "gil.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -43,12 +44,10 @@ void bind_batch(py::class_<Model, std::shared_ptr<Model>>& cls) {
       [](Model& m, const std::vector<std::string>& names,
          const py::array_t<double, py::array::c_style | py::array::forcecast>& values, const StateView* state,
          std::size_t threads) {
+        const kane::State& start = m.start(state);
         const std::vector<sensitivity::Variable> vars = batch_variables(m.compiled, names, "impulse_batch");
         if (values.ndim() != 2 || static_cast<std::size_t>(values.shape(1)) != names.size())
           throw py::value_error("impulse_batch: values must be an n x (number of variables) array");
-        if (!state && !m.file_state)
-          throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
-        const kane::State start = state ? state->state : *m.file_state;
         const std::size_t n = static_cast<std::size_t>(values.shape(0)), nv = names.size();
         Eigen::MatrixXd points(static_cast<Index>(n), static_cast<Index>(nv));
         for (std::size_t i = 0; i < n; ++i)
@@ -59,12 +58,12 @@ void bind_batch(py::class_<Model, std::shared_ptr<Model>>& cls) {
         options.context = "impulse_batch";
         bool signalled = false;
         options.cancel = [&] {
-          py::gil_scoped_acquire gil;
+          AcquiredGil gil;
           return signalled = signalled || interrupted();
         };
         sensitivity::BatchResult r;
         {
-          py::gil_scoped_release release;
+          ReleasedGil release;
           r = numeric([&] { return kanedyn::batch(m.compiled, start, vars, points, options); });
         }
         if (r.cancelled) throw py::error_already_set();

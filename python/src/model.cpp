@@ -3,9 +3,9 @@
 #include "model.hpp"
 
 #include "errors.hpp"
+#include "gil.hpp"
 #include "kanedyn/api/checks.hpp"
 #include "kanedyn/io/equations_report.hpp"
-#include "kanedyn/model/description.hpp"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
@@ -21,24 +21,6 @@ void bind_batch(py::class_<Model, std::shared_ptr<Model>>& cls);
 void bind_timing(py::class_<Model, std::shared_ptr<Model>>& cls);
 
 namespace {
-Names make_names(const CompiledModel& m) {
-  const model::Description& d = m.description();
-  const kane::System& s = m.system();
-  Names n;
-  n.model = d.name;
-  n.file = d.file;
-  n.coordinates = d.coordinate_names;
-  n.speeds = d.speed_names;
-  n.parameters = d.parameter_names;
-  if (m.has_impulse())
-    for (const auto& i : m.impulse().impacts()) n.impacts.push_back(i.name);
-  for (auto i : s.independent()) n.independent_speeds.push_back(d.speed_names[i]);
-  for (auto i : s.dependent()) n.dependent_speeds.push_back(d.speed_names[i]);
-  if (d.state) n.solved_coordinates = d.state->solve;
-  for (const auto& p : d.points) n.points.push_back(p.name);
-  for (const auto& b : d.bodies) n.bodies.push_back(b.name);
-  return n;
-}
 
 impulse::Method parse_method(const std::optional<std::string>& name, const impulse::Problem& own) {
   if (!name) return own.method();
@@ -100,11 +82,8 @@ Eigen::MatrixXd samples(const dynamics::Result& r, bool q) {
 }
 }  // namespace
 
-Model::Model(CompiledModel m) : compiled(std::move(m)), names(std::make_shared<Names>(make_names(compiled))) {
-  const model::Description& d = compiled.description();
-  if (d.state) {
-    file_state = kanedyn::file_state(compiled);
-  }
+Model::Model(CompiledModel m) : compiled(std::move(m)), names(std::make_shared<Names>(model_names(compiled))) {
+  if (compiled.has_state()) file_state = kanedyn::file_state(compiled);
   if (compiled.has_impulse()) {
     const impulse::Problem& own = compiled.impulse();
     other_method = own.with_method(own.method() == impulse::Method::minimal ? impulse::Method::nonminimal
@@ -127,6 +106,26 @@ Pool<kane::KinematicsWorkspace>::Handle Model::kinematics_workspace() {
 }
 
 kane::State Model::base_state() const { return file_state ? *file_state : kane::make_state(system()); }
+
+namespace {
+std::string sizes(const Names& n) {
+  return "'" + n.model + "' (" + std::to_string(n.coordinates.size()) + " coordinates, " +
+         std::to_string(n.speeds.size()) + " speeds, " + std::to_string(n.parameters.size()) + " parameters)";
+}
+}  // namespace
+
+const kane::State& Model::start(const StateView* given) const {
+  if (!given) {
+    if (!file_state)
+      throw Error(Location{names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
+    return *file_state;
+  }
+  // Equal names are the same model loaded again: the same sizes and meaning.
+  if (given->names != names && !(given->names && *given->names == *names))
+    throw py::value_error("the state belongs to model " + (given->names ? sizes(*given->names) : "?") +
+                          ", not to this model " + sizes(*names) + "; make it with this model's state()");
+  return given->state;
+}
 
 namespace {
 using ModelClass = py::class_<Model, std::shared_ptr<Model>>;
@@ -308,14 +307,13 @@ void bind_model_impulse(ModelClass& cls) {
          "impulse",
          [](Model& m, const StateView* state, const std::optional<std::string>& method) {
            if (!m.compiled.has_impulse()) m.compiled.impulse();  // throws the located "no impulse:" error
-           if (!state && !m.file_state)
-             throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
+           const kane::State& start = m.start(state);
            const impulse::Method how = parse_method(method, m.compiled.impulse());
            auto ws = m.impulse_workspace(how);
            ImpulseView out{{}, m.names};
-           numeric([&] {
-             impulse::solve(m.system(), *ws, state ? state->state : *m.file_state, m.problem(how), out.result);
-           });
+           numeric([&] { impulse::solve(m.system(), *ws, start, m.problem(how), out.result); });
+           if (!state)
+             if (auto w = missing_speeds_warning(m.compiled)) warn({*w});
            warn(out.result.warnings);
            return out;
          },
@@ -325,7 +323,8 @@ void bind_model_impulse(ModelClass& cls) {
           [](Model& m, const StateView& state) {
             // Q, C, c, A, B and the partial velocities at one configuration, from one evaluation.
             auto ws = m.kinematics_workspace();
-            const Kinematics k = numeric([&] { return kinematics_at(m.compiled, *ws, state.state); });
+            const kane::State& st = m.start(&state);
+            const Kinematics k = numeric([&] { return kinematics_at(m.compiled, *ws, st); });
             py::dict out;
             out["Q"] = k.Q;
             out["C"] = k.C;
@@ -353,17 +352,15 @@ void bind_model_sensitivities(ModelClass& cls) {
   cls.def(
          "jacobians",
          [](Model& m, const StateView* state, const std::vector<std::string>& names) {
+           const kane::State& st = m.start(state);
            const std::vector<sensitivity::Variable> all = sensitivity_variables(m.compiled);
            std::vector<sensitivity::Variable> chosen;
            for (const auto& n : names) chosen.push_back(sensitivity::find_variable(all, n, "jacobians"));
            if (chosen.empty()) chosen = all;
-           if (!state && !m.file_state)
-             throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
            JacobiansView out{{}, {}, m.names};
            for (const auto& v : chosen) out.variables.push_back(v.name);
-           const kane::State st = state ? state->state : *m.file_state;
            {
-             py::gil_scoped_release release;
+             ReleasedGil release;
              out.jac = numeric([&] { return kanedyn::jacobians(m.compiled, st, chosen); });
            }
            warn(out.jac.result.warnings);
@@ -383,13 +380,11 @@ void bind_model_runs(ModelClass& cls) {
          "linearize",
          [](Model& m, const StateView* state, const std::vector<std::string>& keep,
             const std::optional<std::vector<std::string>>& inputs) {
-           if (!state && !m.file_state)
-             throw Error(Location{m.names->file, 0, 0}, "the model has no 'state:' section; pass state=m.state(...)");
+           const kane::State& st = m.start(state);
            if (!m.linearizable) m.linearizable = std::make_shared<const CompiledModel>(with_linearization(m.compiled));
            linearize::Selection sel = file_selection(*m.linearizable);
            if (!keep.empty()) sel.keep = keep;
            if (inputs) sel.inputs = *inputs;
-           const kane::State st = state ? state->state : *m.file_state;
            const linearize::LinearModel lm = numeric([&] { return linearize_at(*m.linearizable, st, sel); });
            py::dict out;
            out["states"] = lm.states;
@@ -412,19 +407,18 @@ void bind_model_runs(ModelClass& cls) {
       .def(
           "simulate",
           [](Model& m, const StateView* state, std::optional<double> duration) {
-            if (duration && !(*duration > 0)) throw py::value_error("duration must be positive");
             if (!m.compiled.has_equations()) m.compiled.equations();  // throws the located "no simulate:" error
+            const kane::State* start = state ? &m.start(state) : nullptr;
             dynamics::Options options;
             options.duration = duration;
             // Ctrl-C: look for a pending signal after each output sample and stop the run there.
             options.progress = [](double) {
-              py::gil_scoped_acquire gil;
+              AcquiredGil gil;
               if (interrupted()) throw Interrupted{};
             };
             SimulationView out{{}, m.names};
-            py::gil_scoped_release release;
-            out.result =
-                numeric([&] { return kanedyn::simulate(m.compiled, options, state ? &state->state : nullptr); });
+            ReleasedGil release;
+            out.result = numeric([&] { return kanedyn::simulate(m.compiled, options, start); });
             return out;
           },
           py::arg("state") = nullptr, py::arg("duration") = std::nullopt)

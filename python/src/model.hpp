@@ -46,12 +46,7 @@ class Pool {
 };
 
 // Names shared by a model and every result it returns (for as_dict and repr).
-struct Names {
-  std::string model, file;
-  std::vector<std::string> coordinates, speeds, parameters, impacts;
-  std::vector<std::string> independent_speeds, dependent_speeds, solved_coordinates;
-  std::vector<std::string> points, bodies;
-};
+using Names = ModelNames;
 
 struct Model {
   explicit Model(CompiledModel compiled);
@@ -73,9 +68,14 @@ struct Model {
 
   // The file's state, or zeros with the default parameters when the model has no `state:`.
   kane::State base_state() const;
+
+  // The state a call starts from: `given`, which must be this model's (a ValueError naming both
+  // models otherwise: another model's sizes would be read out of bounds), or, when null, the file's
+  // (a located error when the model has no `state:`).
+  const kane::State& start(const struct StateView* given) const;
 };
 
-// A State with the names of its entries.
+// A State with the names of its entries, which also say which model made it.
 struct StateView {
   kane::State state;
   std::shared_ptr<const Names> names;

@@ -1,6 +1,7 @@
 // The extension module kanedyn._kanedyn: load/loads and the classes of model.cpp; the Python
 // package (python/kanedyn/) wraps them.
 #include "errors.hpp"
+#include "gil.hpp"
 #include "model.hpp"
 
 #include "kanedyn/io/load.hpp"
@@ -24,6 +25,7 @@ constexpr CompileOptions kOptions{.tangents_if_possible = true};
 PYBIND11_MODULE(_kanedyn, mod) {
   mod.doc() = "kanedyn's compiled core; use the kanedyn package";
   register_errors(mod);
+  register_exit_hook();
   bind_model(mod);
   bind_attitude(mod);
   mod.def(

@@ -4,6 +4,7 @@
 #include "model.hpp"
 
 #include "errors.hpp"
+#include "gil.hpp"
 
 #include <pybind11/pybind11.h>
 
@@ -18,18 +19,19 @@ void bind_timing(py::class_<Model, std::shared_ptr<Model>>& cls) {
       "_time_impulse",
       [](Model& m, long n) {
         const impulse::Problem& p = m.compiled.impulse();
+        const kane::State& state = m.start(nullptr);
         impulse::ImpulseWorkspace ws(m.system(), p);
         impulse::Result r;
-        py::gil_scoped_release release;
+        ReleasedGil release;
         const auto start = std::chrono::steady_clock::now();
-        for (long i = 0; i < n; ++i) impulse::solve(m.system(), ws, *m.file_state, p, r);
+        for (long i = 0; i < n; ++i) impulse::solve(m.system(), ws, state, p, r);
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / double(n);
       },
       py::arg("n"), "seconds per impulse solve at the file's state, in a C++ loop");
   cls.def(
       "_time_sweep",
       [](Model& m, const std::string& range) {
-        py::gil_scoped_release release;
+        ReleasedGil release;
         const auto start = std::chrono::steady_clock::now();
         const sensitivity::SweepResult r =
             numeric([&] { return kanedyn::sweep(m.compiled, range, "_time_sweep", 1, false); });

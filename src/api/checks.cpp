@@ -23,4 +23,11 @@ void require_physical(const kane::System& system, const Eigen::VectorXd& paramet
   }
 }
 
+std::optional<std::string> missing_speeds_warning(const CompiledModel& model) {
+  const model::Description& d = model.description();
+  if (!d.state || !d.state->speeds.empty() || d.speed_names.empty()) return std::nullopt;
+  return d.state->where.str() + ": the state gives no speeds, so every speed starts at 0 (write state: speeds: {" +
+         d.speed_names.front() + ": ...} to set them, or {" + d.speed_names.front() + ": 0} to say so)";
+}
+
 }  // namespace kanedyn

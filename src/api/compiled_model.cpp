@@ -107,4 +107,25 @@ CompiledModel with_linearization(const CompiledModel& model) {
   });
 }
 
+bool CompiledModel::has_state() const { return description().state.has_value(); }
+
+ModelNames model_names(const CompiledModel& m) {
+  const model::Description& d = m.description();
+  const kane::System& s = m.system();
+  ModelNames n;
+  n.model = d.name;
+  n.file = d.file;
+  n.coordinates = d.coordinate_names;
+  n.speeds = d.speed_names;
+  n.parameters = d.parameter_names;
+  if (m.has_impulse())
+    for (const auto& i : m.impulse().impacts()) n.impacts.push_back(i.name);
+  for (auto i : s.independent()) n.independent_speeds.push_back(d.speed_names[i]);
+  for (auto i : s.dependent()) n.dependent_speeds.push_back(d.speed_names[i]);
+  if (d.state) n.solved_coordinates = d.state->solve;
+  for (const auto& p : d.points) n.points.push_back(p.name);
+  for (const auto& b : d.bodies) n.bodies.push_back(b.name);
+  return n;
+}
+
 }  // namespace kanedyn

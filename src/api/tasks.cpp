@@ -50,16 +50,21 @@ Kinematics kinematics_at(const CompiledModel& model, kane::KinematicsWorkspace& 
   return k;
 }
 
+impulse::Problem impulse_problem(const CompiledModel& model, std::optional<impulse::Method> method) {
+  const impulse::Problem& own = model.impulse();
+  return method && *method != own.method() ? own.with_method(*method) : own;
+}
+
+impulse::Result solve_impulse(const CompiledModel& model, const kane::State& state, const impulse::Problem& problem) {
+  impulse::ImpulseWorkspace ws(model.system(), problem);
+  return impulse::solve(model.system(), ws, state, problem);
+}
+
 impulse::Result solve_impulse(const CompiledModel& model, const kane::State& state,
                               std::optional<impulse::Method> method) {
   const impulse::Problem& own = model.impulse();
-  if (method && *method != own.method()) {
-    const impulse::Problem other = own.with_method(*method);
-    impulse::ImpulseWorkspace ws(model.system(), other);
-    return impulse::solve(model.system(), ws, state, other);
-  }
-  impulse::ImpulseWorkspace ws(model.system(), own);
-  return impulse::solve(model.system(), ws, state, own);
+  if (method && *method != own.method()) return solve_impulse(model, state, own.with_method(*method));
+  return solve_impulse(model, state, own);
 }
 
 dynamics::Result simulate(const CompiledModel& model, const dynamics::Options& options, const kane::State* start) {
@@ -100,6 +105,37 @@ sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& ra
                    Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(range.count), range.from, range.to), option);
   return sensitivity::sweep(model.system(), model.impulse(), model.tangents(), state, variable, range, threads,
                             derivatives);
+}
+
+namespace {
+std::vector<sensitivity::Bound> optimize_bounds(const DesignStudy& study, const OptimizeRequest& request) {
+  std::vector<sensitivity::Bound> bounds;
+  for (const auto& text : request.over) {
+    const std::string& option = request.over_option;
+    const sensitivity::Range range = sensitivity::parse_range(text, option, false);
+    const auto& var = sensitivity::state_variable(study.system, study.tangents, study.variables, range.name, option);
+    for (const auto& b : bounds)
+      if (b.variable.name == var.name) throw Error(option + " " + text + ": '" + var.name + "' is given twice");
+    // The optimizer may evaluate anywhere between the bounds: a mass is checked on a grid of
+    // them (exact for masses and inertias linear in the parameter, as they usually are).
+    require_physical(study.system, study.state.parameters, var, Eigen::VectorXd::LinSpaced(65, range.from, range.to),
+                     option);
+    bounds.push_back({var, range.from, range.to});
+  }
+  return bounds;
+}
+}  // namespace
+
+Optimization optimize(const DesignStudy& study, const OptimizeRequest& request) {
+  Optimization out{sensitivity::Objective(study.system, study.problem, request.objective, request.objective_option),
+                   optimize_bounds(study, request),
+                   {},
+                   {}};
+  out.options.maximize = request.maximize;
+  out.options.algorithm = request.algorithm;
+  out.result = sensitivity::optimize(study.system, study.problem, study.tangents, study.state, out.objective,
+                                     out.bounds, out.options);
+  return out;
 }
 
 std::vector<sensitivity::Variable> batch_variables(const CompiledModel& model, const std::vector<std::string>& names,

@@ -4,6 +4,7 @@
 #include "kanedyn/integrate/integrator.hpp"
 #include "kanedyn/kane/configuration.hpp"
 #include "kanedyn/model/description.hpp"
+#include "kanedyn/model/validate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -59,7 +60,11 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
   ws.state.parameters = initial.parameters;
   set_mode(eq, ws, active_mode(eq));
 
-  const double t0 = initial.t, t_end = initial.t + options.duration.value_or(spec.duration);
+  // The file's duration was checked by the reader; one given here (Python's) meets the same limits.
+  const double duration = options.duration.value_or(spec.duration);
+  if (const std::string problem = model::run_length_problem(spec, duration); !problem.empty())
+    throw Error(spec.where, "simulate: " + problem);
+  const double t0 = initial.t, t_end = initial.t + duration;
   integrate::RootFunctions roots;
   roots.count = num_roots(eq);
   roots.direction = root_directions(eq);

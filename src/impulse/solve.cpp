@@ -395,8 +395,12 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
   }
   res.impulses = ws.lambda;
   res.restitution.resize(k);
-  for (Index c = 0; c < k; ++c)
-    res.restitution[c] = ws.out[idx(p.impacts()[static_cast<std::size_t>(c)].law.restitution)];
+  res.n_N.resize(3, k);
+  for (Index c = 0; c < k; ++c) {
+    const ImpactPair& im = p.impacts()[static_cast<std::size_t>(c)];
+    res.restitution[c] = ws.out[idx(im.law.restitution)];
+    res.n_N.col(c) = ws.out.segment<3>(idx(im.normal));
+  }
   res.T = ws.T;
   res.E = ws.E0;
   for (Index r = 0; r < res.E.size(); ++r)

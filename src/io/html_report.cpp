@@ -207,7 +207,7 @@ json simulate_view(const CompiledModel& m, const dynamics::Result& r, const std:
 }
 
 json impulse_view(const CompiledModel& m, const kane::State& state, const impulse::Problem& problem,
-                  const impulse::Result& r, const impulse::ImpulseWorkspace& ws) {
+                  const impulse::Result& r) {
   const model::Description& d = m.description();
   const kane::System& sys = m.system();
   PoseSampler sampler(m);
@@ -225,10 +225,10 @@ json impulse_view(const CompiledModel& m, const kane::State& state, const impuls
   json impulses = json::array();
   for (std::size_t i = 0; i < problem.impacts().size(); ++i) {
     const auto& pair = problem.impacts()[i];
-    const Eigen::Vector3d n = ws.out.segment<3>(static_cast<Eigen::Index>(pair.normal));
+    const auto c = static_cast<Eigen::Index>(i);
     impulses.push_back({{"name", pair.name},
                         {"point", d.points[pair.point_a].name},
-                        {"P_N", vec3(r.impulses[static_cast<Eigen::Index>(i)] * n)}});  // A receives +lambda n
+                        {"P_N", vec3(r.impulses[c] * r.n_N.col(c))}});  // A receives +lambda n
   }
   json speeds = json::array();
   for (std::size_t i = 0; i < d.speed_names.size(); ++i)

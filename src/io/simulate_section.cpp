@@ -5,24 +5,9 @@
 #include "kanedyn/model/validate.hpp"
 #include "kanedyn/suggest.hpp"
 
-#include <iomanip>
 #include <sstream>
 
 namespace kanedyn::io::detail {
-namespace {
-
-// Resource limits (docs/reliability.md): every output sample is kept in memory, and a fixed step
-// below duration/kMaxSteps would never finish.
-constexpr double kMaxOutputSamples = 1e7;
-constexpr double kMaxSteps = 1e9;
-
-std::string format_count(double n) {
-  std::ostringstream os;
-  os << std::setprecision(3) << n;
-  return os.str();
-}
-
-}  // namespace
 
 void ModelReader::simulate(const YAML::Node& node) {
   if (!node.IsMap())
@@ -41,15 +26,13 @@ void ModelReader::simulate(const YAML::Node& node) {
       throw Error(at(node["output"]), "simulate output interval must be positive, got " + node["output"].Scalar());
   }
   if (const YAML::Node& in = node["integrator"]) integrator(in, s);
-  if (s.duration / s.output > kMaxOutputSamples)
-    throw Error(at(node["output"] ? node["output"] : node["duration"]),
-                "simulate: duration / output = " + format_count(s.duration / s.output) +
-                    " samples exceeds the limit of 10^7 kept in memory; raise 'output:' (the interval) or shorten "
-                    "'duration:'");
-  if (s.method == integrate::Method::rk4 && node["integrator"]["step"] && s.duration / s.step > kMaxSteps)
-    throw Error(at(node["integrator"]["step"]),
-                "integrator step: duration / step = " + format_count(s.duration / s.step) +
-                    " steps exceeds the limit of 10^9; raise 'step:' or use method bdf (adaptive)");
+  if (const std::string problem = model::run_length_problem(s, s.duration); !problem.empty()) {
+    const bool step = problem.rfind("integrator step", 0) == 0;
+    throw Error(at(step             ? node["integrator"]["step"]
+                   : node["output"] ? node["output"]
+                                    : node["duration"]),
+                "simulate: " + problem);
+  }
   if (const YAML::Node& list = node["contacts"]) {
     if (!list.IsSequence()) throw Error(at(list), "contacts must be a list of {name, point, gap, normal, restitution}");
     for (std::size_t i = 0; i < list.size(); ++i) s.contacts.push_back(contact(list[i], i));

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace kanedyn::model {
@@ -72,6 +73,27 @@ std::string mass_properties_problem(const Description& d, const std::vector<doub
     M << I[0], I[3], I[5], I[3], I[1], I[4], I[5], I[4], I[2];
     if (std::string s = inertia_problem(M); !s.empty()) return "inertia of body '" + b.name + "'" + s;
   }
+  return "";
+}
+
+namespace {
+std::string format_count(double n) {
+  std::ostringstream os;
+  os << std::setprecision(3) << n;
+  return os.str();
+}
+}  // namespace
+
+std::string run_length_problem(const SimulateSpec& spec, double duration) {
+  if (!(duration > 0) || !std::isfinite(duration))
+    return "duration must be positive and finite, got " + format_count(duration);
+  const double output = spec.output > 0 ? spec.output : duration / 1000;
+  if (duration / output > kMaxOutputSamples)
+    return "duration / output = " + format_count(duration / output) +
+           " samples exceeds the limit of 10^7 kept in memory; raise 'output:' (the interval) or shorten the duration";
+  if (spec.method == integrate::Method::rk4 && spec.step > 0 && duration / spec.step > kMaxSteps)
+    return "integrator step: duration / step = " + format_count(duration / spec.step) +
+           " steps exceeds the limit of 10^9; raise 'step:' or use method bdf (adaptive)";
   return "";
 }
 

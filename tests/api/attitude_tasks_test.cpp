@@ -4,12 +4,14 @@
 #include "kanedyn/api/attitude_tasks.hpp"
 #include "kanedyn/io/attitude_report.hpp"
 
+#include "kanedyn/error.hpp"
 #include "kanedyn/io/attitude_readers.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <string>
 
 namespace {
@@ -71,6 +73,44 @@ TEST(AttitudeMonteCarlo, ReportsTheScenariosConditionsAndTheOptionsRuns) {
     EXPECT_LE(r.stats.peak_torque_max, 0.4);
     EXPECT_GE(r.stats.peak_torque_max, 0.2);
     EXPECT_EQ(r.stats.runs, 3);
+  }
+}
+
+// The PI law's bound J_max = (a kp + ki)(a b kd / 2 - ki) / (2 a^3 ki) (docs/attitude.md) is
+// 51.975 kg m^2 for kp = 1, kd = 10, ki = 0.05, a = b = 1, above the sampled moments (up to 30);
+// with ki = 0.2 it is 1.2 * 4.8 / 0.4 = 14.4, below them and below the scenario's own lambda_max
+// (above its largest diagonal element, 20): both the Monte Carlo and the study warn, for that law only.
+TEST(AttitudeTasks, WarningsComeFromTheStageForEveryDoor) {
+  std::string text = kFlight;
+  text.replace(text.find("ki: 0.05"), 8, "ki: 0.2");
+  const attitude::Scenario sc = io::load_scenario_from_string(text, "flight.yaml");
+  const std::optional<double> bound = attitude::inertia_bound_formula(sc.controllers[1].law);
+  ASSERT_TRUE(bound.has_value());
+  EXPECT_NEAR(*bound, 14.4, 1e-12);
+
+  const attitude::MonteCarloSummary mc = attitude_monte_carlo(sc, {1, 1});
+  ASSERT_EQ(mc.warnings.size(), 1u);
+  EXPECT_EQ(mc.warnings[0].rfind("controller 'pi' (velocity-free-pi): the sampled principal moments reach 30", 0), 0u)
+      << mc.warnings[0];
+
+  const std::vector<attitude::Study> studies = attitude_studies(sc);
+  ASSERT_EQ(studies.size(), 2u);
+  EXPECT_TRUE(studies[0].warnings.empty());  // law 3 has no bound
+  ASSERT_EQ(studies[1].warnings.size(), 1u);
+  EXPECT_NE(studies[1].warnings[0].find("is not below its inertia bound J_max = 14.4 kg m^2"), std::string::npos)
+      << studies[1].warnings[0];
+}
+
+TEST(AttitudeTasks, RunCountsOutsideTheLimitAreRefused) {
+  const attitude::Scenario sc = io::load_scenario_from_string(kFlight, "flight.yaml");
+  for (long runs : {0L, -3L, kMaxMonteCarloRuns + 1}) {
+    try {
+      attitude_monte_carlo(sc, {runs, 1});
+      FAIL() << runs << " runs were accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.message(), "Monte Carlo runs: " + std::to_string(runs) +
+                                 " given, expected 1 to 100000 per controller (the limit of docs/reliability.md)");
+    }
   }
 }
 

@@ -50,9 +50,8 @@ TEST(HtmlReport, PendulumFramesAreTheClosedFormPositionsOfTheRun) {
 TEST(HtmlReport, FourbarImpulseVelocitiesCarryTheSolvedKineticEnergy) {
   const CompiledModel m = load(kExamples + "fourbar.yaml");
   const kane::State state = file_state(m);
-  impulse::ImpulseWorkspace ws(m.system(), m.impulse());
-  const impulse::Result r = impulse::solve(m.system(), ws, state, m.impulse());
-  const json doc = io::impulse_view(m, state, m.impulse(), r, ws);
+  const impulse::Result r = solve_impulse(m, state);
+  const json doc = io::impulse_view(m, state, m.impulse(), r);
   ASSERT_EQ(doc["frames"]["t"].size(), 1u);
   // Independent of the mass matrix the solver used: T = sum over the particles of m |v|^2 / 2,
   // every mass 1 in this model.

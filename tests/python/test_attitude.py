@@ -132,3 +132,50 @@ def test_scenario_errors_are_located():
     with pytest.raises(kanedyn.ModelError) as info:
         kanedyn.attitude.run(bad)
     assert "no-such-law" in info.value.message
+
+
+# Beyond the PI law's inertia bound (J_max = 51.975 kg m^2 for these gains, docs/attitude.md):
+# lambda_max(J) = 60. Law 3 (PD) has no bound.
+HEAVY = {
+    "kanedyn": 1,
+    "attitude": {
+        "inertia": [60, 55, 50], "initial": {"axis": [1, 0, 0], "angle": 0.1}, "duration": 2, "step": 0.05,
+        "controllers": [
+            {"name": "pi", "type": "velocity-free-pi", "kp": 1, "kd": 10, "ki": 0.05, "a": 1, "b": 1},
+            {"name": "pd", "type": "velocity-free-pd", "kp": 1, "kd": 10, "a": 1, "b": 1},
+        ],
+    },
+}
+
+
+def cli_warnings(path, *args):
+    done = subprocess.run([CLI, "attitude", str(path), *map(str, args), "--json"], capture_output=True, text=True,
+                          timeout=300)
+    assert done.returncode == 0, done.stderr[-3000:]
+    return [line.removeprefix("kanedyn: warning: ") for line in done.stderr.splitlines()
+            if line.startswith("kanedyn: warning: ")]
+
+
+def test_warnings_are_the_clis(tmp_path):
+    # One check (attitude::study_warnings) behind both doors: the same text, once per controller.
+    path = tmp_path / "heavy.yaml"
+    path.write_text(json.dumps(HEAVY))
+    with pytest.warns(kanedyn.KanedynWarning) as caught:
+        kanedyn.attitude.run(HEAVY)
+    python = [str(w.message) for w in caught]
+    assert python == cli_warnings(path)
+    assert len(python) == 1 and python[0].startswith("controller 'pi' (velocity-free-pi)")
+    assert "J_max = 51.975" in python[0]
+
+
+def test_monte_carlo_run_count_refused_as_by_the_cli(tmp_path):
+    path = tmp_path / "heavy.yaml"
+    path.write_text(json.dumps(HEAVY))
+    for runs in (0, 100001):
+        with pytest.raises(kanedyn.KanedynError) as info:
+            kanedyn.attitude.monte_carlo(HEAVY, runs=runs)
+        done = subprocess.run([CLI, "attitude", str(path), "--monte-carlo", str(runs)], capture_output=True,
+                              text=True, timeout=60)
+        assert done.returncode == 1
+        assert f"Monte Carlo runs: {runs} given, expected 1 to 100000" in info.value.message
+        assert info.value.message in done.stderr

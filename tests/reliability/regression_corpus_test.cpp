@@ -129,7 +129,13 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"impulse {D}imp_normal_zero.yaml", "imp_normal_zero" + kAt + "impact 'R': the normal is zero"},
         Case{"impulse {E}fourbar.yaml --set m1=1e-320", "--set m1: 1e-320 is below the smallest normal double"},
         Case{"attitude {E}attitude/pd_vs_pi.yaml --monte-carlo 1000000000",
-             "--monte-carlo 1000000000: expected 1 to 100000"},
+             "Monte Carlo runs: 1000000000 given, expected 1 to 100000"},
+        Case{"attitude {E}attitude/pd_vs_pi.yaml --monte-carlo 0", "Monte Carlo runs: 0 given, expected 1 to 100000"},
+        // A mistyped command: the word and the nearest command, not "A subcommand is required".
+        Case{"impulses {E}fourbar.yaml", "unknown command 'impulses'; did you mean 'impulse'\\?"},
+        // CLI11's own errors end in status 1 too (they used to exit 105, 106, ...).
+        Case{"impulse {E}fourbar.yaml --method nonesuch", "--method: nonesuch not in"},
+        Case{"sweep {E}fourbar.yaml --vary q1=0:1:10 --threads 0", "--threads: Value 0 not in range"},
         Case{"equations {D}fuzz_internal_underflow.yaml", "fuzz_internal_underflow" + kAt + "smallest normal double"},
         Case{"impulse {D}imp_normal_tiny.yaml", "imp_normal_tiny" + kAt + "smallest normal double"},
         // Silently ignored input.

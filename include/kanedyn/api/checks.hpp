@@ -4,9 +4,11 @@
 // stage that computes it (impulse::solve, sensitivity::jacobians).
 #pragma once
 
+#include "kanedyn/api/compiled_model.hpp"
 #include "kanedyn/kane/system.hpp"
 #include "kanedyn/sensitivity/jacobians.hpp"
 
+#include <optional>
 #include <string>
 
 namespace kanedyn {
@@ -16,5 +18,9 @@ namespace kanedyn {
 // Nothing for other kinds of variable.
 void require_physical(const kane::System& system, const Eigen::VectorXd& parameters,
                       const sensitivity::Variable& variable, const Eigen::VectorXd& values, const std::string& option);
+
+// When the model has speeds but its `state:` gives none (all start at 0): the warning that says so,
+// located at the section, with what to write instead.
+std::optional<std::string> missing_speeds_warning(const CompiledModel& model);
 
 }  // namespace kanedyn

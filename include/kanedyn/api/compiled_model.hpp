@@ -14,6 +14,8 @@
 
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace kanedyn {
 
@@ -47,6 +49,9 @@ class CompiledModel {
 
   const SymbolicModel& symbolic() const { return *symbolic_; }
 
+  // The file has a `state:` section (kanedyn::file_state prepares it).
+  bool has_state() const;
+
  private:
   friend CompiledModel compile_model(model::Description description, const CompileOptions& options);
   friend CompiledModel with_linearization(const CompiledModel& model);
@@ -57,6 +62,17 @@ class CompiledModel {
   std::shared_ptr<const linearize::Linearization> linearization_;
   std::shared_ptr<const SymbolicModel> symbolic_;
 };
+
+// The names a front end shows beside numbers, each list in the model's order: speeds split as
+// the constraint partition splits them, the coordinates the state's `solve:` finds.
+struct ModelNames {
+  std::string model, file;
+  std::vector<std::string> coordinates, speeds, parameters, impacts;
+  std::vector<std::string> independent_speeds, dependent_speeds, solved_coordinates;
+  std::vector<std::string> points, bodies;
+  bool operator==(const ModelNames&) const = default;
+};
+ModelNames model_names(const CompiledModel& model);
 
 // Derives and compiles a description (the loader's output). Throws kanedyn::Error with the
 // file's locations for a model that cannot be compiled.

@@ -10,6 +10,7 @@
 #include "kanedyn/impulse/solve.hpp"
 #include "kanedyn/linearize/linearize.hpp"
 #include "kanedyn/sensitivity/jacobians.hpp"
+#include "kanedyn/sensitivity/optimize.hpp"
 #include "kanedyn/sensitivity/sweep.hpp"
 
 #include <optional>
@@ -44,9 +45,15 @@ struct Kinematics {
 };
 Kinematics kinematics_at(const CompiledModel& model, kane::KinematicsWorkspace& ws, const kane::State& state);
 
-// The model's impulse problem solved at `state` (by `method` when given, else the file's).
+// The model's impulse problem by `method` when given, else the file's (a copy: the problem the
+// model holds is by its file's method).
+impulse::Problem impulse_problem(const CompiledModel& model, std::optional<impulse::Method> method = std::nullopt);
+
+// The model's impulse problem solved at `state` (by `method` when given, else the file's), or
+// `problem` (one of impulse_problem's) solved there.
 impulse::Result solve_impulse(const CompiledModel& model, const kane::State& state,
                               std::optional<impulse::Method> method = std::nullopt);
+impulse::Result solve_impulse(const CompiledModel& model, const kane::State& state, const impulse::Problem& problem);
 
 // The model's `simulate:` run from `start` (a state made ready by kane::complete_state; the file's
 // state when null), with `simulate.active` in force.
@@ -78,6 +85,25 @@ struct DesignStudy {
 // messages), from the file's state.
 sensitivity::SweepResult sweep(const CompiledModel& model, const std::string& range, const std::string& option,
                                std::size_t threads, bool derivatives);
+
+// A design study's optimum: `objective` (an expression in exit speeds, impulses and energies)
+// minimized or maximized over the bounds "NAME=FROM:TO" of `over` (independent coordinates,
+// parameters, independent speeds before; each named once, each checked physical over its range)
+// by NLopt's `algorithm` (slsqp or mma). The option names appear in messages.
+struct OptimizeRequest {
+  std::string objective;
+  bool maximize = false;
+  std::vector<std::string> over;
+  std::string algorithm = "slsqp";
+  std::string objective_option = "--minimize", over_option = "--over";
+};
+struct Optimization {
+  sensitivity::Objective objective;
+  std::vector<sensitivity::Bound> bounds;
+  sensitivity::OptimizeOptions options;
+  sensitivity::OptimizeResult result;  // with the warnings of the solve at the optimum
+};
+Optimization optimize(const DesignStudy& study, const OptimizeRequest& request);
 
 // The impulse problem at each row of `values` (a column per name of `names`: independent
 // coordinates, parameters, independent speeds before) from `state`: the loop of every sweep and

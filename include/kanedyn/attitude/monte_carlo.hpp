@@ -75,6 +75,7 @@ struct MonteCarloSummary {
   MonteCarloSpec spec;
   std::vector<MonteCarloReport> reports;
   MonteCarloConditions conditions;
+  std::vector<std::string> warnings = {};  // monte_carlo_warnings of each controller, in order
 };
 
 }  // namespace kanedyn::attitude

@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace kanedyn::attitude {
 
@@ -27,6 +28,8 @@ struct Study {
   std::optional<SampledLinearization> sampled = std::nullopt;
   std::optional<InertiaInterval> sampled_inertia_interval = std::nullopt;
   std::optional<double> noise_rms_deg = std::nullopt;
+  // What the analysis says against the run (study_warnings): each names the controller.
+  std::vector<std::string> warnings = {};
 };
 
 // V may rise by at most this fraction of V(0) between samples and still count as nonincreasing
@@ -36,6 +39,15 @@ constexpr double kLyapunovRelativeTolerance = 1e-8;
 // True when the law has an inertia bound and λ_max(J) ≥ J_max.
 bool outside_inertia_bound(const RigidBody& body, const Controller& law);
 
+// The scenario's own plant against the law's limits: λ_max(J) at or beyond the inertia bound (the
+// linearized loop is unstable); a constant disturbance that law 5's bounded integrator cannot cancel.
+std::vector<std::string> study_warnings(const Scenario& scenario, const ControllerSpec& spec);
+
+// The same limits against the Monte Carlo ranges: sampled principal moments reaching the bound, and
+// the largest sampled disturbance (|d| up to √3 max_disturbance) beyond the integrator's reach.
+std::vector<std::string> monte_carlo_warnings(const Scenario& scenario, const ControllerSpec& spec);
+
+// The run, its metrics and analysis, with study_warnings.
 Study run_study(const Scenario& scenario, const ControllerSpec& spec);
 
 }  // namespace kanedyn::attitude

@@ -170,22 +170,13 @@ void load_inputs(const double* q, double t, const double* parameters, std::array
   for (int i = 0; i < M::num_parameters; ++i) in[M::nq + 1 + i] = parameters[i];
 }
 
-// impulse::solve, nonminimal: u(t2) = T^-1 (E0 + H lambda) with the impact magnitudes lambda from
-// the restitution rows. q, u: the entry state (u consistent with the constraints); parameters:
-// M::num_parameters values in the model's order. Writes u_after (nu) and impulses (one per impact).
-template <class M>
-KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, double t, const double* parameters,
-                                             double* u_after, double* impulses) {
-  constexpr int nu = M::nu, m0 = M::num_constraints, m = M::num_dependent, k = M::num_impacts;
-  constexpr int p = nu - m;
-  (void)impulses;  // unused when the model has no impact
-  std::array<double, M::num_inputs> in{};
-  load_inputs<M>(q, t, parameters, in);
-  // Not zeroed: the tapes write every output.
-  std::array<double, M::num_kinematic> kin;
-  M::kinematics(in.data(), kin.data());
-  std::array<double, M::num_problem_outputs> out;
-  M::problem(in.data(), out.data());
+// The steps of solve_impulse, each over the tapes' outputs `kin` (kinematics) and `out` (the
+// problem), in the library's order (impulse::solve); solve_impulse flattens them into one body.
+namespace steps {
+
+// The checks impulse::solve makes before solving (impulse/solve.cpp, check_inputs).
+template <class M, class Kin, class Out>
+Status check_inputs(const Kin& kin, const Out& out) {
   for (const Activated& a : M::activated)
     if (a.f >= 0 && !(std::abs(out[a.f]) <= kActivatedResidual)) return Status::activated_constraint_violated;
   for (const Impact& im : M::impacts)
@@ -194,9 +185,13 @@ KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, d
     if (!(kin[pa.mass] > 0)) return Status::unphysical_mass;
   for (const Body& b : M::bodies)
     if (!(kin[b.mass] > 0)) return Status::unphysical_mass;
+  return Status::ok;
+}
 
-  // Q, lower triangle by points over each field's speed support, then mirrored.
-  std::array<double, nu * nu> Q{};
+// Q (nu x nu, column-major): the lower triangle by points over each field's speed support, then mirrored.
+template <class M, class Kin>
+void mass_matrix(const Kin& kin, std::array<double, M::nu * M::nu>& Q) {
+  constexpr int nu = M::nu;
   auto add_point = [&](auto point_index, double mass) {
     constexpr Point pl = M::points[decltype(point_index)::value];
     for (int c = pl.first_speed; c < pl.last_speed; ++c)
@@ -226,22 +221,26 @@ KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, d
   });
   for (int c = 1; c < nu; ++c)
     for (int r = 0; r < c; ++r) Q[c * nu + r] = Q[r * nu + c];
+}
 
-  // C u + c = 0 after the instant: the system's rows, then the activated ones; u_D = A u_I + B.
-  std::array<double, m * nu> C{};
-  std::array<double, m> cc{};
-  for (int i = 0; i < m0; ++i) {
-    for (int r = 0; r < nu; ++r) C[r * m + i] = kin[M::C_offset + r * m0 + i];
-    cc[i] = kin[M::c_offset + i];
-  }
-  for (int i = m0; i < m; ++i) {
-    const Activated& a = M::activated[i - m0];
-    for (int r = 0; r < nu; ++r) C[r * m + i] = out[a.C + r * a.stride];
-    cc[i] = out[a.c];
-  }
-  std::array<double, m * p> A{};  // m x p, column-major
-  std::array<double, m> B{};
+// C u + c = 0 after the instant (the system's rows, then the activated ones) partitioned as
+// u_D = A u_I + B (A: m x p, column-major).
+template <class M, class Kin, class Out>
+Status partition(const Kin& kin, const Out& out, std::array<double, M::num_dependent*(M::nu - M::num_dependent)>& A,
+                 std::array<double, M::num_dependent>& B) {
+  constexpr int nu = M::nu, m0 = M::num_constraints, m = M::num_dependent, p = nu - m;
   if constexpr (m > 0) {
+    std::array<double, m * nu> C{};
+    std::array<double, m> cc{};
+    for (int i = 0; i < m0; ++i) {
+      for (int r = 0; r < nu; ++r) C[r * m + i] = kin[M::C_offset + r * m0 + i];
+      cc[i] = kin[M::c_offset + i];
+    }
+    for (int i = m0; i < m; ++i) {
+      const Activated& a = M::activated[i - m0];
+      for (int r = 0; r < nu; ++r) C[r * m + i] = out[a.C + r * a.stride];
+      cc[i] = out[a.c];
+    }
     std::array<double, m * m> C_D{};
     for (int j = 0; j < m; ++j)
       for (int i = 0; i < m; ++i) C_D[j * m + i] = C[M::dependent[j] * m + i];
@@ -257,9 +256,13 @@ KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, d
     for (int i = 0; i < m; ++i) rhs[i] = -cc[i];
     lu.solve(rhs, B.data());
   }
+  return Status::ok;
+}
 
-  // Generalized impulses: of the applied impulses, and per unit impact magnitude (G, nu x k).
-  std::array<double, nu> I_applied{};
+// The generalized impulse of the applied impulses (nu).
+template <class M, class Kin, class Out>
+void applied_impulses(const Kin& kin, const Out& out, std::array<double, M::nu>& I_applied) {
+  constexpr int nu = M::nu;
   for_each_index<M::applied.size()>([&](auto i) {
     constexpr Applied a = M::applied[decltype(i)::value];
     const double* P = &out[a.value];
@@ -280,9 +283,15 @@ KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, d
       }
     }
   });
-  std::array<double, nu * k> G{};  // column-major; row c of Rr is column c of G
-  std::array<double, k> r0{};
-  for_each_index<k>([&](auto ci) {
+}
+
+// Per unit impact magnitude: the generalized impulse G (nu x k, column-major; row c of the
+// restitution rows Rr is column c of G) and the separation speed's explicit-time part r0.
+template <class M, class Kin, class Out>
+void impact_columns(const Kin& kin, const Out& out, std::array<double, M::nu * M::num_impacts>& G,
+                    std::array<double, M::num_impacts>& r0) {
+  constexpr int nu = M::nu;
+  for_each_index<M::num_impacts>([&](auto ci) {
     constexpr int c = decltype(ci)::value;
     constexpr Impact im = M::impacts[c];
     const double* n = &out[im.normal];
@@ -297,13 +306,21 @@ KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, d
     };
     r0[c] = add(std::integral_constant<int, im.point_a>{}, 1.0) + add(std::integral_constant<int, im.point_b>{}, -1.0);
   });
+}
 
-  // T u(t2) = E0 + H lambda, T = [A1; A2 Q], solved through its structure. The A1 rows say u = N u_I
-  // + b (N = [A; 1] and b = [B; 0] in speed order); with A2 = N^T the A2 Q rows become the p x p
-  // system N^T Q N u_I = N^T (Q (u - b) + I_applied + G lambda). N^T Q N is symmetric, and
-  // positive definite exactly when T is nonsingular, so a Cholesky factorization without pivoting
-  // (constant indices: straight-line code) replaces T's pivoting LU. The same u(t2) as the
-  // library's LU of T (tests/codegen).
+// T u(t2) = E0 + H lambda, T = [A1; A2 Q], solved through its structure. The A1 rows say u = N u_I
+// + b (N = [A; 1] and b = [B; 0] in speed order); with A2 = N^T the A2 Q rows become the p x p
+// system N^T Q N u_I = N^T (Q (u - b) + I_applied + G lambda). N^T Q N is symmetric, and
+// positive definite exactly when T is nonsingular, so a Cholesky factorization without pivoting
+// (constant indices: straight-line code) replaces T's pivoting LU. The same u(t2) as the
+// library's LU of T (tests/codegen). Writes x = u(t2) at lambda = 0 and TinvH = T^-1 H.
+template <class M>
+Status solve_T(const double* u, const std::array<double, M::nu * M::nu>& Q,
+               const std::array<double, M::num_dependent*(M::nu - M::num_dependent)>& A,
+               const std::array<double, M::num_dependent>& B, const std::array<double, M::nu>& I_applied,
+               const std::array<double, M::nu * M::num_impacts>& G, std::array<double, M::nu>& x,
+               std::array<double, M::nu * M::num_impacts>& TinvH) {
+  constexpr int nu = M::nu, m = M::num_dependent, k = M::num_impacts, p = nu - m;
   std::array<double, nu * p> N{};  // column-major
   std::array<double, nu> b{};
   for (int j = 0; j < p; ++j) {
@@ -311,8 +328,7 @@ KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, d
     for (int i = 0; i < m; ++i) N[j * nu + M::dependent[i]] = A[j * m + i];
   }
   for (int i = 0; i < m; ++i) b[M::dependent[i]] = B[i];
-  std::array<double, nu> x = b;  // u(t2), lambda = 0 for now
-  std::array<double, nu * k> TinvH{};
+  x = b;
   if constexpr (p > 0) {
     std::array<double, nu> w{};  // Q (u - b) + I_applied
     for (int r = 0; r < nu; ++r) {
@@ -354,15 +370,24 @@ KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, d
     lift(w.data(), x.data(), b.data());
     for (int c = 0; c < k; ++c) lift(&G[c * nu], &TinvH[c * nu], nullptr);
   }
+  return Status::ok;
+}
 
+// The impact magnitudes from the restitution rows (the separation speed after is -e times the one
+// before, Newton's law: impulse::closing_speed), then x += T^-1 H lambda.
+template <class M, class Out>
+Status impact_magnitudes(const double* u, const Out& out, const std::array<double, M::nu * M::num_impacts>& G,
+                         const std::array<double, M::num_impacts>& r0,
+                         const std::array<double, M::nu * M::num_impacts>& TinvH, std::array<double, M::nu>& x,
+                         double* impulses) {
+  constexpr int nu = M::nu, k = M::num_impacts;
   if constexpr (k > 0) {
-    // Restitution rows: the separation speed after is -e times the one before.
     std::array<double, k * k> S{};
     std::array<double, k> rhs{};
     for (int c = 0; c < k; ++c) {
       double before = r0[c];
       for (int r = 0; r < nu; ++r) before += G[c * nu + r] * u[r];
-      double v = -out[M::impacts[c].restitution] * before - r0[c];  // Newton's law (impulse::closing_speed)
+      double v = -out[M::impacts[c].restitution] * before - r0[c];
       for (int r = 0; r < nu; ++r) v -= G[c * nu + r] * x[r];
       rhs[c] = v;
       for (int j = 0; j < k; ++j) {
@@ -378,6 +403,43 @@ KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, d
     for (int r = 0; r < nu; ++r)
       for (int j = 0; j < k; ++j) x[r] += TinvH[j * nu + r] * impulses[j];
   }
+  return Status::ok;
+}
+
+}  // namespace steps
+
+// impulse::solve, nonminimal: u(t2) = T^-1 (E0 + H lambda) with the impact magnitudes lambda from
+// the restitution rows. q, u: the entry state (u consistent with the constraints); parameters:
+// M::num_parameters values in the model's order. Writes u_after (nu) and impulses (one per impact).
+template <class M>
+KANEDYN_CODEGEN_FLATTEN Status solve_impulse(const double* q, const double* u, double t, const double* parameters,
+                                             double* u_after, double* impulses) {
+  constexpr int nu = M::nu, m = M::num_dependent, k = M::num_impacts;
+  (void)impulses;  // unused when the model has no impact
+  std::array<double, M::num_inputs> in{};
+  load_inputs<M>(q, t, parameters, in);
+  // Not zeroed: the tapes write every output.
+  std::array<double, M::num_kinematic> kin;
+  M::kinematics(in.data(), kin.data());
+  std::array<double, M::num_problem_outputs> out;
+  M::problem(in.data(), out.data());
+  if (const Status s = steps::check_inputs<M>(kin, out); s != Status::ok) return s;
+
+  std::array<double, nu * nu> Q{};
+  steps::mass_matrix<M>(kin, Q);
+  std::array<double, m*(nu - m)> A{};
+  std::array<double, m> B{};
+  if (const Status s = steps::partition<M>(kin, out, A, B); s != Status::ok) return s;
+  std::array<double, nu> I_applied{};
+  steps::applied_impulses<M>(kin, out, I_applied);
+  std::array<double, nu * k> G{};
+  std::array<double, k> r0{};
+  steps::impact_columns<M>(kin, out, G, r0);
+  std::array<double, nu> x{};  // u(t2)
+  std::array<double, nu * k> TinvH{};
+  if (const Status s = steps::solve_T<M>(u, Q, A, B, I_applied, G, x, TinvH); s != Status::ok) return s;
+  if (const Status s = steps::impact_magnitudes<M>(u, out, G, r0, TinvH, x, impulses); s != Status::ok) return s;
+
   bool finite = true;
   for (int r = 0; r < nu; ++r) finite = finite && std::isfinite(x[r]), u_after[r] = x[r];
   for (int c = 0; c < k; ++c) finite = finite && std::isfinite(impulses[c]);

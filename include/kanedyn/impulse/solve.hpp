@@ -28,6 +28,7 @@ struct Result {
   Eigen::VectorXd u_before, u_after;    // nu
   Eigen::VectorXd impulses;             // per impact, lambda >= 0 compressive
   Eigen::VectorXd restitution;          // per impact, the law's e at the state's parameters
+  Eigen::MatrixXd n_N;                  // 3 x impacts: each impact's normal at the state, N components
   Eigen::VectorXd constraint_impulses;  // per activated constraint (multiplier of C u + c = 0)
   double kinetic_energy_before = 0, kinetic_energy_after = 0;
   // Nonminimal: T (nu x nu) and E (nu) of Eq. (29)-(32), E including the solved impact impulses,

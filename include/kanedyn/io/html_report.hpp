@@ -23,10 +23,9 @@ nlohmann::json simulate_view(const CompiledModel& model, const dynamics::Result&
                              const std::vector<std::string>& signals);
 
 // Kind `impulse`: the configuration at `state`, every point's velocity before and after, the
-// impact impulses, speeds and energy. `ws` is the workspace `result` was solved in (it holds the
-// problem's normals at `state`).
+// impact impulses (each along the normal the solve evaluated, Result::n_N), speeds and energy.
 nlohmann::json impulse_view(const CompiledModel& model, const kane::State& state, const impulse::Problem& problem,
-                            const impulse::Result& result, const impulse::ImpulseWorkspace& ws);
+                            const impulse::Result& result);
 
 // Kind `attitude`: one run per controller (the same output times), the target frame (N itself in
 // kanedyn's scenarios), settling times as events, and, when given, the Monte Carlo cases.

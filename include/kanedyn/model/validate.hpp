@@ -12,6 +12,18 @@
 namespace kanedyn::model {
 
 struct Description;
+struct SimulateSpec;
+
+// Resource limits of a run (docs/reliability.md): every output sample is kept in memory, and a
+// fixed step below duration / kMaxSteps would never finish.
+constexpr double kMaxOutputSamples = 1e7;
+constexpr double kMaxSteps = 1e9;
+
+// A run of `duration` with the section's output interval and integrator: "" or the rule it breaks
+// (a duration that is not positive and finite, more samples than kMaxOutputSamples, more fixed
+// steps than kMaxSteps), e.g. "duration / output = 1e+12 samples exceeds the limit of 10^7 ...".
+// Checked by the reader at the file's duration and by dynamics::simulate at the one it runs.
+std::string run_length_problem(const SimulateSpec& spec, double duration);
 
 // A central inertia matrix: symmetric (to 1e-9 of its largest entry), positive definite, and its
 // principal moments obey the triangle inequality I3 <= I1 + I2 (equality for a lamina).
