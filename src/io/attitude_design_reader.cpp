@@ -37,7 +37,7 @@ class DesignReader {
                    "the design section", file_);
     DesignSpec s;
     s.file = file_;
-    if (root["name"]) s.name = root["name"].as<std::string>();
+    if (root["name"]) s.name = read_free_text(root["name"], "the design's name", file_);
     if (n["principal_moments"] && n["largest_moment"])
       throw Error(at(n["largest_moment"]), "give either principal_moments [lo, hi] or largest_moment, not both");
     if (const YAML::Node& p = n["principal_moments"]) {

@@ -1,4 +1,5 @@
 #include "kanedyn/io/attitude_report.hpp"
+#include "kanedyn/io/escape.hpp"
 #include "kanedyn/model/description.hpp"
 
 #include "kanedyn/io/plot.hpp"
@@ -186,7 +187,7 @@ void write_csv(const std::string& path, const std::vector<Study>& studies) {
     const auto* vfpd = std::get_if<VelocityFreePd>(&st.law);
     for (std::size_t k = 0; k < st.run.samples.size(); ++k) {
       const Sample& s = st.run.samples[k];
-      out << st.name << "," << s.t;
+      out << csv_field(st.name) << "," << s.t;
       for (int i = 0; i < 13; ++i) out << "," << s.s[i];
       out << "," << s.u_B[0] << "," << s.u_B[1] << "," << s.u_B[2] << "," << principal_angle(quaternion_of(s.s)) * kDeg
           << ",";

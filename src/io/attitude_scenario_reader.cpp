@@ -55,7 +55,7 @@ class ScenarioReader {
                "the attitude section", file_);
     Scenario s;
     s.file = file_;
-    if (root["name"]) s.name = root["name"].as<std::string>();
+    if (root["name"]) s.name = read_free_text(root["name"], "the scenario's name", file_);
     s.plant.body = inertia(required(a, "inertia", "the attitude section"));
     if (const YAML::Node& n = a["initial"]) initial(n, s);
     if (const YAML::Node& n = a["disturbance"]) s.plant.disturbance = disturbance(n);
@@ -334,7 +334,7 @@ class ScenarioReader {
                       " (expected one of: full-state-pd, full-state-pid, velocity-free-pd, velocity-free-pi, "
                       "velocity-free-pi-bounded)");
     ControllerSpec spec;
-    spec.name = n["name"] ? n["name"].as<std::string>() : type;
+    spec.name = n["name"] ? read_name(n["name"], NameRule::label, "controller", file_) : type;
     const std::string what = "controller '" + spec.name + "' (" + type + ")";
     std::vector<std::string> allowed{"name", "type"};
     for (const auto& g : gains.at(type)) allowed.push_back(g);

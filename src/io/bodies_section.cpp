@@ -12,7 +12,7 @@ void ModelReader::bodies(const YAML::Node& node) {
   if (!node.IsMap()) throw Error(at(node), "bodies must be a mapping name: {frame, mass_center, mass, inertia}");
   for (const auto& kv : node) {
     model::Body b;
-    b.name = kv.first.as<std::string>();
+    b.name = read_name(kv.first, NameRule::identifier, "body", file_);
     b.where = at(kv.first);
     const std::string what = "body '" + b.name + "'";
     const YAML::Node v = kv.second;

@@ -55,7 +55,7 @@ std::vector<model::Constraint> ModelReader::constraint_list(const YAML::Node& no
         throw Error(at(item), kind + " constraint needs 'expr:' or '" + statement_key + ":'");
       if (item["expr"] && item[statement_key])
         throw Error(at(item), kind + " constraint: give either 'expr:' or '" + statement_key + ":', not both");
-      if (item["name"]) c.name = item["name"].as<std::string>();
+      if (item["name"]) c.name = read_name(item["name"], NameRule::label, "constraint", file_);
       if (item[statement_key]) {
         statement_constraints(item[statement_key], c.name, item["name"].IsDefined(), kind, first_number, out);
         continue;

@@ -2,6 +2,7 @@
 
 #include "kanedyn/api/symbolic_model.hpp"
 #include "kanedyn/dynamics/generalized_forces.hpp"
+#include "kanedyn/io/escape.hpp"
 #include "kanedyn/model/description.hpp"
 
 #include <sstream>
@@ -50,7 +51,9 @@ struct Blocks {
 };
 
 void print_header(const Blocks& out, const kane::System& s) {
-  out.os << out.comment() << s.description().name << "\n"
+  // printable(): a line break in the free-text name would start a LaTeX line (\write18 runs a
+  // command under -shell-escape) and control bytes would reach the terminal.
+  out.os << out.comment() << printable(s.description().name) << "\n"
          << out.comment() << s.nq() << " coordinates, " << s.nu() << " speeds, " << s.num_constraints()
          << " constraints (" << s.num_holonomic() << " holonomic), " << s.nu() - s.num_constraints()
          << " degrees of freedom\n\n";
@@ -151,7 +154,7 @@ void print_constraint_rows(const Blocks& out, const kane::System& s, const kane:
   for (std::size_t i = 0; i < s.num_constraints(); ++i) {
     ex row = der.c[i];
     for (std::size_t r = 0; r < s.nu(); ++r) row += der.C[i][r] * d.speeds[r];
-    out.os << "  " << (out.tex ? "\\text{" + der.constraint_names[i] + "}" : der.constraint_names[i]) << ":  "
+    out.os << "  " << (out.tex ? "\\text{" + latex_text(der.constraint_names[i]) + "}" : der.constraint_names[i]) << ":  "
            << render(der.graph.inline_all(row), out.style) << (out.tex ? " &= 0" : " = 0") << out.end;
   }
   out.finish();

@@ -12,7 +12,7 @@ void ModelReader::frames(const YAML::Node& node) {
   std::vector<YAML::Node> nodes;
   for (const auto& kv : node) {
     model::Frame f;
-    f.name = kv.first.as<std::string>();
+    f.name = read_name(kv.first, NameRule::identifier, "frame", file_);
     f.where = at(kv.first);
     if (kv.second.IsScalar()) {
       if (kv.second.Scalar() != "inertial")

@@ -3,6 +3,7 @@
 #include "kanedyn/attitude/closed_loop.hpp"
 #include "kanedyn/attitude/controllers.hpp"
 #include "kanedyn/attitude/quaternion.hpp"
+#include "kanedyn/io/escape.hpp"
 #include "kanedyn/io/view_poses.hpp"
 #include "kanedyn/model/description.hpp"
 #include "view_template.hpp"
@@ -308,20 +309,8 @@ json attitude_view(const attitude::Scenario& sc, const std::vector<attitude::Stu
 }
 
 std::string view_page(const json& document) {
-  const std::string text = document.dump();
-  std::string safe;
-  safe.reserve(text.size());
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text.compare(i, 2, "</") == 0) {
-      safe += "<\\/";
-      ++i;
-    } else if (text.compare(i, 4, "<!--") == 0) {
-      safe += "\\u003C!--";
-      i += 3;
-    } else {
-      safe += text[i];
-    }
-  }
+  // No `<` at all in the embedded JSON: a name holding `</script>` or `<!--` cannot leave the script.
+  const std::string safe = json_for_script(document.dump(-1, ' ', false, json::error_handler_t::replace));
   static constexpr std::string_view kPlaceholder = "/*KANEDYN_DATA*/null";
   std::string html(view_template());
   const std::size_t at = html.find(kPlaceholder);

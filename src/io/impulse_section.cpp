@@ -23,7 +23,7 @@ void ModelReader::impulse(const YAML::Node& node) {
       im.name = "impact" + std::to_string(i + 1);
       if (!v.IsMap()) throw Error(at(v), "impact must be {name, points: [A, B], normal: [..], restitution: e}");
       check_keys(v, {"name", "points", "normal", "frame", "restitution"}, "impact", file_);
-      if (v["name"]) im.name = v["name"].as<std::string>();
+      if (v["name"]) im.name = read_name(v["name"], NameRule::label, "impact", file_);
       const std::string what = "impact '" + im.name + "'";
       const YAML::Node pts = v["points"];
       if (!pts || !pts.IsSequence() || pts.size() != 2)

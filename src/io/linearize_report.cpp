@@ -1,4 +1,5 @@
 #include "kanedyn/io/linearize_report.hpp"
+#include "kanedyn/io/escape.hpp"
 
 #include "kanedyn/io/plot.hpp"
 
@@ -102,7 +103,8 @@ void write_linearization_csv(std::ostream& os, const linearize::LinearModel& lm)
                  const std::vector<std::string>& cols) {
     for (Index i = 0; i < m.rows(); ++i)
       for (Index j = 0; j < m.cols(); ++j)
-        os << name << "," << rows[static_cast<std::size_t>(i)] << "," << cols[static_cast<std::size_t>(j)] << ","
+        os << name << "," << csv_field(rows[static_cast<std::size_t>(i)]) << ","
+           << csv_field(cols[static_cast<std::size_t>(j)]) << ","
            << m(i, j) << "\n";
   };
   put("A", lm.A, lm.states, lm.states);
@@ -149,7 +151,7 @@ nlohmann::json vary_json(const std::string& model_name, const linearize::VaryRes
 }
 
 void write_vary_csv(std::ostream& os, const linearize::VaryResult& r) {
-  os << std::setprecision(17) << r.name;
+  os << std::setprecision(17) << csv_field(r.name);
   const Index n = r.models.empty() ? 0 : r.models.front().eigenvalues.size();
   for (Index k = 0; k < n; ++k) os << ",re" << k + 1 << ",im" << k + 1;
   os << "\n";

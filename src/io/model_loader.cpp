@@ -52,8 +52,8 @@ Description ModelReader::load(const YAML::Node& root) {
   if (read_number(root["kanedyn"], "kanedyn (format version)", file_) != 1)
     throw Error(at(root["kanedyn"]),
                 "unsupported format version " + root["kanedyn"].Scalar() + "; this kanedyn reads version 1");
-  if (root["name"]) d_.name = root["name"].as<std::string>();
-  if (root["description"]) d_.description = root["description"].as<std::string>();
+  if (root["name"]) d_.name = read_free_text(root["name"], "the model's name", file_);
+  if (root["description"]) d_.description = read_free_text(root["description"], "the model's description", file_);
 
   d_.symbols.add("t", d_.time, Kind::time);
   d_.symbols.add("pi", GiNaC::Pi, Kind::constant);

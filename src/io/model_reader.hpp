@@ -6,6 +6,7 @@
 #pragma once
 
 #include "kanedyn/io/model_loader.hpp"
+#include "kanedyn/io/yaml.hpp"
 #include "kanedyn/symbolic/parse.hpp"
 
 #include <yaml-cpp/yaml.h>

@@ -12,7 +12,7 @@ void ModelReader::points(const YAML::Node& node) {
   std::vector<YAML::Node> nodes;
   for (const auto& kv : node) {
     model::Point p;
-    p.name = kv.first.as<std::string>();
+    p.name = read_name(kv.first, NameRule::identifier, "point", file_);
     p.where = at(kv.first);
     const YAML::Node& v = kv.second;
     if (!v.IsMap())

@@ -1,4 +1,5 @@
 #include "kanedyn/io/simulate_report.hpp"
+#include "kanedyn/io/escape.hpp"
 #include "kanedyn/model/description.hpp"
 
 #include "kanedyn/io/plot.hpp"
@@ -73,7 +74,7 @@ nlohmann::json simulate_json(const dynamics::Equations& eq, const dynamics::Resu
 
 void write_csv(std::ostream& os, const dynamics::Equations& eq, const dynamics::Result& r) {
   const auto names = columns(eq);
-  for (std::size_t i = 0; i < names.size(); ++i) os << (i ? "," : "") << names[i];
+  for (std::size_t i = 0; i < names.size(); ++i) os << (i ? "," : "") << csv_field(names[i]);
   os << "\n" << std::setprecision(17);
   for (const auto& s : r.samples) {
     const auto v = row(s);

@@ -118,7 +118,7 @@ model::Contact ModelReader::contact(const YAML::Node& v, std::size_t i) {
   check_keys(v, {"name", "point", "points", "gap", "normal", "frame", "restitution", "rest_speed"}, "contact", file_);
   model::Contact c;
   c.where = at(v);
-  c.name = v["name"] ? v["name"].as<std::string>() : "contact" + std::to_string(i + 1);
+  c.name = v["name"] ? read_name(v["name"], NameRule::label, "contact", file_) : "contact" + std::to_string(i + 1);
   const std::string what = "contact '" + c.name + "'";
   if (v["points"]) {
     const YAML::Node& pts = v["points"];
@@ -157,7 +157,7 @@ model::Event ModelReader::event(const YAML::Node& v, std::size_t i, const YAML::
   check_keys(v, {"name", "when", "direction", "activate", "deactivate", "terminal"}, "event", file_);
   model::Event e;
   e.where = at(v);
-  e.name = v["name"] ? v["name"].as<std::string>() : "event" + std::to_string(i + 1);
+  e.name = v["name"] ? read_name(v["name"], NameRule::label, "event", file_) : "event" + std::to_string(i + 1);
   const std::string what = "event '" + e.name + "'";
   required(v, "when", what, "an expression whose zero crossing is the event");
   e.when = expression(v["when"], kGeometry | mask(Kind::speed), what + " when");

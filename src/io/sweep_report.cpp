@@ -1,4 +1,5 @@
 #include "kanedyn/io/sweep_report.hpp"
+#include "kanedyn/io/escape.hpp"
 #include "kanedyn/model/description.hpp"
 
 #include "kanedyn/io/plot.hpp"
@@ -14,14 +15,14 @@ void write_csv(std::ostream& os, const kane::System& s, const impulse::Problem& 
   std::vector<std::string> outputs;
   for (const auto& u : d.speed_names) outputs.push_back(u + "_after");
   for (const auto& im : p.impacts()) outputs.push_back(im.name);
-  os << r.variable.name;
+  os << csv_field(r.variable.name);
   for (const auto& q : d.coordinate_names)
-    if (q != r.variable.name) os << ',' << q;
-  for (const auto& o : outputs) os << ',' << o;
+    if (q != r.variable.name) os << ',' << csv_field(q);
+  for (const auto& o : outputs) os << ',' << csv_field(o);
   os << ",KE_before,KE_after,energy_lost";
   const bool derivatives = r.d_u_after.size() > 0;
   if (derivatives)
-    for (const auto& o : outputs) os << ",d(" << o << ")/d(" << r.variable.name << ")";
+    for (const auto& o : outputs) os << ',' << csv_field("d(" + o + ")/d(" + r.variable.name + ")");
   os << '\n';
   os.precision(10);
   for (Index i = 0; i < r.values.size(); ++i) {

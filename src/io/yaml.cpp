@@ -1,4 +1,5 @@
 #include "kanedyn/io/yaml.hpp"
+#include "kanedyn/io/escape.hpp"
 #include "kanedyn/model/description.hpp"
 
 #include "kanedyn/suggest.hpp"
@@ -40,6 +41,27 @@ void check_keys(const YAML::Node& node, const std::vector<std::string>& allowed,
       throw Error(location_of(kv.first, file), "key '" + key + "' is given twice in " + what);
     seen.push_back(key);
   }
+}
+
+std::string read_name(const YAML::Node& node, NameRule rule, const std::string& what, const std::string& file) {
+  if (!node.IsScalar()) throw Error(location_of(node, file), what + " name must be a plain name, e.g. q1");
+  check_name(node.Scalar(), rule, what, location_of(node, file));
+  return node.Scalar();
+}
+
+void check_name(const std::string& name, NameRule rule, const std::string& what, const Location& where) {
+  const bool identifier = rule == NameRule::identifier;
+  if (identifier ? is_identifier(name) : is_label(name)) return;
+  throw Error(where, what + " name '" + printable(name) + "' is not allowed: a " + what + " name is " +
+                         (identifier ? kIdentifierRule : kLabelRule));
+}
+
+std::string read_free_text(const YAML::Node& node, const std::string& what, const std::string& file) {
+  if (!node.IsScalar())
+    throw Error(location_of(node, file), what + " must be text (quote it if it holds ': ' or starts with '[')");
+  if (!is_utf8(node.Scalar()))
+    throw Error(location_of(node, file), what + " is not valid UTF-8 text: '" + printable(node.Scalar()) + "'");
+  return node.Scalar();
 }
 
 double read_number(const YAML::Node& node, const std::string& what, const std::string& file) {

@@ -102,6 +102,9 @@ std::string ModelReader::known_name(const YAML::Node& node, const std::vector<st
 
 void ModelReader::add_symbol(const YAML::Node& where, const std::string& name, const GiNaC::ex& value, Kind kind,
                              int index) {
+  // Every parameter, coordinate, speed and definition is declared here; a rate is its coordinate's
+  // name and a quote, checked with the coordinate.
+  if (kind != Kind::rate) check_name(name, NameRule::identifier, symbolic::kind_name(kind), at(where));
   try {
     d_.symbols.add(name, value, kind, index);
   } catch (const Error& e) {

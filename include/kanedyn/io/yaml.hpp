@@ -39,4 +39,16 @@ void check_keys(const YAML::Node& node, const std::vector<std::string>& allowed,
                 const std::string& file);
 double read_number(const YAML::Node& node, const std::string& what, const std::string& file);
 
+// The two character sets of names (io/escape.hpp, docs/model-format.md "Names").
+enum class NameRule { identifier, label };
+// The name declared at `node` (`what`: "coordinate", "impact", ...): a scalar in the set of `rule`,
+// otherwise an error at its line and column that shows the name with its bytes escaped and says
+// what is allowed. Names are checked once, where they are declared.
+std::string read_name(const YAML::Node& node, NameRule rule, const std::string& what, const std::string& file);
+// The same check of a name already read, with its location.
+void check_name(const std::string& name, NameRule rule, const std::string& what, const Location& where);
+// Free text (a file's `name:`, `description:`): any well-formed UTF-8 scalar; each writer escapes
+// it for its sink. Otherwise an error at its line and column.
+std::string read_free_text(const YAML::Node& node, const std::string& what, const std::string& file);
+
 }  // namespace kanedyn::io
