@@ -150,6 +150,11 @@ foreach(t ${KANEDYN_WEB_TESTS})
   endif()
   set_tests_properties(web.${kind}.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "KANEDYN_CHROMIUM=${KANEDYN_CHROMIUM}")
 endforeach()
+# tests/reliability/untrusted_test.cpp compiles a program around a generated header.
+if(TARGET test_reliability)
+  target_compile_definitions(test_reliability PRIVATE KANEDYN_CXX="${CMAKE_CXX_COMPILER}"
+                                                      KANEDYN_EIGEN_INCLUDE="${EIGEN3_INCLUDE_DIR}")
+endif()
 if(TARGET test_web)
   target_compile_definitions(test_web PRIVATE KANEDYN_CHROMIUM_PATH="${KANEDYN_CHROMIUM}")
 endif()
