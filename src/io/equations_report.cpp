@@ -154,8 +154,8 @@ void print_constraint_rows(const Blocks& out, const kane::System& s, const kane:
   for (std::size_t i = 0; i < s.num_constraints(); ++i) {
     ex row = der.c[i];
     for (std::size_t r = 0; r < s.nu(); ++r) row += der.C[i][r] * d.speeds[r];
-    out.os << "  " << (out.tex ? "\\text{" + latex_text(der.constraint_names[i]) + "}" : der.constraint_names[i]) << ":  "
-           << render(der.graph.inline_all(row), out.style) << (out.tex ? " &= 0" : " = 0") << out.end;
+    out.os << "  " << (out.tex ? "\\text{" + latex_text(der.constraint_names[i]) + "}" : der.constraint_names[i])
+           << ":  " << render(der.graph.inline_all(row), out.style) << (out.tex ? " &= 0" : " = 0") << out.end;
   }
   out.finish();
 }

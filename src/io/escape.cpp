@@ -41,7 +41,7 @@ bool is_utf8(std::string_view s) {
     if (b >= 0xc2 && b <= 0xdf) n = 1, cp = b & 0x1f;
     else if (b >= 0xe0 && b <= 0xef) n = 2, cp = b & 0x0f;
     else if (b >= 0xf0 && b <= 0xf4) n = 3, cp = b & 0x07;
-    else return false;  // a continuation byte first, or an overlong two-byte lead (0xc0, 0xc1)
+    else return false;                    // a continuation byte first, or an overlong two-byte lead (0xc0, 0xc1)
     if (i + n >= s.size()) return false;  // cut short at the end
     for (std::size_t k = 1; k <= n; ++k) {
       const auto c = static_cast<unsigned char>(s[i + k]);

@@ -104,8 +104,7 @@ void write_linearization_csv(std::ostream& os, const linearize::LinearModel& lm)
     for (Index i = 0; i < m.rows(); ++i)
       for (Index j = 0; j < m.cols(); ++j)
         os << name << "," << csv_field(rows[static_cast<std::size_t>(i)]) << ","
-           << csv_field(cols[static_cast<std::size_t>(j)]) << ","
-           << m(i, j) << "\n";
+           << csv_field(cols[static_cast<std::size_t>(j)]) << "," << m(i, j) << "\n";
   };
   put("A", lm.A, lm.states, lm.states);
   put("B", lm.B, lm.states, lm.inputs);

@@ -90,8 +90,7 @@ void check_plot_path(const std::string& output) {
   if (ext != ".svg" && ext != ".png")
     throw Error("plot file '" + printable(output) + "' must end in .svg or .png (the extension selects the format)");
   // gnuplot's quoted string would have to escape it, naming another file.
-  if (has_control(output))
-    throw Error("plot file '" + printable(output) + "' has a control character in its name");
+  if (has_control(output)) throw Error("plot file '" + printable(output) + "' has a control character in its name");
 }
 
 void write_plot(const Figure& fig, const std::string& output, const PlotOptions& options) {
@@ -113,8 +112,8 @@ void write_plot(const Figure& fig, const std::string& output, const PlotOptions&
   gp << "\n";
   for (std::size_t p = 0; p < fig.panels.size(); ++p) {
     const Panel& panel = fig.panels[p];
-    gp << "set title " << gnuplot_quoted(panel.title) << "\nset xlabel " << gnuplot_quoted(panel.x_label) << "\nset ylabel "
-       << gnuplot_quoted(panel.y_label) << "\n"
+    gp << "set title " << gnuplot_quoted(panel.title) << "\nset xlabel " << gnuplot_quoted(panel.x_label)
+       << "\nset ylabel " << gnuplot_quoted(panel.y_label) << "\n"
        << (panel.log_y ? "set logscale y\n" : "unset logscale y\n");
     std::vector<std::string> terms;
     for (std::size_t s = 0; s < panel.series.size(); ++s) {

@@ -13,7 +13,8 @@ using namespace std::string_literals;
 
 TEST(Names, IdentifiersAreAsciiLettersDigitsAndUnderscore) {
   for (const char* ok : {"q1", "_", "_u2", "L", "theta_dot", "Z9"}) EXPECT_TRUE(is_identifier(ok)) << ok;
-  for (const char* bad : {"", "1q", "q.1", "q-1", "q 1", "q'", "\xce\xb8", "q\xf0\x9f\x98\x80", "a\nb", "q\xe2\x80\xae"})
+  for (const char* bad :
+       {"", "1q", "q.1", "q-1", "q 1", "q'", "\xce\xb8", "q\xf0\x9f\x98\x80", "a\nb", "q\xe2\x80\xae"})
     EXPECT_FALSE(is_identifier(bad)) << bad;
 }
 
@@ -27,12 +28,12 @@ TEST(Names, Utf8IsCheckedStrictly) {
   EXPECT_TRUE(is_utf8("plain"));
   EXPECT_TRUE(is_utf8("\xce\xb8\xe2\x82\x81 \xf0\x9f\x98\x80"));  // θ₁ 😀
   EXPECT_FALSE(is_utf8("\xff"));
-  EXPECT_FALSE(is_utf8("\xce"));               // cut short
-  EXPECT_FALSE(is_utf8("\xc0\xaf"));           // overlong '/'
-  EXPECT_FALSE(is_utf8("\xe0\x80\xaf"));       // overlong, three bytes
-  EXPECT_FALSE(is_utf8("\xed\xa0\x80"));       // a UTF-16 surrogate
-  EXPECT_FALSE(is_utf8("\xf4\x90\x80\x80"));   // past U+10FFFF
-  EXPECT_FALSE(is_utf8("\xce\x41"));           // no continuation byte
+  EXPECT_FALSE(is_utf8("\xce"));              // cut short
+  EXPECT_FALSE(is_utf8("\xc0\xaf"));          // overlong '/'
+  EXPECT_FALSE(is_utf8("\xe0\x80\xaf"));      // overlong, three bytes
+  EXPECT_FALSE(is_utf8("\xed\xa0\x80"));      // a UTF-16 surrogate
+  EXPECT_FALSE(is_utf8("\xf4\x90\x80\x80"));  // past U+10FFFF
+  EXPECT_FALSE(is_utf8("\xce\x41"));          // no continuation byte
 }
 
 TEST(Escape, PrintableHasNoLineBreakNoCommentEndAndNoTrailingBackslash) {
@@ -50,7 +51,9 @@ TEST(Escape, CppStringLiteral) {
   EXPECT_EQ(cpp_string_literal("R*/\n#error x\n/*"), "\"R*/\\n#error x\\n/*\"");
   EXPECT_EQ(cpp_string_literal("\r\t"), "\"\\r\\t\"");
   // Octal, always three digits: a following digit stays a digit ("\0011" would be \001 then 1).
-  EXPECT_EQ(cpp_string_literal("\x01" "1"), "\"\\0011\"");
+  EXPECT_EQ(cpp_string_literal("\x01"
+                               "1"),
+            "\"\\0011\"");
   EXPECT_EQ(cpp_string_literal("\xce\xb8"), "\"\\316\\270\"");
   EXPECT_EQ(cpp_string_literal(""), "\"\"");
 }
@@ -70,7 +73,9 @@ TEST(Escape, ShellQuoted) {
 
 TEST(Escape, JsonForScriptHasNoAngleBracket) {
   EXPECT_EQ(json_for_script(R"({"name":"</script><!--&"})"), R"({"name":"\u003c/script\u003e\u003c!--\u0026"})");
-  EXPECT_EQ(json_for_script("\"a\xe2\x80\xa8" "b\xe2\x80\xa9\""), "\"a\\u2028b\\u2029\"");
+  EXPECT_EQ(json_for_script("\"a\xe2\x80\xa8"
+                            "b\xe2\x80\xa9\""),
+            "\"a\\u2028b\\u2029\"");
   EXPECT_EQ(json_for_script("[1,2.5,null]"), "[1,2.5,null]");
 }
 

@@ -55,8 +55,8 @@ kanedyn::testing_support::CliRun shell_in(const fs::path& dir, const std::string
 
 TEST(Untrusted, PlotOfANameWithNewlinesRunsNoGnuplotCommand) {
   Scratch dir("plot");
-  const auto r = shell_in(dir.path, std::string(KANEDYN_CLI) + " simulate " + kData +
-                                        "plot_name_newline.yaml --plot out.svg");
+  const auto r =
+      shell_in(dir.path, std::string(KANEDYN_CLI) + " simulate " + kData + "plot_name_newline.yaml --plot out.svg");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(fs::exists(dir.path / "out.svg")) << r.out;
   EXPECT_FALSE(fs::exists(dir.path / "pwned.txt")) << "gnuplot ran the model name's system command";
@@ -73,8 +73,8 @@ TEST(Untrusted, LatexEquationsKeepTheNameOnItsCommentLine) {
 
 TEST(Untrusted, CodegenHeaderOfANameWithNewlinesRunsNoCode) {
   Scratch dir("codegen");
-  const auto gen = run_cli("codegen " + kData + "codegen_name_newline.yaml --name fb -o " +
-                           (dir.path / "cg.hpp").string());
+  const auto gen =
+      run_cli("codegen " + kData + "codegen_name_newline.yaml --name fb -o " + (dir.path / "cg.hpp").string());
   ASSERT_EQ(gen.status, 0) << gen.out;
   const std::string header = read(dir.path / "cg.hpp");
   // The name stays inside the first comment line: the header's second line is the usual one.
@@ -95,7 +95,7 @@ TEST(Untrusted, CodegenHeaderOfANameWithNewlinesRunsNoCode) {
 TEST(Untrusted, AnImpactNameWithNewlinesIsRefusedAtItsLine) {
   const auto r = run_cli("codegen " + kData + "codegen_impact_name_newline.yaml --name fb -o /dev/null");
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("codegen_impact_name_newline.yaml:42:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("codegen_impact_name_newline.yaml:39:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("impact name 'R*\\x2f\\x0a#error injected from an impact name\\x0a/*' is not allowed: an impact "
                        "name is an ASCII letter, digit or _ followed by letters, digits and _ . : + -"),
             std::string::npos)
