@@ -35,14 +35,8 @@ const std::string kExamples = std::string(KANEDYN_SOURCE_DIR) + "/examples/";
 
 kanedyn::testing_support::CliRun run_bounded(const std::string& args) {
   const std::string limit = kAddressSanitizer ? "" : "ulimit -v " + std::to_string(kKibibytes) + "; ";
-  const std::string cmd = "sh -c '" + limit + "exec timeout -s KILL " + std::to_string(kSeconds) + " " + KANEDYN_CLI +
-                          " " + args + "' 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return kanedyn::testing_support::run_shell("sh -c '" + limit + "exec timeout -s KILL " + std::to_string(kSeconds) +
+                                             " " + KANEDYN_CLI + " " + args + "'");
 }
 
 struct Case {

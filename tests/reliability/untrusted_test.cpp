@@ -20,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using kanedyn::testing_support::run_cli;
+using kanedyn::testing_support::run_shell;
 
 const std::string kData = std::string(KANEDYN_SOURCE_DIR) + "/tests/data/untrusted/";
 
@@ -44,13 +45,7 @@ struct Scratch {
 
 // Runs `command` in a shell inside `dir`; exit status and merged output.
 kanedyn::testing_support::CliRun shell_in(const fs::path& dir, const std::string& command) {
-  const std::string cmd = "cd '" + dir.string() + "' && " + command + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return run_shell("cd '" + dir.string() + "' && " + command);
 }
 
 TEST(Untrusted, PlotOfANameWithNewlinesRunsNoGnuplotCommand) {
@@ -103,13 +98,10 @@ TEST(Untrusted, AnImpactNameWithNewlinesIsRefusedAtItsLine) {
 }
 
 TEST(Untrusted, PlotFollowsNoSymlinkPlantedInTheTemporaryFolder) {
-  const std::string cmd = "KANEDYN=" + std::string(KANEDYN_CLI) + " MODEL=" + KANEDYN_SOURCE_DIR +
-                          "/examples/pendulum.yaml sh " + kData + "plot_tmpdir_symlink.sh 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  ASSERT_EQ(pclose(pipe), 0) << out;
+  const auto r = run_shell("KANEDYN=" + std::string(KANEDYN_CLI) + " MODEL=" + KANEDYN_SOURCE_DIR +
+                           "/examples/pendulum.yaml sh " + kData + "plot_tmpdir_symlink.sh");
+  const std::string& out = r.out;
+  ASSERT_EQ(r.status, 0) << out;
   EXPECT_NE(out.find("kanedyn rc=0\n--- precious.txt now:\nprecious contents\n"), std::string::npos) << out;
   // Only the planted folder is left; kanedyn's own (mkdtemp) folder is removed after the run.
   const std::size_t left = out.find("--- left in TMPDIR:\n");

@@ -13,14 +13,16 @@ struct CliRun {
   std::string out;  // standard output and standard error, merged
 };
 
-inline CliRun run_cli(const std::string& args) {
-  const std::string cmd = std::string(KANEDYN_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
+// Runs `command` with /bin/sh; its exit status and merged output ("2>&1" is appended).
+inline CliRun run_shell(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
   while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+inline CliRun run_cli(const std::string& args) { return run_shell(std::string(KANEDYN_CLI) + " " + args); }
 
 }  // namespace kanedyn::testing_support
