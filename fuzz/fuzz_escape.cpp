@@ -126,6 +126,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   require(p.find("*/") == std::string::npos, "printable() left */");
   require(p.empty() || p.back() != '\\', "printable() ends in a backslash (a line splice)");
 
+  for (char c : terminal_text(s)) require(!control(c) || c == '\n', "terminal text has a control byte");
+
   require(decode_cpp(cpp_string_literal(s)) == s, "C++ literal does not round-trip");
 
   const std::string g = gnuplot_quoted(s);

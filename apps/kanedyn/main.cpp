@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include "kanedyn/error.hpp"
+#include "kanedyn/io/escape.hpp"
 
 #include <iostream>
 
@@ -23,10 +24,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const kanedyn::Error& e) {
-    std::cerr << "kanedyn: " << e.what() << "\n";
+    std::cerr << "kanedyn: " << kanedyn::io::terminal_text(e.what()) << "\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "kanedyn: internal error: " << e.what() << "\n";
+    std::cerr << "kanedyn: internal error: " << kanedyn::io::terminal_text(e.what()) << "\n";
     return 3;
   }
   return 0;

@@ -70,6 +70,13 @@ std::string printable(std::string_view s) {
   return out;
 }
 
+std::string terminal_text(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) out += control(c) && c != '\n' ? hex_escape(c) : std::string(1, c);
+  return out;
+}
+
 std::string cpp_string_literal(std::string_view s) {
   std::string out = "\"";
   for (char c : s) {

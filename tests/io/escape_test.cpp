@@ -45,6 +45,11 @@ TEST(Escape, PrintableHasNoLineBreakNoCommentEndAndNoTrailingBackslash) {
   EXPECT_EQ(printable("\x7f"s + '\0'), "\\x7f\\x00");
 }
 
+TEST(Escape, TerminalTextKeepsLinesAndUtf8ButNoEscapeSequence) {
+  EXPECT_EQ(terminal_text("unknown point 'P\x1b[2J'\nnext"), "unknown point 'P\\x1b[2J'\nnext");
+  EXPECT_EQ(terminal_text("\xce\xb8\r\t\x7f"), "\xce\xb8\\x0d\\x09\\x7f");
+}
+
 TEST(Escape, CppStringLiteral) {
   EXPECT_EQ(cpp_string_literal("R"), "\"R\"");
   EXPECT_EQ(cpp_string_literal("a\"b\\c"), "\"a\\\"b\\\\c\"");

@@ -37,6 +37,10 @@ bool has_control(std::string_view s);
 // The result has no line break, never ends in a backslash (no line splice), and cannot close a
 // comment: safe in a C++ `//` or `/* */` comment and in an error message shown on a terminal.
 std::string printable(std::string_view s);
+// Text for a terminal (the CLI's error messages, which quote what the user wrote): every control
+// byte but the line feed, and DEL, as \xHH, so that no escape sequence reaches the terminal; UTF-8
+// is kept.
+std::string terminal_text(std::string_view s);
 // A C++ string literal with its quotes: \" \\ \n \r \t, and every other byte outside 0x20..0x7e as
 // a three-digit octal escape (octal escapes stop after three digits; \x would swallow a following
 // hex digit). The literal's value is `s`, byte for byte.
