@@ -52,7 +52,7 @@ std::string read_name(const YAML::Node& node, NameRule rule, const std::string& 
 void check_name(const std::string& name, NameRule rule, const std::string& what, const Location& where) {
   const bool identifier = rule == NameRule::identifier;
   if (identifier ? is_identifier(name) : is_label(name)) return;
-  throw Error(where, what + " name '" + printable(name) + "' is not allowed: a " + what + " name is " +
+  throw Error(where, what + " name '" + printable(name) + "' is not allowed: expected " +
                          (identifier ? kIdentifierRule : kLabelRule));
 }
 

@@ -91,8 +91,8 @@ TEST(Untrusted, AnImpactNameWithNewlinesIsRefusedAtItsLine) {
   const auto r = run_cli("codegen " + kData + "codegen_impact_name_newline.yaml --name fb -o /dev/null");
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("codegen_impact_name_newline.yaml:39:"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("impact name 'R*\\x2f\\x0a#error injected from an impact name\\x0a/*' is not allowed: an impact "
-                       "name is an ASCII letter, digit or _ followed by letters, digits and _ . : + -"),
+  EXPECT_NE(r.out.find("impact name 'R*\\x2f\\x0a#error injected from an impact name\\x0a/*' is not allowed: expected "
+                       "an ASCII letter, digit or _ followed by letters, digits and _ . : + -"),
             std::string::npos)
       << r.out;
 }
@@ -155,7 +155,7 @@ TEST_P(NonIdentifier, IsRefusedAtItsDeclaration) {
   const std::string want = std::string(c.file) + ":4:";
   EXPECT_NE(r.out.find(want), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(std::string("coordinate name '") + c.shown +
-                       "' is not allowed: a coordinate name is an ASCII letter or _ followed by letters, digits and _ "
+                       "' is not allowed: expected an ASCII letter or _ followed by letters, digits and _ "
                        "(docs/model-format.md, Names)"),
             std::string::npos)
       << r.out;
