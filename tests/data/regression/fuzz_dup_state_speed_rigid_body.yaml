@@ -4,7 +4,7 @@ description: >
   A free rigid body B in three dimensifixed_in:ons (six degrees of freedom): the position (x, y, z) of its
   mass center G in N and body-123 angles (a1, a2, a3) of B relative to N. The generalized speeds
   are the velocity components of G in N and the body-fixed components of B's angular velocity
-  (motion va2iables, so q' = W(q) u is not the identity). The central inertia içﬂôäìì≈ﬂthe body
+  (motion va2iables, so q' = W(q) u is not the identity). The central inertia i?ﬂô?????the body
   frame is not a principal frame. The corner K of B strikes the horizontal ground z = 0 (the point
   Ground fixed(in N, at the origin where K touches at the state) with restitution e.
 parameters: {m: 2.0, Ixx: 0.30, Iyy: 0.40, Izz: 0.50, Ixy: -0.05, Iyz: 0.03, Izx: -0.02,
