@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include "kanedyn/error.hpp"
+#include "kanedyn/io/escape.hpp"
 #include "kanedyn/suggest.hpp"
 
 #include <iostream>
@@ -47,14 +48,14 @@ int main(int argc, char** argv) {
     // (docs/reliability.md); --help and --version stay 0.
     return app.exit(e) == 0 ? 0 : 1;
   } catch (const kanedyn::Error& e) {
-    std::cerr << "kanedyn: " << e.what() << "\n";
+    std::cerr << "kanedyn: " << kanedyn::io::terminal_text(e.what()) << "\n";
     return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << "kanedyn: error: out of memory: the model or the run is too large for this machine's memory "
                  "(see the limits in docs/reliability.md)\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "kanedyn: internal error: " << e.what() << "\n";
+    std::cerr << "kanedyn: internal error: " << kanedyn::io::terminal_text(e.what()) << "\n";
     return 3;
   }
   return 0;
