@@ -4,6 +4,16 @@
 
 namespace kanedyn::app {
 
+void check_output_options(const CLI::App& cmd, const std::vector<OutputOption>& options) {
+  std::vector<io::OutputPath> given;
+  for (const OutputOption& o : options) {
+    const CLI::Option* opt = cmd.get_option(o.name);
+    if (opt->count() == 0) continue;
+    given.push_back({o.name, opt->results().empty() ? std::string() : opt->results().back(), o.kind});
+  }
+  io::check_output_paths(given);
+}
+
 void print_warnings(const std::vector<std::string>& warnings, const std::string& prefix) {
   for (const auto& w : warnings) std::cerr << "kanedyn: warning: " << prefix << w << "\n";
 }

@@ -5,6 +5,9 @@
 #include "kanedyn/api/checks.hpp"
 #include "kanedyn/api/tasks.hpp"
 #include "kanedyn/error.hpp"
+#include "kanedyn/io/output_path.hpp"
+
+#include <CLI/CLI.hpp>
 
 #include <string>
 #include <vector>
@@ -24,6 +27,14 @@ auto naming_sets(const std::vector<std::string>& sets, F&& f) -> decltype(f()) {
     throw Error(message + ")");
   }
 }
+
+// The output options of `cmd` that the user gave (an option given as '' counts: CLI11 leaves its
+// string empty, as if it were not given), checked by io::check_output_paths before the run.
+struct OutputOption {
+  const char* name;  // the option's long name: "--csv"
+  io::OutputKind kind = io::OutputKind::file;
+};
+void check_output_options(const CLI::App& cmd, const std::vector<OutputOption>& options);
 
 // The stage's warnings on stderr as "kanedyn: warning: PREFIX MESSAGE".
 void print_warnings(const std::vector<std::string>& warnings, const std::string& prefix = "");

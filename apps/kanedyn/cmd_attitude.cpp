@@ -6,7 +6,6 @@
 #include "kanedyn/io/attitude_readers.hpp"
 #include "kanedyn/io/attitude_report.hpp"
 #include "kanedyn/io/html_report.hpp"
-#include "kanedyn/io/plot.hpp"
 
 #include <iostream>
 #include <memory>
@@ -24,7 +23,6 @@ struct AttitudeOptions {
 };
 
 void run_attitude(const AttitudeOptions& o) {
-  if (!o.plot.empty()) io::check_plot_path(o.plot);
   if (o.monte_carlo && !o.csv.empty())
     throw Error("--csv writes time histories of single runs; omit it with --monte-carlo");
   const attitude::Scenario sc = io::load_scenario(o.scenario);
@@ -90,6 +88,7 @@ void add_attitude_command(CLI::App& app) {
   cmd->callback([o, cmd] {
     if (cmd->get_subcommand("design")->parsed()) return;
     if (o->scenario.empty()) throw CLI::RequiredError("scenario");
+    check_output_options(*cmd, {{"--csv"}, {"--plot", io::OutputKind::plot}, {"--html"}});
     run_attitude(*o);
   });
 }

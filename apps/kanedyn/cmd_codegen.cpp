@@ -1,3 +1,4 @@
+#include "checks.hpp"
 #include "commands.hpp"
 
 #include "kanedyn/io/codegen.hpp"
@@ -49,7 +50,10 @@ void add_codegen_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "write the header to FILE (default: the standard output)");
   cmd->add_option("--name", o->name, "namespace of the generated code (default: the model file's name)");
   cmd->add_option("--set", o->sets, "override a parameter's default or a restitution: NAME=VALUE (repeatable)");
-  cmd->callback([o] { run_codegen(*o); });
+  cmd->callback([o, cmd] {
+    check_output_options(*cmd, {{"--output"}});
+    run_codegen(*o);
+  });
 }
 
 }  // namespace kanedyn::app

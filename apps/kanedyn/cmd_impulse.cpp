@@ -48,7 +48,10 @@ void add_impulse_command(CLI::App& app) {
   cmd->add_option("--method", o->method, "override impulse.method")->check(CLI::IsMember(impulse::method_names()));
   cmd->add_option("--html", o->html,
                   "write the instant's interactive page (self-contained HTML, docs/viewer.md) to FILE");
-  cmd->callback([o] { run_impulse(*o); });
+  cmd->callback([o, cmd] {
+    check_output_options(*cmd, {{"--html"}});
+    run_impulse(*o);
+  });
 }
 
 }  // namespace kanedyn::app

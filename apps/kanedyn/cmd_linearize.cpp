@@ -1,8 +1,8 @@
+#include "checks.hpp"
 #include "commands.hpp"
 
 #include "kanedyn/io/linearize_report.hpp"
 #include "kanedyn/io/model_loader.hpp"
-#include "kanedyn/io/plot.hpp"
 #include "kanedyn/kanedyn.hpp"
 
 #include <fstream>
@@ -36,7 +36,6 @@ void to_file_or_stdout(const std::string& path, Write write) {
 }
 
 void run_linearize(const LinearizeOptions& o) {
-  if (!o.plot.empty()) io::check_plot_path(o.plot);
   if (!o.plot.empty() && o.vary.empty())
     throw Error("--plot draws eigenvalues against --vary; give --vary NAME=FROM:TO:COUNT");
   const CompiledModel m = kanedyn::load(o.model, io::parse_overrides(o.sets), {.linearization = true});
@@ -78,7 +77,10 @@ void add_linearize_command(CLI::App& app) {
   cmd->add_option("--csv", o->csv,
                   "write the matrices (or with --vary the eigenvalue table) as CSV to FILE ('-': stdout)");
   cmd->add_flag("--json", o->json, "print the result as JSON (stable keys, see docs/model-format.md)");
-  cmd->callback([o] { run_linearize(*o); });
+  cmd->callback([o, cmd] {
+    check_output_options(*cmd, {{"--csv", io::OutputKind::file_or_stdout}, {"--plot", io::OutputKind::plot}});
+    run_linearize(*o);
+  });
 }
 
 }  // namespace kanedyn::app

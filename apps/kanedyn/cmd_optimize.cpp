@@ -56,7 +56,10 @@ void add_optimize_command(CLI::App& app) {
       ->check(CLI::Range(2, 100000));
   cmd->add_flag("--json", o->json, "print the result as JSON");
   cmd->add_option("--set", o->sets, "override a parameter or state value: NAME=VALUE (repeatable)");
-  cmd->callback([o] { run_optimize(*o); });
+  cmd->callback([o, cmd] {
+    check_output_options(*cmd, {{"--plot", io::OutputKind::plot}});
+    run_optimize(*o);
+  });
 }
 
 }  // namespace kanedyn::app

@@ -23,6 +23,11 @@ struct SimulateOptions {
 };
 
 void run_simulate(const SimulateOptions& o) {
+  // --signals alone was ignored in silence; the user asked for a plot and got none.
+  if (!o.signals.empty() && o.plot.empty() && o.html.empty())
+    throw Error(
+        "--signals chooses the signals of --plot and --html; give --plot FILE.svg or --html FILE, or omit "
+        "--signals");
   const CompiledModel compiled = kanedyn::load(o.model, io::parse_overrides(o.sets));
   warn_missing_speeds(compiled);
   const dynamics::Equations& eq = compiled.equations();
@@ -73,7 +78,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--html", o->html, "write the run's interactive page (self-contained HTML, docs/viewer.md) to FILE");
   cmd->add_option("--signals", o->signals, "signals to plot (CSV column names; default: the coordinates)")
       ->delimiter(',');
-  cmd->callback([o] { run_simulate(*o); });
+  cmd->callback([o, cmd] {
+    check_output_options(*cmd, {{"--csv"}, {"--plot", io::OutputKind::plot}, {"--html"}});
+    run_simulate(*o);
+  });
 }
 
 }  // namespace kanedyn::app

@@ -56,7 +56,10 @@ void add_sweep_command(CLI::App& app) {
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--derivatives", o->derivatives, "add the analytic derivatives along the variable to the table");
   cmd->add_option("--set", o->sets, "override a parameter or state value: NAME=VALUE (repeatable)");
-  cmd->callback([o] { run_sweep(*o); });
+  cmd->callback([o, cmd] {
+    check_output_options(*cmd, {{"--csv"}, {"--plot", io::OutputKind::plot}});
+    run_sweep(*o);
+  });
 }
 
 }  // namespace kanedyn::app

@@ -7,6 +7,7 @@
 #include "kanedyn/model/description.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -328,8 +329,8 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
   const bool cholesky = ws.T_llt.size() > 0;
   if (cholesky) ws.T_llt.compute(ws.T);
   else ws.T_lu.compute(ws.T);
-  if (!((cholesky ? ws.T_llt.pivot_ratio() : ws.T_lu.pivot_ratio()) > kSingularPivotRatio))
-    throw Error(mass_diagnosis(s, ws, p));
+  const double T_pivot_ratio = cholesky ? ws.T_llt.pivot_ratio() : ws.T_lu.pivot_ratio();
+  if (!(T_pivot_ratio > kSingularPivotRatio)) throw Error(mass_diagnosis(s, ws, p));
 
   // Impact magnitudes: restitution rows on u(t2) = T^-1 (E0 + H lambda) [+ mapped through N].
   const Index k = idx(p.impacts().size());
@@ -426,10 +427,17 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
   res.kinetic_energy_after = kane::kinetic_energy_with_mass_matrix(s, ws.kin, res.u_after);
   require_finite(s, p, res);
   // Row by row: (C u + c) as an expression would evaluate the product into a heap temporary.
+  // `terms` is the largest sum |C_ij u_j| + |c_i| of a row: the size of what cancels to zero, the
+  // scale that round-off in the residual is relative to.
   res.constraint_residual = 0.0;
-  for (Index i = 0; i < ws.C_all.rows(); ++i)
+  double terms = 0.0;
+  for (Index i = 0; i < ws.C_all.rows(); ++i) {
     res.constraint_residual =
         std::max(res.constraint_residual, std::abs(ws.C_all.row(i).dot(res.u_after) + ws.c_all[i]));
+    double row = std::abs(ws.c_all[i]);
+    for (Index j = 0; j < ws.C_all.cols(); ++j) row += std::abs(ws.C_all(i, j) * res.u_after[j]);
+    terms = std::max(terms, row);
+  }
 
   res.warnings.clear();
   for (Index c = 0; c < k; ++c)
@@ -439,6 +447,21 @@ void solve(const kane::System& s, ImpulseWorkspace& ws, const kane::State& st, c
          << "): the contact would pull; the points were separating, or another impact carries the load";
       res.warnings.push_back(os.str());
     }
+  // Near a singular configuration (a slider crank at dead centre, cond(T) 8.75e9) the solve
+  // still passes the singularity test but keeps few digits. A pivot ratio below 1e-8 means a
+  // condition number of 1e8 or more: round-off of 1e-16 grows past 1e-8, so the 7 to 8 digits
+  // the reports print are no longer all correct. A residual above 1e-9 of its terms (a sound
+  // solve leaves about 1e-15) says the same of the constraints after the instant.
+  constexpr double kIllConditionedPivotRatio = 1e-8;
+  constexpr double kResidualTolerance = 1e-9;
+  if (T_pivot_ratio < kIllConditionedPivotRatio || res.constraint_residual > kResidualTolerance * terms) {
+    std::ostringstream os;
+    os << std::setprecision(3) << (minimal ? "Q~" : "T") << " is nearly singular (pivot ratio " << T_pivot_ratio
+       << ", constraint residual after the instant " << res.constraint_residual
+       << "): the results may have few correct digits; the configuration is close to one where the constraints or "
+          "the mass matrix lose rank (a dead centre, a locked gimbal)";
+    res.warnings.push_back(os.str());
+  }
   const double scale = std::max(1.0, std::abs(res.kinetic_energy_before));
   // Only an impact is suspect: a constraint that does work (c != 0: a moving belt, a driven
   // turntable) or an applied impulse may add energy.

@@ -2,6 +2,7 @@
 
 #include "json_matrix.hpp"
 #include "kanedyn/model/description.hpp"
+#include "table_number.hpp"
 
 #include <iomanip>
 
@@ -74,28 +75,28 @@ void print_impulse_table(std::ostream& os, const kane::System& s, const kane::St
   os << "configuration (t = " << st.t << ")\n";
   for (std::size_t i = 0; i < s.nq(); ++i)
     os << "  " << std::left << std::setw(12) << d.coordinate_names[i] << std::right << std::setw(14)
-       << st.q[static_cast<Index>(i)] << "\n";
+       << detail::table_number(st.q[static_cast<Index>(i)], 14, 7) << "\n";
   os << "\n  " << std::left << std::setw(12) << "speed" << std::right << std::setw(14) << "before" << std::setw(14)
      << "after"
      << "   \n";
   for (std::size_t i = 0; i < s.nu(); ++i) {
     const bool dep = std::find(p.after().dependent.begin(), p.after().dependent.end(), i) != p.after().dependent.end();
     os << "  " << std::left << std::setw(12) << d.speed_names[i] << std::right << std::setw(14)
-       << r.u_before[static_cast<Index>(i)] + 0.0 << std::setw(14) << r.u_after[static_cast<Index>(i)] + 0.0  // no -0
-       << (dep ? "   dependent" : "") << "\n";
+       << detail::table_number(r.u_before[static_cast<Index>(i)] + 0.0, 14, 7) << std::setw(14)  // + 0.0: no -0
+       << detail::table_number(r.u_after[static_cast<Index>(i)] + 0.0, 14, 7) << (dep ? "   dependent" : "") << "\n";
   }
   if (!p.impacts().empty()) {
     os << "\n  impact impulses (compressive >= 0)\n";
     for (std::size_t c = 0; c < p.impacts().size(); ++c)
       os << "  " << std::left << std::setw(12) << p.impacts()[c].name << std::right << std::setw(14)
-         << r.impulses[static_cast<Index>(c)] << "   e = " << std::setprecision(3)
+         << detail::table_number(r.impulses[static_cast<Index>(c)], 14, 7) << "   e = " << std::setprecision(3)
          << r.restitution[static_cast<Index>(c)] << std::setprecision(7) << "\n";
   }
   if (p.num_activated() > 0) {
     os << "\n  constraint impulses (activated)\n";
     for (std::size_t c = 0; c < p.num_activated(); ++c)
       os << "  " << std::left << std::setw(12) << p.after().row_names[s.num_constraints() + c] << std::right
-         << std::setw(14) << r.constraint_impulses[static_cast<Index>(c)] << "\n";
+         << std::setw(14) << detail::table_number(r.constraint_impulses[static_cast<Index>(c)], 14, 7) << "\n";
   }
   os << "\n  kinetic energy  before " << r.kinetic_energy_before << "   after " << r.kinetic_energy_after << "   lost "
      << r.kinetic_energy_before - r.kinetic_energy_after << "\n";
@@ -108,8 +109,8 @@ void print_impulse_table(std::ostream& os, const kane::System& s, const kane::St
      << " and " << (minimal ? "its right-hand side" : "E") << "\n";
   for (Index i = 0; i < r.T.rows(); ++i) {
     os << "  [";
-    for (Index jj = 0; jj < r.T.cols(); ++jj) os << std::setw(12) << r.T(i, jj);
-    os << " ]  " << std::setw(12) << r.E[i] << "\n";
+    for (Index jj = 0; jj < r.T.cols(); ++jj) os << std::setw(12) << detail::table_number(r.T(i, jj), 12, 7);
+    os << " ]  " << std::setw(12) << detail::table_number(r.E[i], 12, 7) << "\n";
   }
   for (const auto& w : r.warnings) os << "\nwarning: " << w << "\n";
 }

@@ -1,5 +1,7 @@
 #include "kanedyn/io/linearize_report.hpp"
+
 #include "kanedyn/io/escape.hpp"
+#include "table_number.hpp"
 
 #include "kanedyn/io/plot.hpp"
 
@@ -37,7 +39,8 @@ void print_matrix(std::ostream& os, const std::string& title, const Eigen::Matri
   os << "\n";
   for (Index i = 0; i < m.rows(); ++i) {
     os << std::setw(12) << rows[static_cast<std::size_t>(i)];
-    for (Index j = 0; j < m.cols(); ++j) os << std::setw(16) << std::setprecision(9) << m(i, j);
+    for (Index j = 0; j < m.cols(); ++j)
+      os << std::setw(16) << detail::table_number(m(i, j), 16, 9, detail::Notation::general);
     os << "\n";
   }
   os << "\n";
@@ -70,9 +73,9 @@ void print_linearization(std::ostream& os, const std::string& model_name, const 
      << "freq (rad/s)\n";
   for (Index i = 0; i < lm.eigenvalues.size(); ++i) {
     const auto e = lm.eigenvalues[i];
-    os << std::setw(12) << i + 1 << std::setw(16) << std::setprecision(9) << e.real() << std::setw(16) << e.imag()
-       << std::setw(16) << std::setprecision(6) << linearize::damping_ratio(e) << std::setw(16) << std::abs(e.imag())
-       << "\n";
+    os << std::setw(12) << i + 1 << std::setw(16) << detail::table_number(e.real(), 16, 9, detail::Notation::general)
+       << std::setw(16) << detail::table_number(e.imag(), 16, 9, detail::Notation::general) << std::setw(16)
+       << std::setprecision(6) << linearize::damping_ratio(e) << std::setw(16) << std::abs(e.imag()) << "\n";
   }
 }
 

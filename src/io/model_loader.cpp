@@ -3,9 +3,11 @@
 #include "kanedyn/io/model_loader.hpp"
 
 #include "kanedyn/suggest.hpp"
+#include "kanedyn/symbolic/number_text.hpp"
 #include "model_reader.hpp"
 
 #include <cfloat>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -13,20 +15,38 @@
 
 namespace kanedyn::io {
 
+namespace {
+// A --set value, from the command line or from Python's set={...}: GiNaC turns a NaN, an infinity
+// or a subnormal into a bare "floating point NaN occurred." / "underflow." with no location, so
+// they are refused here, by name. `text` is what the user wrote.
+void check_override(const std::string& name, double v, const std::string& text) {
+  if (!std::isfinite(v)) throw Error("--set " + name + ": expected a finite number, got '" + text + "'");
+  // GiNaC's floats cannot hold subnormals: 1e-320 would fail later as a bare "underflow".
+  if (v != 0 && std::fabs(v) < DBL_MIN)
+    throw Error("--set " + name + ": " + text + " is below the smallest normal double (2.2e-308)");
+}
+
+// The shortest text that reads back as `v` ("1e-320", "nan"), whatever the locale.
+std::string shortest_text(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+}  // namespace
+
 Overrides parse_overrides(const std::vector<std::string>& assignments) {
   Overrides out;
   for (const auto& a : assignments) {
     auto eq = a.find('=');
     if (eq == std::string::npos || eq == 0) throw Error("--set expects NAME=VALUE, got '" + a + "'");
+    const std::string name = a.substr(0, eq);
     std::string value = a.substr(eq + 1);
     char* end = nullptr;
-    double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0' || !std::isfinite(v))
-      throw Error("--set " + a.substr(0, eq) + ": expected a number after '=', got '" + value + "'");
-    // GiNaC's floats cannot hold subnormals: 1e-320 would fail later as a bare "underflow".
-    if (v != 0 && std::fabs(v) < DBL_MIN)
-      throw Error("--set " + a.substr(0, eq) + ": " + value + " is below the smallest normal double (2.2e-308)");
-    out.emplace_back(a.substr(0, eq), v);
+    double v = symbolic::strtod_c(value.c_str(), &end);
+    if (value.empty() || *end != '\0')
+      throw Error("--set " + name + ": expected a number after '=', got '" + value + "'");
+    check_override(name, v, value);
+    out.emplace_back(name, v);
   }
   return out;
 }
@@ -34,7 +54,16 @@ Overrides parse_overrides(const std::vector<std::string>& assignments) {
 namespace detail {
 
 ModelReader::ModelReader(std::string file, const Overrides& overrides) : file_(std::move(file)) {
-  for (const auto& [name, value] : overrides) overrides_.emplace_back(name, value, false);
+  for (const auto& [name, value] : overrides) {
+    check_override(name, value, shortest_text(value));
+    // The later value used to win only for the first name found, and the second was then
+    // reported as "no parameter of that name; did you mean 'm3'?".
+    for (const auto& [earlier, earlier_value, used] : overrides_)
+      if (earlier == name)
+        throw Error("--set " + name + ": '" + name + "' is given twice (" + name + "=" + shortest_text(earlier_value) +
+                    " and " + name + "=" + shortest_text(value) + "); give each name once");
+    overrides_.emplace_back(name, value, false);
+  }
 }
 
 Description ModelReader::load(const YAML::Node& root) {

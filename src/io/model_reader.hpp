@@ -7,6 +7,7 @@
 
 #include "kanedyn/io/model_loader.hpp"
 #include "kanedyn/io/yaml.hpp"
+#include "kanedyn/symbolic/number_text.hpp"
 #include "kanedyn/symbolic/parse.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -40,7 +41,7 @@ inline bool is_number(const YAML::Node& node) {
   if (!node.IsScalar()) return true;
   const std::string& text = node.Scalar();
   char* end = nullptr;
-  std::strtod(text.c_str(), &end);
+  symbolic::strtod_c(text.c_str(), &end);
   return !text.empty() && *end == '\0';
 }
 

@@ -3,12 +3,14 @@
 #include "kanedyn/model/description.hpp"
 
 #include "kanedyn/suggest.hpp"
+#include "kanedyn/symbolic/number_text.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <tuple>
@@ -68,13 +70,16 @@ double read_number(const YAML::Node& node, const std::string& what, const std::s
   if (!node.IsScalar()) throw Error(location_of(node, file), what + " must be a number");
   const std::string text = node.Scalar();
   char* end = nullptr;
-  double v = std::strtod(text.c_str(), &end);
+  double v = symbolic::strtod_c(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(v))
     throw Error(location_of(node, file), what + " must be a finite number, got '" + text + "'");
   return v;
 }
 
 std::string read_text_file(const std::string& path, const std::string& what) {
+  // An ifstream opens a directory and reads nothing from it: it was reported as an empty model.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(Location{path}, "is a directory, expected a " + what);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("cannot open " + what + " '" + path + "' (no such file, or not readable)");
   // Read in chunks, at most one byte past the limit: /dev/zero, /dev/urandom or a FIFO must not fill
@@ -87,6 +92,9 @@ std::string read_text_file(const std::string& path, const std::string& what) {
     throw Error(Location{path, 1, 1}, what + " is larger than the limit of " +
                                           std::to_string(kMaxInputFileBytes >> 20) +
                                           " MiB (is it a model file? split large data out of it)");
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw Error(Location{path, 1, 1}, what + " is empty" + (text.empty() ? "" : " (blank lines only)") +
+                                          ", expected a YAML mapping of sections");
   if (text.find('\0') != std::string::npos)
     throw Error(Location{path, 1, 1}, what + " contains NUL bytes: it is not a text file");
   return text;
@@ -97,6 +105,40 @@ std::string comma_hint(const std::string& piece) {
          "' looks like part of an expression that YAML split at a comma (inside [...] or {...} an unquoted comma "
          "separates items): quote the whole expression, e.g. \"atan2(q2, 1)\"";
 }
+
+namespace {
+// YAML reads the key of `key: value` (an implicit key) only up to 1024 characters; yaml-cpp then
+// reports the ':' after a longer key as "illegal map value", or a flow mapping { ... } holding one
+// as "end of map flow not found". The first such key from the error's line on is the cause: name
+// its length and the limit.
+void explain_long_key(const std::string& text, const YAML::Mark& mark, const std::string& file) {
+  if (mark.line < 0) return;
+  std::size_t first = 0;  // the first character of the error's line
+  for (int line = 0; line < mark.line; ++line) {
+    first = text.find('\n', first);
+    if (first == std::string::npos) return;
+    ++first;
+  }
+  constexpr std::size_t kImplicitKeyLimit = 1024;
+  const char* delimiters = " \t\r\n{},[]";
+  // Only a ':' that ends a key (followed by a blank, a line end, ',' or '}'); the scan back from
+  // each stops at the blank before it, so the whole walk is linear in the text.
+  for (std::size_t colon = text.find(':', first); colon != std::string::npos; colon = text.find(':', colon + 1)) {
+    const char next = colon + 1 < text.size() ? text[colon + 1] : '\n';
+    if (next != ' ' && next != '\t' && next != '\r' && next != '\n' && next != ',' && next != '}') continue;
+    const std::size_t before = colon == 0 ? std::string::npos : text.find_last_of(delimiters, colon - 1);
+    const std::size_t start = before == std::string::npos ? 0 : before + 1;
+    if (colon - start <= kImplicitKeyLimit) continue;
+    std::size_t line_start = text.rfind('\n', start);
+    line_start = line_start == std::string::npos ? 0 : line_start + 1;
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(start), '\n'));
+    throw Error(Location{file, line, static_cast<int>(start - line_start) + 1},
+                "YAML syntax: a key of " + std::to_string(colon - start) +
+                    " characters; YAML reads a key (NAME: value) of at most " + std::to_string(kImplicitKeyLimit) +
+                    " characters: shorten the name");
+  }
+}
+}  // namespace
 
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
@@ -112,6 +154,7 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
                     "YAML syntax: a tab in the indentation (YAML indents with spaces only): replace it with spaces");
       first = end + 1;
     }
+    explain_long_key(text, e.mark, file);
     throw Error(Location{file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
   }
 }

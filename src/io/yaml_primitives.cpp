@@ -8,6 +8,7 @@
 #include "kanedyn/model/validate.hpp"
 #include "kanedyn/suggest.hpp"
 #include "kanedyn/symbolic/guard.hpp"
+#include "kanedyn/symbolic/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -123,7 +124,7 @@ double ModelReader::value_of(const Expr& e) {
 std::string ModelReader::value_text(const YAML::Node& node, double value) {
   const std::string& text = node.Scalar();
   char* end = nullptr;
-  std::strtod(text.c_str(), &end);
+  symbolic::strtod_c(text.c_str(), &end);
   if (!text.empty() && *end == '\0') return text;
   std::ostringstream os;
   os << text << " = " << value;

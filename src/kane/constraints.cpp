@@ -3,6 +3,8 @@
 
 #include "kanedyn/linalg.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace kanedyn::kane {
@@ -16,13 +18,36 @@ std::string join(const std::vector<std::string>& names) {
 }  // namespace
 
 std::string diagnose_singular_constraints(const Eigen::Ref<const Eigen::MatrixXd>& C, const ConstraintPartition& p,
-                                          const std::vector<std::string>& speed_names) {
+                                          const std::vector<std::string>& speed_names,
+                                          const Eigen::Ref<const Eigen::VectorXd>& c) {
   const Eigen::Index m = C.rows();
   // Rank-revealing QR of C^T: pivoted columns are independent constraint rows.
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(C.transpose());
   qr.setThreshold(1e-10);
   const Eigen::Index rank = qr.rank();
   std::ostringstream os;
+  if (rank < m && c.size() == m) {
+    // Dependent rows may still disagree (u2 = 0 from a lock, u2 = 1 from a drive): then no speeds
+    // satisfy them all, and "remove the duplicate" would be wrong advice. The least-squares
+    // solution of C u = -c leaves a residual on exactly the rows that contradict each other;
+    // 1e-8 of the rows' scale is far above the QR's rounding (1e-16 times the condition number
+    // that the rank threshold 1e-10 allows).
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> rows(C);
+    rows.setThreshold(1e-10);
+    const Eigen::VectorXd residual = C * rows.solve(-c) + c;
+    const double scale = std::max(1.0, c.cwiseAbs().maxCoeff());
+    std::vector<std::string> conflicting;
+    for (Eigen::Index i = 0; i < m; ++i)
+      if (std::abs(residual[i]) > 1e-8 * scale) conflicting.push_back(p.row_names[static_cast<std::size_t>(i)]);
+    if (!conflicting.empty()) {
+      os << "the constraints are inconsistent at this configuration: " << join(conflicting)
+         << (conflicting.size() > 1 ? " contradict each other" : " contradicts the others")
+         << " (their rows of the constraint matrix are dependent, rank " << rank << " for " << m
+         << " constraints, but their values differ), so no motion satisfies all of them; remove one or "
+            "make them agree";
+      return os.str();
+    }
+  }
   if (rank < m) {
     std::vector<std::string> redundant;
     for (Eigen::Index k = rank; k < m; ++k) redundant.push_back(p.row_names[qr.colsPermutation().indices()[k]]);
@@ -51,7 +76,7 @@ void partition_constraints(const Eigen::Ref<const Eigen::MatrixXd>& C, const Eig
   for (std::size_t k = 0; k < p.independent.size(); ++k)
     s.C_I.col(static_cast<Eigen::Index>(k)) = C.col(static_cast<Eigen::Index>(p.independent[k]));
   s.lu.compute(s.C_D);
-  if (!(s.lu.pivot_ratio() > kSingularPivotRatio)) throw Error(diagnose_singular_constraints(C, p, speed_names));
+  if (!(s.lu.pivot_ratio() > kSingularPivotRatio)) throw Error(diagnose_singular_constraints(C, p, speed_names, c));
   if (!p.independent.empty()) {  // empty when the constraints take every speed (a ball resting on the ground)
     s.lu.solve_columns(s.C_I, s.A);
     s.A *= -1.0;

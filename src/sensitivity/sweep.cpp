@@ -2,6 +2,7 @@
 #include "kanedyn/model/description.hpp"
 
 #include "kanedyn/sensitivity/batch.hpp"
+#include "kanedyn/symbolic/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +27,7 @@ Range parse_range(const std::string& text, const std::string& option, bool with_
   if (parts.size() != (with_count ? 3u : 2u)) return fail("wrong number of ':'-separated fields");
   auto number = [&](const std::string& s, const char* what) {
     char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
+    const double v = symbolic::strtod_c(s.c_str(), &end);
     if (s.empty() || *end != '\0' || !std::isfinite(v)) fail(std::string(what) + " '" + s + "' is not a finite number");
     return v;
   };
@@ -35,7 +36,10 @@ Range parse_range(const std::string& text, const std::string& option, bool with_
   if (!(r.from < r.to)) return fail("FROM must be less than TO");
   if (with_count) {
     const double n = number(parts[2], "COUNT");
-    if (n < 2 || n != std::floor(n) || n > 1e7) return fail("COUNT must be a whole number of grid points, at least 2");
+    if (n < 2 || n != std::floor(n)) return fail("COUNT must be a whole number of grid points, at least 2");
+    // The limit bounds the table's memory and the run's time; a larger COUNT is named as over it,
+    // not as "not a whole number".
+    if (n > 1e7) return fail("COUNT " + parts[2] + " exceeds the limit of 10^7 grid points (1e7)");
     r.count = static_cast<std::size_t>(n);
   }
   return r;

@@ -5,6 +5,7 @@
 
 #include "kanedyn/suggest.hpp"
 #include "kanedyn/symbolic/dag.hpp"
+#include "kanedyn/symbolic/number_text.hpp"
 #include "kanedyn/symbolic/real.hpp"
 
 #include <algorithm>
@@ -236,7 +237,7 @@ class Parser {
     std::size_t start = pos_;
     const char* begin = s_.c_str() + pos_;
     char* end = nullptr;
-    double value = std::strtod(begin, &end);
+    double value = symbolic::strtod_c(begin, &end);
     if (end == begin) fail(start, "malformed number");
     if (!std::isfinite(value)) fail(start, "number is beyond the double range (about 1.8e308)");
     // Subnormal or underflowing literals (1e-320, 1e-400): GiNaC's floats cannot hold them.

@@ -36,7 +36,7 @@ struct Result {
   Eigen::MatrixXd T;
   Eigen::VectorXd E;
   double constraint_residual = 0;     // max |C u_after + c| over the constraints after the instant
-  std::vector<std::string> warnings;  // negative impact impulse, energy gain
+  std::vector<std::string> warnings;  // negative impact impulse, energy gain, nearly singular T
 };
 
 // Scratch for one thread: the System's workspace plus the problem's own buffers.
@@ -84,7 +84,8 @@ void solve_T_columns(const ImpulseWorkspace& ws, const Eigen::Ref<const Eigen::M
 // that does not hold at q, an impact law's coefficient out of its range (a restitution outside
 // [0, 1]), an unphysical mass or inertia, a quaternion of other than unit norm, a singular T,
 // redundant impacts or constraints, and a result that is not finite; it warns (result.warnings)
-// of a negative impact impulse and of an impact that gains kinetic energy.
+// of a negative impact impulse, of an impact that gains kinetic energy, and of a nearly singular T
+// (pivot ratio below 1e-8, or a constraint residual after the instant above 1e-9 of its terms).
 void solve(const kane::System& system, ImpulseWorkspace& ws, const kane::State& state, const Problem& problem,
            Result& result);
 

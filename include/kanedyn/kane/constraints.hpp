@@ -21,10 +21,11 @@ void partition_constraints(const System& system, KinematicsWorkspace& ws);
 // u_D = A u_I + B in place, from ws.constraints.
 void complete_dependent_speeds(const System& system, const KinematicsWorkspace& ws, Eigen::VectorXd& u);
 
-// The reason C_D is singular, as a message: redundant rows, or a bad choice of dependent speeds
-// (with a choice that works).
+// The reason C_D is singular, as a message: dependent rows that contradict each other (given c of
+// C u + c = 0), redundant rows, or a bad choice of dependent speeds (with a choice that works).
 std::string diagnose_singular_constraints(const Eigen::Ref<const Eigen::MatrixXd>& C,
                                           const ConstraintPartition& partition,
-                                          const std::vector<std::string>& speed_names);
+                                          const std::vector<std::string>& speed_names,
+                                          const Eigen::Ref<const Eigen::VectorXd>& c = Eigen::VectorXd());
 
 }  // namespace kanedyn::kane
