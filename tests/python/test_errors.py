@@ -73,3 +73,19 @@ def test_bad_arguments_are_python_errors(fourbar):
         fourbar.simulate()
     with pytest.raises(kanedyn.ModelError):
         fourbar.impulse_batch(q2=[0.1, 0.2])  # q2 is solved from the constraints
+
+
+@pytest.mark.parametrize("value, message", [
+    (float("nan"), "--set m3: expected a finite number, got 'nan'"),
+    (float("inf"), "--set m3: expected a finite number, got 'inf'"),
+    (1e-320, "--set m3: 1e-320 is below the smallest normal double (2.2e-308)"),
+])
+def test_set_values_are_checked_as_the_cli_checks_them(value, message):
+    # Issue 30 (c) 15: these reached GiNaC, which raised a bare RuntimeError ("floating point NaN
+    # occurred.", "overflow.", "underflow.") with no name; the CLI's --set refused them by name.
+    with pytest.raises(kanedyn.KanedynError) as info:
+        kanedyn.load(EXAMPLES / "fourbar.yaml", set={"m3": value})
+    assert str(info.value).endswith(message)
+    with pytest.raises(kanedyn.KanedynError) as info:
+        kanedyn.loads((EXAMPLES / "fourbar.yaml").read_text(), set={"m3": value})
+    assert message in str(info.value)

@@ -7,9 +7,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -212,6 +215,56 @@ TEST(Messages, RedundantActivatedConstraintsAreLocated) {
   EXPECT_NE(err.find("locks.yaml:39:"), std::string::npos) << err;
   EXPECT_NE(err.find("the constraints are redundant at this configuration"), std::string::npos) << err;
   EXPECT_NE(err.find("with those activated"), std::string::npos) << err;
+}
+
+// Issue 30 (c) 1: a fixed number of 7 decimals in a column of 14 filled it from |x| >= 1e6 on
+// (-1e7 was "-10000000.0000000298760.6027848" with its neighbour). Every row of the table splits
+// at blanks into its name and numbers that read back whole.
+void expect_columns_apart(const std::string& table) {
+  std::istringstream lines(table);
+  int rows = 0;
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
+    const bool speed_row = w.size() >= 3 && line.rfind("  u", 0) == 0;
+    const bool matrix_row = !w.empty() && w.front() == "[";
+    if (!speed_row && !matrix_row) continue;
+    ++rows;
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      if (w[i] == "dependent" || w[i] == "]") continue;
+      char* end = nullptr;
+      std::strtod(w[i].c_str(), &end);
+      EXPECT_EQ(*end, '\0') << "'" << w[i] << "' is not one number in\n" << line;
+    }
+  }
+  EXPECT_GT(rows, 0) << table;
+}
+
+TEST(Messages, TableColumnsStayApartAtLargeValues) {
+  const auto r = testing_support::run_cli("impulse " + kExamples + "fourbar.yaml --set u4=-1e7");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("-1.000000e+07"), std::string::npos) << r.out;
+  expect_columns_apart(r.out);
+  const auto crank =
+      testing_support::run_cli("impulse " + std::string(KANEDYN_SOURCE_DIR) +
+                               "/tests/data/slider_crank_near_dead_centre.yaml --set q1=1e-9 --set xs=1.3");
+  ASSERT_EQ(crank.status, 0) << crank.out;
+  expect_columns_apart(crank.out);
+}
+
+// Issue 30 (c) 13: 1e-9 rad from the dead centre cond(T) is 8.75e9 and the constraint residual
+// after the impact 7.75e-7; the solve passed without a word.
+TEST(Messages, ANearlySingularTIsWarned) {
+  const std::string file = std::string(KANEDYN_SOURCE_DIR) + "/tests/data/slider_crank_near_dead_centre.yaml";
+  const auto near = testing_support::run_cli("impulse " + file + " --set q1=1e-9 --set xs=1.3 --json");
+  ASSERT_EQ(near.status, 0) << near.out;
+  EXPECT_NE(near.out.find("T is nearly singular (pivot ratio 1.17e-09"), std::string::npos) << near.out;
+  EXPECT_NE(near.out.find("close to one where the constraints or the mass matrix lose rank"), std::string::npos)
+      << near.out;
+  // The file's own state, half a radian from the dead centre, is well conditioned.
+  const auto away = testing_support::run_cli("impulse " + file);
+  ASSERT_EQ(away.status, 0) << away.out;
+  EXPECT_EQ(away.out.find("nearly singular"), std::string::npos) << away.out;
 }
 
 }  // namespace

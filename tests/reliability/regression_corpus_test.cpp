@@ -156,6 +156,40 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"optimize {E}fourbar.yaml --minimize energy_lost --over m1=-5:1",
              "--over m1 = -5: mass of particle 'P1' must be positive, got -5"},
         Case{"simulate {D}l0_force.yaml", "at t = 0 the mass matrix is singular: speeds u1 move no mass"},
-        Case{"attitude {D}att_step_big.yaml", "att_step_big" + kAt + "step 50 s exceeds the RK4 stability bound"}));
+        Case{"attitude {D}att_step_big.yaml", "att_step_big" + kAt + "step 50 s exceeds the RK4 stability bound"},
+        // Issue 30 (c): unclear or misleading messages.
+        // Output paths: an empty one wrote nothing and said nothing (exit 0); two outputs on one
+        // path overwrote each other; a missing folder or a plot's extension failed after the run.
+        // The check comes before the model is read: a missing model is not what is reported.
+        Case{"simulate {E}pendulum.yaml --csv \"\"", "--csv: the path is empty, expected a file name"},
+        Case{"simulate {E}pendulum.yaml --html \"\"", "--html: the path is empty"},
+        Case{"simulate {E}pendulum.yaml --plot \"\"", "--plot: the path is empty"},
+        Case{"codegen {E}pendulum.yaml -o \"\"", "--output: the path is empty"},
+        Case{"sweep {E}fourbar.yaml --vary q1=0:1:3 --csv \"\"", "--csv: the path is empty"},
+        Case{"simulate {E}pendulum.yaml --csv /tmp/kanedyn-same-path.csv --html /tmp/./kanedyn-same-path.csv",
+             "--html: '/tmp/./kanedyn-same-path.csv' is also the --csv file, and one would overwrite the other"},
+        Case{"simulate {D}no_such_model.yaml --html {D}no_such_folder/x.html",
+             "--html: cannot write '.*no_such_folder/x.html': the folder '.*no_such_folder' does not exist"},
+        Case{"simulate {D}no_such_model.yaml --plot x.pdf", "--plot: plot file 'x.pdf' must end in .svg or .png"},
+        Case{"impulse {E}fourbar.yaml --html {D}", "--html: '.*regression/' is a directory, expected a file name"},
+        Case{"simulate {E}pendulum.yaml --signals q1", "--signals chooses the signals of --plot and --html"},
+        // A name given twice was reported as unknown ("did you mean 'm3'?").
+        Case{"impulse {E}fourbar.yaml --set m3=1 --set m3=7",
+             "--set m3: 'm3' is given twice \\(m3=1 and m3=7\\); give each name once"},
+        // A directory and an empty file were both "a model file must be a YAML mapping of sections".
+        Case{"impulse {D}", "regression/: error: is a directory, expected a model file"},
+        Case{"impulse {D}empty_model.yaml", "empty_model.yaml:1:1: error: model file is empty"},
+        // The limit of COUNT was hidden behind "must be a whole number of grid points".
+        Case{"sweep {E}fourbar.yaml --vary q1=0:1:20000000", "COUNT 20000000 exceeds the limit of 10\\^7 grid points"},
+        // Dependent activated rows that disagree (u2 = 0, u2 = 1) were called redundant.
+        Case{"impulse {D}activated_conflict.yaml",
+             "activated_conflict" + kAt +
+                 "the constraints are inconsistent at this configuration: lock, drive contradict "
+                 "each other .* no motion satisfies all of them"},
+        // A key over YAML's 1024 characters was yaml-cpp's "illegal map value".
+        Case{"impulse {D}long_key.yaml",
+             "long_key.yaml:3:3: error: YAML syntax: a key of 1100 characters; YAML reads a "
+             "key \\(NAME: value\\) of at most 1024 characters"},
+        Case{"impulse {E}fourbar.yaml --set m3=nan", "--set m3: expected a finite number, got 'nan'"}));
 
 }  // namespace
