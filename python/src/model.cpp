@@ -411,11 +411,13 @@ void bind_model_runs(ModelClass& cls) {
             const kane::State* start = state ? &m.start(state) : nullptr;
             dynamics::Options options;
             options.duration = duration;
-            // Ctrl-C: look for a pending signal after each output sample and stop the run there.
-            options.progress = [](double) {
+            // Ctrl-C: looked for after each output sample and every few hundred right-hand sides
+            // between them (a run in tiny steps makes no sample for a long time).
+            options.poll = [] {
               AcquiredGil gil;
               if (interrupted()) throw Interrupted{};
             };
+            options.progress = [poll = options.poll](double) { poll(); };
             SimulationView out{{}, m.names};
             ReleasedGil release;
             out.result = numeric([&] { return kanedyn::simulate(m.compiled, options, start); });

@@ -118,6 +118,7 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
   // The method: the model's, or chosen from the damping at the start (choose_method.hpp), in the
   // mode the run starts in.
   res.method = spec.method ? *spec.method : default_method(eq, ws, t, y, spec.output);
+  unsigned rhs_calls = 0;
   integrate::Settings settings;
   settings.method = res.method;
   settings.rtol = spec.rtol;
@@ -133,7 +134,11 @@ Result simulate(const Equations& eq, const kane::State& initial, const Options& 
       std::copy(projected.data(), projected.data() + projected.size(), yp);
     };
   auto integrator = integrate::make_integrator(
-      settings, eq.state_size(), [&](double tr, const double* yr, double* yd) { evaluate_rhs(eq, ws, tr, yr, yd); },
+      settings, eq.state_size(),
+      [&](double tr, const double* yr, double* yd) {
+        if (options.poll && ++rhs_calls % Options::kPollInterval == 0) options.poll();
+        evaluate_rhs(eq, ws, tr, yr, yd);
+      },
       roots);
   integrator->reset(t, y);
   sample(false);

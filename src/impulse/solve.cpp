@@ -171,6 +171,7 @@ void check_inputs(const kane::System& s, ImpulseWorkspace& ws, const kane::State
     ws.checked_parameters = st.parameters;
   }
   kane::require_unit_quaternions(s, st);
+  kane::require_regular_kinematics(s, ws.kin, st);
 }
 
 // Nonminimal: T = [A1; A2 Q] in (dependent rows, then independent rows) order, columns in the

@@ -83,13 +83,17 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   char chunk[1 << 16];
   while (text.size() <= kMaxInputFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
     text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  require_input_text(text, path, what);
+  return text;
+}
+
+void require_input_text(const std::string& text, const std::string& file, const std::string& what) {
   if (text.size() > kMaxInputFileBytes)
-    throw Error(Location{path, 1, 1}, what + " is larger than the limit of " +
+    throw Error(Location{file, 1, 1}, what + " is larger than the limit of " +
                                           std::to_string(kMaxInputFileBytes >> 20) +
                                           " MiB (is it a model file? split large data out of it)");
   if (text.find('\0') != std::string::npos)
-    throw Error(Location{path, 1, 1}, what + " contains NUL bytes: it is not a text file");
-  return text;
+    throw Error(Location{file, 1, 1}, what + " contains NUL bytes: it is not a text file");
 }
 
 std::string comma_hint(const std::string& piece) {
@@ -148,6 +152,7 @@ void reject_duplicate_keys(const YAML::Node& root, const std::string& file) {
 
 void read_document(const std::string& text, const std::string& file,
                    const std::function<void(const YAML::Node& root)>& read) {
+  require_input_text(text, file, "the input");  // a file's text was checked as it was read; a string's here
   const YAML::Node root = parse_yaml(text, file);
   try {
     read(root);

@@ -1,6 +1,7 @@
 #include "kanedyn/kane/compile_system.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <optional>
 
 namespace kanedyn::kane {
@@ -48,6 +49,36 @@ bool rates_are_speeds(const Derivation& der) {
       if (!(der.W[j][r] - (j == r ? 1 : 0)).is_zero()) return false;
   }
   return true;
+}
+
+// The connected groups of rows (coordinates) and columns (speeds) of W linked by entries that are
+// not numbers, kept when square: a body's rotation sequence with its three motion variables, not
+// the u = q' rows of its position.
+std::vector<KinematicalBlock> kinematical_blocks(const Derivation& der) {
+  const std::size_t nq = der.nq, nu = der.nu;
+  std::vector<std::size_t> root(nq + nu);  // union-find over rows 0..nq-1 and columns nq..
+  for (std::size_t i = 0; i < root.size(); ++i) root[i] = i;
+  auto find = [&](std::size_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  std::vector<bool> varying(nq + nu, false);
+  for (std::size_t j = 0; j < nq; ++j)
+    for (std::size_t r = 0; r < nu; ++r)
+      if (!GiNaC::is_a<GiNaC::numeric>(der.W[j][r])) {
+        root[find(j)] = find(nq + r);
+        varying[j] = varying[nq + r] = true;
+      }
+  std::vector<KinematicalBlock> blocks;
+  std::vector<std::size_t> block_of(nq + nu, SIZE_MAX);
+  for (std::size_t i = 0; i < nq + nu; ++i) {
+    if (!varying[i]) continue;
+    std::size_t& b = block_of[find(i)];
+    if (b == SIZE_MAX) b = blocks.size(), blocks.emplace_back();
+    (i < nq ? blocks[b].coordinates : blocks[b].speeds).push_back(i < nq ? i : i - nq);
+  }
+  std::erase_if(blocks, [](const KinematicalBlock& b) { return b.coordinates.size() != b.speeds.size(); });
+  return blocks;
 }
 
 bool has_coordinate(const model::Description& d, const GiNaC::ex& e) {
@@ -296,6 +327,8 @@ CompiledSystem SystemCompiler::run(std::shared_ptr<const model::Description> des
     }
     if (coordinates) sys.quaternions_.push_back(ql);
   }
+
+  sys.kinematical_blocks_ = kinematical_blocks(der);
 
   for (const auto& f : der.holonomic) out.holonomic.place(f);
   for (std::size_t j = 0; j < sys.nq_; ++j)

@@ -185,6 +185,33 @@ void require_unit_quaternions(const System& s, const State& st) {
   }
 }
 
+void require_regular_kinematics(const System& s, KinematicsWorkspace& ws, const State& st) {
+  const std::vector<KinematicalBlock>& blocks = s.kinematical_blocks();
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const KinematicalBlock& kb = blocks[b];
+    Eigen::MatrixXd& W = ws.W_blocks[b];
+    for (std::size_t c = 0; c < kb.speeds.size(); ++c)
+      for (std::size_t r = 0; r < kb.coordinates.size(); ++r)
+        W(static_cast<Index>(r), static_cast<Index>(c)) =
+            ws.kin[static_cast<Index>(s.W_offset() + kb.speeds[c] * s.nq() + kb.coordinates[r])];
+    ws.W_lus[b].compute(W);
+    const double ratio = W.allFinite() ? ws.W_lus[b].pivot_ratio() : 0.0;
+    if (ratio > kKinematicalPivotRatio) continue;
+    const model::Description& d = s.description();
+    std::ostringstream os;
+    os << "at this state the speeds";
+    for (std::size_t i : kb.speeds) os << " " << d.speed_names[i];
+    os << " do not determine the rates of";
+    for (std::size_t i : kb.coordinates) os << " " << d.coordinate_names[i] << " = " << st.q[static_cast<Index>(i)];
+    os << ": q' = W u is singular there (pivot ratio of W " << ratio << ", below " << kKinematicalPivotRatio
+       << "; a rotation sequence's middle angle at +-pi/2, or at 0 or pi for a repeated axis, is gimbal lock); "
+          "start away from it, or use another sequence or quaternion coordinates";
+    throw Error(d.speed_definitions.empty() ? d.state ? d.state->where : Location{d.file, 0, 0}
+                                            : d.speed_definitions[kb.speeds.front()].where,
+                os.str());
+  }
+}
+
 State prepare_state(const System& s, KinematicsWorkspace& ws) {
   const model::Description& d = s.description();
   State st = make_state(s);
@@ -243,6 +270,7 @@ void complete_state(const System& s, KinematicsWorkspace& ws, State& st, const s
 void complete_speeds(const System& s, KinematicsWorkspace& ws, State& st) {
   const model::Description& d = s.description();
   evaluate_kinematics(s, ws, st);
+  require_regular_kinematics(s, ws, st);
   if (s.num_constraints() > 0) {
     try {
       partition_constraints(s, ws);

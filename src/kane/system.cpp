@@ -30,6 +30,11 @@ KinematicsWorkspace::KinematicsWorkspace(const System& s)
       set_center(Eigen::Matrix3Xd::Zero(3, s.nu())),
       set_inertia(Eigen::MatrixXd::Zero(3, 3 * s.nu())) {
   constraints.resize(static_cast<Eigen::Index>(s.num_constraints()), static_cast<Eigen::Index>(s.nu()));
+  for (const KinematicalBlock& b : s.kinematical_blocks()) {
+    const auto n = static_cast<Eigen::Index>(b.coordinates.size());
+    W_blocks.push_back(Eigen::MatrixXd::Zero(n, n));
+    W_lus.emplace_back(n);
+  }
   // The tapes' constant outputs, once: evaluations then write only the varying ones.
   const std::span<const double> in{inputs.data(), static_cast<std::size_t>(inputs.size())};
   s.kinematic_tape().evaluate(in, kin_slots, {kin.data(), static_cast<std::size_t>(kin.size())});

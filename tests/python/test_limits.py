@@ -32,3 +32,34 @@ def test_simulate_duration_must_be_positive_and_finite(duration):
     m = kanedyn.load(PENDULUM)
     with pytest.raises(kanedyn.KanedynError, match="duration must be positive and finite"):
         m.simulate(duration=duration)
+
+
+def test_ctrl_c_stops_a_run_between_its_samples():
+    # A run whose only samples are its start and end (output = duration): Ctrl-C was looked for only
+    # after a sample, so it waited for the whole run. It is now looked for every 256 right-hand
+    # sides (dynamics::Options::poll). The pendulum at rtol 1e-12 over 1e6 s takes minutes.
+    import _thread
+    import threading
+    import time
+
+    text = PENDULUM.read_text().replace("duration: 10", "duration: 1e6").replace("output: 0.01", "output: 1e6")
+    m = kanedyn.loads(text, "long_run.yaml")
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    timer.start()
+    start = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        m.simulate()
+    timer.join()
+    assert time.perf_counter() - start < 5  # 0.3 s, and one poll interval; generous for a loaded machine
+
+
+def test_loads_meets_the_file_size_limit():
+    # kanedyn.loads had no limit at all; a file over 16 MiB is refused before parsing, and so is text.
+    big = (EXAMPLES / "fourbar.yaml").read_text() + "#" * (16 << 20)
+    with pytest.raises(kanedyn.KanedynError) as info:
+        kanedyn.loads(big, "big.yaml")
+    assert info.value.message == ("the input is larger than the limit of 16 MiB (is it a model file? split large "
+                                  "data out of it)")
+    assert (info.value.file, info.value.line) == ("big.yaml", 1)
+    with pytest.raises(kanedyn.KanedynError, match="contains NUL bytes"):
+        kanedyn.loads("kanedyn: 1\n\0", "nul.yaml")

@@ -32,6 +32,7 @@ constexpr long kKibibytes = 2L << 20;
 
 const std::string kData = std::string(KANEDYN_SOURCE_DIR) + "/tests/data/regression/";
 const std::string kExamples = std::string(KANEDYN_SOURCE_DIR) + "/examples/";
+const std::string kUntrusted = std::string(KANEDYN_SOURCE_DIR) + "/tests/data/untrusted/";
 
 kanedyn::testing_support::CliRun run_bounded(const std::string& args) {
   const std::string limit = kAddressSanitizer ? "" : "ulimit -v " + std::to_string(kKibibytes) + "; ";
@@ -40,12 +41,13 @@ kanedyn::testing_support::CliRun run_bounded(const std::string& args) {
 }
 
 struct Case {
-  std::string args;     // command line after `kanedyn`; {D} is the corpus folder, {E} examples/
+  std::string args;     // command line after `kanedyn`; {D} the corpus, {E} examples/, {U} tests/data/untrusted/
   std::string located;  // regex the message must match: its location and the gist of the error
 };
 
 std::string expand(std::string s) {
-  for (const auto& [key, value] : {std::pair{std::string("{D}"), kData}, std::pair{std::string("{E}"), kExamples}})
+  for (const auto& [key, value] : {std::pair{std::string("{D}"), kData}, std::pair{std::string("{E}"), kExamples},
+                                   std::pair{std::string("{U}"), kUntrusted}})
     for (std::size_t at; (at = s.find(key)) != std::string::npos;) s.replace(at, key.size(), value);
   return s;
 }
@@ -125,6 +127,15 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"attitude {E}attitude/pd_vs_pi.yaml --monte-carlo 1000000000",
              "Monte Carlo runs: 1000000000 given, expected 1 to 100000"},
         Case{"attitude {E}attitude/pd_vs_pi.yaml --monte-carlo 0", "Monte Carlo runs: 0 given, expected 1 to 100000"},
+        // Gimbal lock: q' = W u singular at the state, refused at the speeds' line by every command
+        // (the impulse was 4.0595 for the exact 4.677865; a run ended 0, 1 or hung, run to run).
+        Case{"impulse {E}rigid_body_ground.yaml --set a2=1.5707963267948966",
+             "rigid_body_ground.yaml:17:[0-9]+: error: at this state the speeds u4 u5 u6 do not determine the rates "
+             "of a1 = 0.3 a2 = 1.5708 a3 = 0.7: q' = W u is singular there \\(pivot ratio of W [0-9.e+-]+, below "
+             "1e-08; .*gimbal lock"},
+        Case{"simulate {U}gimbal_body123_lock.yaml", "gimbal_body123_lock.yaml:6:[0-9]+: error: at this state"},
+        Case{"simulate {U}gimbal_body313_lock.yaml", "gimbal_body313_lock.yaml:6:[0-9]+: error: at this state"},
+        Case{"impulse {U}gimbal_body313_lock.yaml", "gimbal_body313_lock.yaml:6:[0-9]+: error: at this state"},
         // A mistyped command: the word and the nearest command, not "A subcommand is required".
         Case{"impulses {E}fourbar.yaml", "unknown command 'impulses'; did you mean 'impulse'\\?"},
         // CLI11's own errors end in status 1 too (they used to exit 105, 106, ...).

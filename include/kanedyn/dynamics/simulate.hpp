@@ -32,7 +32,11 @@ struct Result {
 
 struct Options {
   std::function<void(double t)> progress;  // called after each output sample; may throw to stop the run
-  std::optional<double> duration;          // instead of the spec's duration (the Python package)
+  // Called every kPollInterval right-hand sides, inside the integrator's steps between samples (a
+  // run stuck in tiny steps produces no sample); may throw to stop the run (Python's Ctrl-C).
+  std::function<void()> poll;
+  static constexpr unsigned kPollInterval = 256;
+  std::optional<double> duration;  // instead of the spec's duration (the Python package)
 };
 
 // The state that starts the run: `start` (a state made ready by kane::complete_state), else the

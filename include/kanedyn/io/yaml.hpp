@@ -22,6 +22,10 @@ inline constexpr std::size_t kMaxInputFileBytes = std::size_t{16} << 20;
 // The whole text of an input file, at most kMaxInputFileBytes; `what` names it in errors.
 std::string read_text_file(const std::string& path, const std::string& what);
 
+// Throws kanedyn::Error at `file`:1:1 when `text` is over kMaxInputFileBytes or has a NUL byte:
+// for files (read_text_file) and for text from a program (kanedyn.loads, load_*_from_string).
+void require_input_text(const std::string& text, const std::string& file, const std::string& what);
+
 // Parses YAML text; a syntax error becomes a kanedyn::Error at its line and column (a tab in the
 // indentation, yaml-cpp's "illegal map value", is named as such).
 YAML::Node parse_yaml(const std::string& text, const std::string& file);

@@ -37,6 +37,17 @@ void follow_state_expressions(const System& system, KinematicsWorkspace& ws, Sta
 // makes of the file's state, for states made elsewhere (Python, a sweep, a batch).
 void require_unit_quaternions(const System& system, const State& state);
 
+// Below this pivot ratio of a block of W (q' = W u + X) the speeds no longer determine the
+// coordinate rates to working accuracy: quantities through W lose about eps / ratio of their
+// relative accuracy (a body-123 sequence 1e-7 from gimbal lock: ratio 1e-7, errors 2e-9 in the
+// mass matrix; at the lock 6e-17 and 13 % in an impulse), so 1e-8 keeps them to ~1e-8.
+constexpr double kKinematicalPivotRatio = 1e-8;
+
+// Throws kanedyn::Error located at the speeds when a block of W (System::kinematical_blocks) is
+// singular at the state evaluated into ws.kin (evaluate_kinematics): it names the coordinates and
+// speeds, the pivot ratio and what to do (a rotation sequence's middle angle at ±pi/2 or 0, pi).
+void require_regular_kinematics(const System& system, KinematicsWorkspace& ws, const State& state);
+
 // A state made anywhere (the file, Python, a program) made ready for a solve, with the checks the
 // file's state gets: the coordinates `solve` (indices into q) found by Newton from their values in
 // state.q, the holonomic constraints checked (relative residual 1e-9), quaternions of unit norm,

@@ -82,6 +82,14 @@ std::vector<std::size_t> independent_speeds(const std::vector<std::size_t>& depe
 
 // A quaternion rotation whose four components are coordinates (e0 scalar first): its norm is a
 // number the numeric stages can check without the description's expressions.
+// Coordinates and speeds linked by the entries of W (q' = W u + X) that vary with the state: the
+// square blocks where the speeds may stop determining the rates (a rotation sequence at gimbal
+// lock). Constant entries (u = q') can never be singular there.
+struct KinematicalBlock {
+  std::vector<std::size_t> coordinates;  // rows of W, indices into q
+  std::vector<std::size_t> speeds;       // columns of W, indices into u; as many as coordinates
+};
+
 struct QuaternionLayout {
   std::size_t frame = 0;                   // index into description().frames
   std::array<std::size_t, 4> coordinates;  // indices into q
@@ -124,6 +132,8 @@ class System {
   const CompositeLayout& composite() const { return composite_; }
   // The quaternion rotations written with coordinates as components.
   const std::vector<QuaternionLayout>& quaternions() const { return quaternions_; }
+  // The square blocks of W with entries that vary (kane::require_regular_kinematics).
+  const std::vector<KinematicalBlock>& kinematical_blocks() const { return kinematical_blocks_; }
   // The state's values written as expressions (model::StateSpec::expressions), one tape output
   // each in the file's order, and the coordinate or speed each sets.
   const compile::Tape& state_tape() const { return state_tape_; }
@@ -148,6 +158,7 @@ class System {
   bool quadratic_kinetic_energy_ = false;
   CompositeLayout composite_;
   std::vector<QuaternionLayout> quaternions_;
+  std::vector<KinematicalBlock> kinematical_blocks_;
   compile::Tape state_tape_;
   std::vector<StateTarget> state_targets_;
 };
@@ -186,11 +197,13 @@ struct KinematicsWorkspace {
   Eigen::VectorXd f, dq, q_trial;  // m_h, m_h, nq                         (configuration)
   // Per speed (composite_inertia): the mass, mass center p_NoG_N and central inertia (N
   // components) of the set the speed moves, summed from the leaves in  (assemble_mass_matrix).
-  std::vector<double> state_slots;  // state tape registers             (follow_state_expressions)
-  Eigen::VectorXd state_out;        // state tape outputs               (follow_state_expressions)
-  Eigen::VectorXd set_mass;         // nu
-  Eigen::Matrix3Xd set_center;      // 3 x nu
-  Eigen::MatrixXd set_inertia;      // 3 x 3 nu, column-major 3 x 3 blocks
+  std::vector<double> state_slots;        // state tape registers             (follow_state_expressions)
+  Eigen::VectorXd state_out;              // state tape outputs               (follow_state_expressions)
+  std::vector<Eigen::MatrixXd> W_blocks;  // per kinematical block, W's entries (require_regular_kinematics)
+  std::vector<DenseLU> W_lus;             // of each                            (require_regular_kinematics)
+  Eigen::VectorXd set_mass;               // nu
+  Eigen::Matrix3Xd set_center;            // 3 x nu
+  Eigen::MatrixXd set_inertia;            // 3 x 3 nu, column-major 3 x 3 blocks
 };
 
 // Copies (q, t, parameters) into ws.inputs, the input vector of every tape.
