@@ -2,16 +2,34 @@
 
 #include "kanedyn/error.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <unordered_map>
+#include <utility>
 
 namespace kanedyn::compile {
+
+namespace {
+// splitmix64's finalizer: every input bit reaches every output bit.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+std::uint64_t combine(std::uint64_t h, std::uint64_t v) { return mix(h ^ mix(v)); }
+
+// One tag per kind of node, so that (say) sin(x) and cos(x), or x + y and x * y, differ.
+enum class Kind : std::uint64_t { input = 1, number, add, mul, power, function };
+}  // namespace
 
 TapeBuilder::TapeBuilder(std::vector<GiNaC::symbol> inputs, const symbolic::Graph* graph)
     : graph_(graph), num_inputs_(inputs.size()) {
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     auto [it, inserted] = memo_.emplace(inputs[i], static_cast<std::int32_t>(i));
     KANEDYN_THROW_UNLESS(inserted, "input symbol listed twice: ", inputs[i]);
+    keys_.emplace(inputs[i], combine(std::uint64_t(Kind::input), i));
   }
 }
 
@@ -57,6 +75,52 @@ std::int32_t TapeBuilder::power(std::int32_t base, const GiNaC::ex& exponent) {
   return emit(Op::pow, base, compile(exponent));
 }
 
+std::uint64_t TapeBuilder::key(const GiNaC::ex& e) {
+  if (auto it = keys_.find(e); it != keys_.end()) return it->second;
+  std::uint64_t k;
+  if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) {
+    // What the tape holds of a number is its double (compile() checks that it is real).
+    const GiNaC::ex v = GiNaC::is_a<GiNaC::numeric>(e) ? e : e.evalf();
+    const double x = GiNaC::ex_to<GiNaC::numeric>(v).real().to_double();
+    k = combine(std::uint64_t(Kind::number), std::bit_cast<std::uint64_t>(x));
+  } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    const symbolic::Graph::Definition* d = graph_ ? graph_->find(e) : nullptr;
+    KANEDYN_THROW_UNLESS(d != nullptr, "symbol '", e, "' is neither an input nor an intermediate");
+    k = key(d->value);  // the tape inlines it; its name (numbered in creation order) plays no part
+  } else {
+    Kind kind = Kind::function;
+    if (GiNaC::is_a<GiNaC::add>(e)) kind = Kind::add;
+    else if (GiNaC::is_a<GiNaC::mul>(e)) kind = Kind::mul;
+    else if (GiNaC::is_a<GiNaC::power>(e)) kind = Kind::power;
+    KANEDYN_THROW_UNLESS(kind != Kind::function || GiNaC::is_a<GiNaC::function>(e), "no compiled form for expression ",
+                         e);
+    k = std::uint64_t(kind);
+    // Function serials are given out in the order of registration at start-up, the same every run.
+    if (kind == Kind::function) k = combine(k, GiNaC::ex_to<GiNaC::function>(e).get_serial());
+    std::vector<std::uint64_t> operands;
+    for (std::size_t i = 0; i < e.nops(); ++i) operands.push_back(key(e.op(i)));
+    if (kind == Kind::add || kind == Kind::mul) std::sort(operands.begin(), operands.end());
+    for (std::uint64_t o : operands) k = combine(k, o);
+  }
+  keys_.emplace(e, k);
+  return k;
+}
+
+std::vector<GiNaC::ex> TapeBuilder::ordered_operands(const GiNaC::ex& e) {
+  std::vector<std::pair<std::uint64_t, GiNaC::ex>> keyed;
+  keyed.reserve(e.nops());
+  for (std::size_t i = 0; i < e.nops(); ++i) keyed.emplace_back(key(e.op(i)), e.op(i));
+  // Two distinct operands of one sum (or product) share a key only by a 64-bit collision.
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+    const bool a_number = GiNaC::is_a<GiNaC::numeric>(a.second), b_number = GiNaC::is_a<GiNaC::numeric>(b.second);
+    return a_number != b_number ? b_number : a.first < b.first;
+  });
+  std::vector<GiNaC::ex> out;
+  out.reserve(keyed.size());
+  for (auto& [k, o] : keyed) out.push_back(std::move(o));
+  return out;
+}
+
 std::int32_t TapeBuilder::compile(const GiNaC::ex& e) {
   if (auto it = memo_.find(e); it != memo_.end()) return it->second;
   std::int32_t slot;
@@ -73,8 +137,7 @@ std::int32_t TapeBuilder::compile(const GiNaC::ex& e) {
   } else if (GiNaC::is_a<GiNaC::add>(e)) {
     // Terms with a negative numeric coefficient are subtracted rather than multiplied by -1.
     slot = -1;
-    for (std::size_t i = 0; i < e.nops(); ++i) {
-      GiNaC::ex term = e.op(i);
+    for (GiNaC::ex term : ordered_operands(e)) {
       bool negative = false;
       if (GiNaC::is_a<GiNaC::mul>(term)) {
         GiNaC::ex c = term.op(term.nops() - 1);
@@ -95,8 +158,7 @@ std::int32_t TapeBuilder::compile(const GiNaC::ex& e) {
     std::int32_t num = -1;
     std::int32_t den = -1;
     bool negate = false;
-    for (std::size_t i = 0; i < e.nops(); ++i) {
-      GiNaC::ex f = e.op(i);
+    for (GiNaC::ex f : ordered_operands(e)) {
       if (GiNaC::is_a<GiNaC::numeric>(f) && f.is_equal(-1)) {
         negate = !negate;
         continue;

@@ -16,9 +16,13 @@ namespace kanedyn::sensitivity {
 using Eigen::Index;
 
 namespace {
-// Points between two looks at the stop flag (and, on the calling thread, at options.cancel):
-// about a millisecond of four-bar solves, so a cancel answers at once and the looks cost nothing.
-constexpr Index kBlock = 1024;
+// Points between two looks at options.cancel (on the calling thread): about a millisecond of
+// four-bar solves, so a cancel answers at once and the looks cost nothing.
+constexpr Index kCancelBlock = 1024;
+// The blocks of points (see batch()): at most kMaxBlocks, so that the seed path to the last one is
+// short, and at least kMinBlock points each, so that a block's start costs a fraction of it.
+constexpr Index kMaxBlocks = 64;
+constexpr Index kMinBlock = 16;
 
 double state_value(const kane::State& st, const Variable& v) {
   const auto i = static_cast<Index>(v.index);
@@ -67,7 +71,14 @@ BatchResult batch(const kane::System& s, const impulse::Problem& p, const Tangen
   if (o.derivatives) r.d_u_after.resize(n, nu), r.d_impulses.resize(n, k);
   const std::size_t by_size =
       std::max<std::size_t>(1, static_cast<std::size_t>(n) / std::max<std::size_t>(1, o.min_points_per_thread));
-  const std::size_t threads = std::clamp<std::size_t>(o.threads, 1, by_size);
+  // Blocks of points, cut by the number of points alone: a point's result is the end of a fixed
+  // sequence of Newton solves (its block's start reached along the seed path, then the block's
+  // points in order), the same whatever the threads. A point reached from another starting
+  // guess would agree only to Newton's tolerance (1e-13), not bit for bit.
+  const Index block = std::max(kMinBlock, (n + kMaxBlocks - 1) / kMaxBlocks);
+  const Index blocks = (n + block - 1) / block;
+  const std::size_t threads =
+      std::clamp<std::size_t>(o.threads, 1, std::max<std::size_t>(1, std::min<std::size_t>(by_size, blocks)));
   std::vector<std::exception_ptr> errors(threads);
   std::vector<std::vector<BatchWarning>> warnings(threads);
   std::atomic<bool> stop{false};  // cancelled
@@ -81,48 +92,60 @@ BatchResult batch(const kane::System& s, const impulse::Problem& p, const Tangen
   };
   std::atomic<std::size_t> done{0};
 
+  // A chunk: the blocks [first_block, last_block). Every thread walks the seed path from the
+  // state through the starts of the blocks before its own (continuation: the path is the same
+  // for every thread, and each of its steps is short); a block's points start from the path.
   auto run = [&](std::size_t chunk, bool calling) {
-    const Index first = n * Index(chunk) / Index(threads), last = n * Index(chunk + 1) / Index(threads);
-    Index i = first;
+    const Index first_block = blocks * Index(chunk) / Index(threads);
+    const Index last_block = blocks * Index(chunk + 1) / Index(threads);
+    Index i = first_block * block;
     try {
       SensitivityWorkspace ws(s, p, t, 1);
       Jacobians J;
       impulse::Result& res = J.result;
-      kane::State st = state;
+      kane::State path = state, st = state;
       std::vector<double> point(vars.size());
       std::vector<std::string> names;
       for (const Variable& v : vars) names.push_back(v.name);
-      if (first < last) seed(s, ws, st, t, vars, o.seed_step, values.row(first).transpose());
-      for (; i < last && !stop.load(std::memory_order_relaxed) && i < first_failure.load(std::memory_order_relaxed);
-           ++i) {
-        if (calling && o.cancel && (i - first) % kBlock == kBlock - 1 && o.cancel()) {
-          r.cancelled = true;
-          stop = true;
-          break;
-        }
-        for (std::size_t j = 0; j < vars.size(); ++j) point[j] = values(i, Index(j));
-        move_state(s, ws, st, t, vars, point);
-        if (!s.state_targets().empty()) {
-          // The state's expressions follow the point (as the file's state follows --set); the
-          // constraints are then solved again from there.
-          kane::follow_state_expressions(s, ws.impulse.kin, st, names);
+      Index solved = 0;  // points solved by this chunk, for the looks at options.cancel
+      for (Index b = 0; b < last_block && !stop.load(std::memory_order_relaxed); ++b) {
+        i = b * block;
+        if (i >= first_failure.load(std::memory_order_relaxed)) break;
+        seed(s, ws, path, t, vars, o.seed_step, values.row(i).transpose());
+        if (b < first_block) continue;
+        st = path;
+        for (const Index end = std::min(n, i + block);
+             i < end && !stop.load(std::memory_order_relaxed) && i < first_failure.load(std::memory_order_relaxed);
+             ++i, ++solved) {
+          if (calling && o.cancel && solved % kCancelBlock == kCancelBlock - 1 && o.cancel()) {
+            r.cancelled = true;
+            stop = true;
+            break;
+          }
+          for (std::size_t j = 0; j < vars.size(); ++j) point[j] = values(i, Index(j));
           move_state(s, ws, st, t, vars, point);
+          if (!s.state_targets().empty()) {
+            // The state's expressions follow the point (as the file's state follows --set); the
+            // constraints are then solved again from there.
+            kane::follow_state_expressions(s, ws.impulse.kin, st, names);
+            move_state(s, ws, st, t, vars, point);
+          }
+          if (o.derivatives) {
+            jacobians(s, ws, st, p, t, {vars.data(), 1}, J);
+            r.d_u_after.row(i) = J.d_speeds_after.col(0).transpose();
+            if (k > 0) r.d_impulses.row(i) = J.d_impulses.col(0).transpose();
+          } else {
+            impulse::solve(s, ws.impulse, st, p, res);
+          }
+          r.q.row(i) = st.q.transpose();
+          r.u_before.row(i) = res.u_before.transpose();
+          r.u_after.row(i) = res.u_after.transpose();
+          r.impulses.row(i) = res.impulses.transpose();
+          r.constraint_impulses.row(i) = res.constraint_impulses.transpose();
+          r.energy(i, 0) = res.kinetic_energy_before;
+          r.energy(i, 1) = res.kinetic_energy_after;
+          for (const auto& w : res.warnings) warnings[chunk].push_back({static_cast<std::size_t>(i), w});
         }
-        if (o.derivatives) {
-          jacobians(s, ws, st, p, t, {vars.data(), 1}, J);
-          r.d_u_after.row(i) = J.d_speeds_after.col(0).transpose();
-          if (k > 0) r.d_impulses.row(i) = J.d_impulses.col(0).transpose();
-        } else {
-          impulse::solve(s, ws.impulse, st, p, res);
-        }
-        r.q.row(i) = st.q.transpose();
-        r.u_before.row(i) = res.u_before.transpose();
-        r.u_after.row(i) = res.u_after.transpose();
-        r.impulses.row(i) = res.impulses.transpose();
-        r.constraint_impulses.row(i) = res.constraint_impulses.transpose();
-        r.energy(i, 0) = res.kinetic_energy_before;
-        r.energy(i, 1) = res.kinetic_energy_after;
-        for (const auto& w : res.warnings) warnings[chunk].push_back({static_cast<std::size_t>(i), w});
       }
     } catch (const Error& e) {
       std::ostringstream os;

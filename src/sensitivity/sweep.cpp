@@ -64,9 +64,9 @@ const Variable& state_variable(const kane::System& s, const Tangents& t, const s
 }
 
 namespace {
-// Grid steps per continuation step on the way to a chunk's first point: short enough to stay on
-// the assembly branch of the state (the sweep tests compare one and two threads), long enough that
-// reaching the second chunk costs a fraction of its points.
+// Grid steps per continuation step along the seed path (batch.hpp): short enough to stay on the
+// assembly branch of the state, long enough that walking the path to a thread's first block costs
+// a fraction of the thread's points.
 constexpr double kSeedStride = 8;
 }  // namespace
 

@@ -10,11 +10,11 @@ namespace kanedyn::testing_support {
 
 struct CliRun {
   int status;       // exit status; -1 if the program did not exit normally (a crash)
-  std::string out;  // standard output and standard error, merged
+  std::string out;  // what the command wrote to its standard output
 };
 
-inline CliRun run_cli(const std::string& args) {
-  const std::string cmd = std::string(KANEDYN_CLI) + " " + args + " 2>&1";
+// Runs a shell command line as it is.
+inline CliRun run_command(const std::string& cmd) {
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
@@ -22,5 +22,8 @@ inline CliRun run_cli(const std::string& args) {
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+// kanedyn ARGS, standard output and standard error merged.
+inline CliRun run_cli(const std::string& args) { return run_command(std::string(KANEDYN_CLI) + " " + args + " 2>&1"); }
 
 }  // namespace kanedyn::testing_support

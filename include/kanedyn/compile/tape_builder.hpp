@@ -59,10 +59,20 @@ class TapeBuilder {
   std::int32_t constant(double value);
   std::int32_t emit(Op op, std::int32_t a, std::int32_t b = 0);
   std::int32_t power(std::int32_t base, const GiNaC::ex& exponent);
+  // The tape's operation order must not follow GiNaC's: GiNaC orders the operands of a sum or a
+  // product by hash values seeded with the address of a type_info name (hash_seed.h), which moves
+  // from run to run with address randomization, and floating-point sums depend on their order.
+  // key(e) is a 64-bit hash of e's structure built from what does not move: the input's position,
+  // a number's value, a function's serial, and the keys of the operands (of an intermediate's
+  // definition for a Graph symbol), a sum's and a product's taken in sorted order.
+  std::uint64_t key(const GiNaC::ex& e);
+  // A sum's or a product's operands sorted by key (the numeric one, if any, last as in GiNaC).
+  std::vector<GiNaC::ex> ordered_operands(const GiNaC::ex& e);
 
   const symbolic::Graph* graph_;
   std::size_t num_inputs_;
   GiNaC::exhashmap<std::int32_t> memo_;
+  GiNaC::exhashmap<std::uint64_t> keys_;  // key(e), by subexpression
   std::vector<double> constants_;
   std::vector<Instruction> code_;
   std::vector<GiNaC::ex> outputs_;

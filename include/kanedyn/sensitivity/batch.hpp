@@ -1,14 +1,17 @@
 // Stage: batch. The impulse problem at many points of one or more state variables (independent
 // coordinates, parameters, independent speeds before), on several threads: the one loop behind
-// `kanedyn sweep`, `api::sweep` and Python's `Model.impulse_batch`. The points are cut into one
-// contiguous chunk per thread (std::thread, a SensitivityWorkspace each); each thread moves its own
+// `kanedyn sweep`, `api::sweep` and Python's `Model.impulse_batch`. The points are cut into blocks
+// by their number alone (at most 64, of at least 16 points), and the blocks into one contiguous
+// chunk per thread (std::thread, a SensitivityWorkspace each); within a block a thread moves its
 // copy of the state from point to point (move_state: the solved coordinates follow by Newton from
 // the previous point, the dependent speeds follow, and so do the state's values written as
 // expressions of what a point changes: kane::follow_state_expressions) and solves with every check
 // of impulse::solve. The derivatives hold those values fixed (they are the tangents of the
 // impulse problem at each point, not of the batch's path).
-// A chunk's first point is reached from the state by continuation in steps of at most
-// `seed_step` (per variable), so that every chunk stays on the state's assembly branch.
+// A block's first point starts from the seed path: from the state by continuation through the
+// first points of the blocks before it, in steps of at most `seed_step` (per variable), so that
+// every block stays on the state's assembly branch. Every point thus ends the same sequence of
+// solves whatever the number of threads: the results are the same, bit for bit.
 #pragma once
 
 #include "kanedyn/sensitivity/jacobians.hpp"
@@ -23,8 +26,8 @@ struct BatchOptions {
   std::size_t threads = 1;
   std::size_t min_points_per_thread = 1;  // fewer threads when the points are few
   bool derivatives = false;               // d/d variable along with each point (one variable only)
-  // The largest continuation step towards a chunk's first point, one per variable (empty: move
-  // there in one step, halved by move_state where Newton needs it).
+  // The largest continuation step along the seed path, one per variable (empty: every block's
+  // first point is reached from the state in one step, halved by move_state where Newton needs it).
   std::vector<double> seed_step;
   // Asked on the calling thread between blocks of points and while it waits for the others; true
   // stops every thread and the result comes back with `cancelled` set (Ctrl-C from Python).
