@@ -5,31 +5,61 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 #include <unordered_map>
 #include <utility>
 
 namespace kanedyn::compile {
 
 namespace {
-// splitmix64's finalizer: every input bit reaches every output bit.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
+using Key = TapeBuilder::Key;
+
+// splitmix64's finalizer (every input bit reaches every output bit), with one increment per half
+// of a key so that the halves are independent hashes.
+std::uint64_t mix(std::uint64_t x, std::uint64_t increment) {
+  x += increment;
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
   return x ^ (x >> 31);
 }
-std::uint64_t combine(std::uint64_t h, std::uint64_t v) { return mix(h ^ mix(v)); }
+constexpr std::uint64_t kHi = 0x9e3779b97f4a7c15ULL, kLo = 0xd1b54a32d192ed03ULL;
+Key leaf(std::uint64_t v) { return {mix(v, kHi), mix(v, kLo)}; }
+Key combine(Key h, Key v) { return {mix(h.hi ^ mix(v.hi, kHi), kHi), mix(h.lo ^ mix(v.lo, kLo), kLo)}; }
+Key combine(Key h, std::uint64_t v) { return combine(h, leaf(v)); }
 
 // One tag per kind of node, so that (say) sin(x) and cos(x), or x + y and x * y, differ.
-enum class Kind : std::uint64_t { input = 1, number, add, mul, power, function };
+enum class Kind : std::uint64_t { input = 1, number, add, mul, power, function, negated };
+Key tag(Kind k) { return leaf(static_cast<std::uint64_t>(k)); }
+
+double number_value(const GiNaC::ex& e) {
+  const GiNaC::ex v = GiNaC::is_a<GiNaC::numeric>(e) ? e : e.evalf();
+  const auto& n = GiNaC::ex_to<GiNaC::numeric>(v);
+  KANEDYN_THROW_UNLESS(n.is_real(), "complex constant in a derived expression: ", e);
+  return n.to_double();
+}
+
+bool is_number(const GiNaC::ex& e) { return GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e); }
+bool is_unit(const GiNaC::ex& e) { return GiNaC::is_a<GiNaC::numeric>(e) && std::abs(number_value(e)) == 1.0; }
+
+// An integer exponent that the tape raises to by multiplications (power() below); larger ones
+// (R^555555555551) go to the generic pow: to_int would throw CLN's own exception, which is no
+// kanedyn::Error (docs/reliability.md).
+bool small_integer(const GiNaC::ex& exponent) {
+  if (!GiNaC::is_a<GiNaC::numeric>(exponent)) return false;
+  const auto& n = GiNaC::ex_to<GiNaC::numeric>(exponent);
+  return n.is_integer() && GiNaC::abs(n) <= GiNaC::numeric(1 << 30);
+}
+bool odd(const GiNaC::ex& small_integer) { return GiNaC::ex_to<GiNaC::numeric>(small_integer).is_odd(); }
 }  // namespace
 
 TapeBuilder::TapeBuilder(std::vector<GiNaC::symbol> inputs, const symbolic::Graph* graph)
     : graph_(graph), num_inputs_(inputs.size()) {
   for (std::size_t i = 0; i < inputs.size(); ++i) {
-    auto [it, inserted] = memo_.emplace(inputs[i], static_cast<std::int32_t>(i));
+    const Key k = combine(tag(Kind::input), i);
+    auto [it, inserted] = keys_.emplace(inputs[i], SignedKey{k, false});
     KANEDYN_THROW_UNLESS(inserted, "input symbol listed twice: ", inputs[i]);
-    keys_.emplace(inputs[i], combine(std::uint64_t(Kind::input), i));
+    slots_.emplace(k, static_cast<std::int32_t>(i));
   }
 }
 
@@ -40,13 +70,17 @@ Tape TapeBuilder::from(std::vector<GiNaC::symbol> inputs, const symbolic::Graph*
 }
 
 std::size_t TapeBuilder::add_output(const GiNaC::ex& e) {
-  output_slots_.push_back(compile(e));
+  output_slots_.push_back(value(e));
   return output_slots_.size() - 1;
 }
 
 std::int32_t TapeBuilder::constant(double value) {
-  constants_.push_back(value);
-  return kConstantTag | static_cast<std::int32_t>(constants_.size() - 1);
+  auto [it, fresh] = constant_slots_.emplace(std::bit_cast<std::uint64_t>(value), 0);
+  if (fresh) {
+    constants_.push_back(value);
+    it->second = kConstantTag | static_cast<std::int32_t>(constants_.size() - 1);
+  }
+  return it->second;
 }
 
 std::int32_t TapeBuilder::emit(Op op, std::int32_t a, std::int32_t b) {
@@ -54,65 +88,86 @@ std::int32_t TapeBuilder::emit(Op op, std::int32_t a, std::int32_t b) {
   return static_cast<std::int32_t>(num_inputs_ + code_.size() - 1);
 }
 
+std::int32_t TapeBuilder::negated(std::int32_t slot) {
+  auto [it, fresh] = negated_.emplace(slot, 0);
+  if (fresh) it->second = emit(Op::neg, slot);
+  return it->second;
+}
+
 std::int32_t TapeBuilder::power(std::int32_t base, const GiNaC::ex& exponent) {
+  if (small_integer(exponent)) {
+    const int k = GiNaC::ex_to<GiNaC::numeric>(exponent).to_int();
+    if (k == 1) return base;
+    if (k == 2) return emit(Op::square, base);
+    if (k == 3) return emit(Op::cube, base);
+    if (k == -1) return emit(Op::recip, base);
+    if (k == -2) return emit(Op::recip, emit(Op::square, base));
+    return emit(Op::powi, base, k);
+  }
   if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
     const auto& n = GiNaC::ex_to<GiNaC::numeric>(exponent);
-    // Integers beyond the int range (R^555555555551) go to the generic pow below: to_int would
-    // throw CLN's own exception, which is no kanedyn::Error (docs/reliability.md).
-    if (n.is_integer() && GiNaC::abs(n) <= GiNaC::numeric(1 << 30)) {
-      const int k = n.to_int();
-      if (k == 1) return base;
-      if (k == 2) return emit(Op::square, base);
-      if (k == 3) return emit(Op::cube, base);
-      if (k == -1) return emit(Op::recip, base);
-      if (k == -2) return emit(Op::recip, emit(Op::square, base));
-      return emit(Op::powi, base, k);
-    }
     if (n == GiNaC::numeric(1, 2)) return emit(Op::sqrt, base);
     if (n == GiNaC::numeric(-1, 2)) return emit(Op::rsqrt, base);
     if (n == GiNaC::numeric(3, 2)) return emit(Op::mul, base, emit(Op::sqrt, base));
   }
-  return emit(Op::pow, base, compile(exponent));
+  return emit(Op::pow, base, value(exponent));
 }
 
-std::uint64_t TapeBuilder::key(const GiNaC::ex& e) {
+TapeBuilder::SignedKey TapeBuilder::key(const GiNaC::ex& e) {
   if (auto it = keys_.find(e); it != keys_.end()) return it->second;
-  std::uint64_t k;
-  if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::constant>(e)) {
-    // What the tape holds of a number is its double (compile() checks that it is real).
-    const GiNaC::ex v = GiNaC::is_a<GiNaC::numeric>(e) ? e : e.evalf();
-    const double x = GiNaC::ex_to<GiNaC::numeric>(v).real().to_double();
-    k = combine(std::uint64_t(Kind::number), std::bit_cast<std::uint64_t>(x));
+  const auto value_key = [](SignedKey k) { return k.negative ? combine(tag(Kind::negated), k.key) : k.key; };
+  SignedKey k{{}, false};
+  if (is_number(e)) {
+    const double x = number_value(e);
+    k = {combine(tag(Kind::number), std::bit_cast<std::uint64_t>(std::abs(x))), std::signbit(x)};
   } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
-    const symbolic::Graph::Definition* d = graph_ ? graph_->find(e) : nullptr;
-    KANEDYN_THROW_UNLESS(d != nullptr, "symbol '", e, "' is neither an input nor an intermediate");
-    k = key(d->value);  // the tape inlines it; its name (numbered in creation order) plays no part
+    k = key(definition(e));  // the tape inlines it; its name (numbered in creation order) plays no part
+  } else if (GiNaC::is_a<GiNaC::add>(e)) {
+    // Oriented so that the first term (by key) is added.
+    const std::vector<GiNaC::ex> terms = ordered_operands(e);
+    k = {tag(Kind::add), key(terms.front()).negative};
+    for (const GiNaC::ex& t : terms) k.key = combine(combine(k.key, key(t).key), key(t).negative != k.negative);
+  } else if (GiNaC::is_a<GiNaC::mul>(e)) {
+    // A factor of -1 only turns the sign: -x is x, negative.
+    std::vector<Key> factors;
+    for (const GiNaC::ex& f : ordered_operands(e)) {
+      const SignedKey kf = key(f);
+      k.negative = k.negative != kf.negative;
+      if (!is_unit(f)) factors.push_back(kf.key);
+    }
+    k.key = factors.size() == 1 ? factors.front() : tag(Kind::mul);
+    if (factors.size() != 1)
+      for (const Key& f : factors) k.key = combine(k.key, f);
+  } else if (GiNaC::is_a<GiNaC::power>(e)) {
+    // (-x)^n is x^n, negative for odd n; another exponent needs the base's value.
+    const SignedKey base = key(e.op(0));
+    const Key exponent = value_key(key(e.op(1)));
+    if (small_integer(e.op(1)))
+      k = {combine(combine(tag(Kind::power), base.key), exponent), base.negative && odd(e.op(1))};
+    else k = {combine(combine(tag(Kind::power), value_key(base)), exponent), false};
   } else {
-    Kind kind = Kind::function;
-    if (GiNaC::is_a<GiNaC::add>(e)) kind = Kind::add;
-    else if (GiNaC::is_a<GiNaC::mul>(e)) kind = Kind::mul;
-    else if (GiNaC::is_a<GiNaC::power>(e)) kind = Kind::power;
-    KANEDYN_THROW_UNLESS(kind != Kind::function || GiNaC::is_a<GiNaC::function>(e), "no compiled form for expression ",
-                         e);
-    k = std::uint64_t(kind);
+    KANEDYN_THROW_UNLESS(GiNaC::is_a<GiNaC::function>(e), "no compiled form for expression ", e);
     // Function serials are given out in the order of registration at start-up, the same every run.
-    if (kind == Kind::function) k = combine(k, GiNaC::ex_to<GiNaC::function>(e).get_serial());
-    std::vector<std::uint64_t> operands;
-    for (std::size_t i = 0; i < e.nops(); ++i) operands.push_back(key(e.op(i)));
-    if (kind == Kind::add || kind == Kind::mul) std::sort(operands.begin(), operands.end());
-    for (std::uint64_t o : operands) k = combine(k, o);
+    k.key = combine(tag(Kind::function), GiNaC::ex_to<GiNaC::function>(e).get_serial());
+    for (std::size_t i = 0; i < e.nops(); ++i) k.key = combine(k.key, value_key(key(e.op(i))));
   }
   keys_.emplace(e, k);
   return k;
 }
 
+const GiNaC::ex& TapeBuilder::definition(const GiNaC::ex& symbol) const {
+  const symbolic::Graph::Definition* d = graph_ ? graph_->find(symbol) : nullptr;
+  KANEDYN_THROW_UNLESS(d != nullptr, "symbol '", symbol, "' is neither an input nor an intermediate");
+  return d->value;
+}
+
 std::vector<GiNaC::ex> TapeBuilder::ordered_operands(const GiNaC::ex& e) {
-  std::vector<std::pair<std::uint64_t, GiNaC::ex>> keyed;
+  std::vector<std::pair<Key, GiNaC::ex>> keyed;
   keyed.reserve(e.nops());
-  for (std::size_t i = 0; i < e.nops(); ++i) keyed.emplace_back(key(e.op(i)), e.op(i));
-  // Two distinct operands of one sum (or product) share a key only by a 64-bit collision.
-  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
-    const bool a_number = GiNaC::is_a<GiNaC::numeric>(a.second), b_number = GiNaC::is_a<GiNaC::numeric>(b.second);
+  for (std::size_t i = 0; i < e.nops(); ++i) keyed.emplace_back(key(e.op(i)).key, e.op(i));
+  // The operands of one sum (or product) have distinct magnitudes, hence distinct keys.
+  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+    const bool a_number = is_number(a.second), b_number = is_number(b.second);
     return a_number != b_number ? b_number : a.first < b.first;
   });
   std::vector<GiNaC::ex> out;
@@ -121,74 +176,54 @@ std::vector<GiNaC::ex> TapeBuilder::ordered_operands(const GiNaC::ex& e) {
   return out;
 }
 
-std::int32_t TapeBuilder::compile(const GiNaC::ex& e) {
-  if (auto it = memo_.find(e); it != memo_.end()) return it->second;
-  std::int32_t slot;
-  if (GiNaC::is_a<GiNaC::numeric>(e)) {
-    const auto& n = GiNaC::ex_to<GiNaC::numeric>(e);
-    KANEDYN_THROW_UNLESS(n.is_real(), "complex constant in a derived expression: ", e);
-    slot = constant(n.to_double());
-  } else if (GiNaC::is_a<GiNaC::constant>(e)) {
-    slot = constant(GiNaC::ex_to<GiNaC::numeric>(e.evalf()).to_double());
+std::int32_t TapeBuilder::value(const GiNaC::ex& e) {
+  if (is_number(e)) return constant(number_value(e));  // a negative number as it is, not negated
+  return key(e).negative ? negated(magnitude(e)) : magnitude(e);
+}
+
+std::int32_t TapeBuilder::magnitude(const GiNaC::ex& e) {
+  const Key k = key(e).key;
+  if (auto it = slots_.find(k); it != slots_.end()) return it->second;
+  std::int32_t slot = -1;
+  if (is_number(e)) {
+    slot = constant(std::abs(number_value(e)));
   } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
-    const symbolic::Graph::Definition* d = graph_ ? graph_->find(e) : nullptr;
-    KANEDYN_THROW_UNLESS(d != nullptr, "symbol '", e, "' is neither an input nor an intermediate");
-    slot = compile(d->value);
+    slot = magnitude(definition(e));
   } else if (GiNaC::is_a<GiNaC::add>(e)) {
-    // Terms with a negative numeric coefficient are subtracted rather than multiplied by -1.
-    slot = -1;
-    for (GiNaC::ex term : ordered_operands(e)) {
-      bool negative = false;
-      if (GiNaC::is_a<GiNaC::mul>(term)) {
-        GiNaC::ex c = term.op(term.nops() - 1);
-        if (GiNaC::is_a<GiNaC::numeric>(c) && GiNaC::ex_to<GiNaC::numeric>(c).is_negative()) {
-          negative = true;
-          term = -term;
-        }
-      } else if (GiNaC::is_a<GiNaC::numeric>(term) && GiNaC::ex_to<GiNaC::numeric>(term).is_negative()) {
-        negative = true;
-        term = -term;
-      }
-      std::int32_t t = compile(term);
-      if (slot < 0) slot = negative ? emit(Op::neg, t) : t;
-      else slot = emit(negative ? Op::sub : Op::add, slot, t);
+    // The terms in key order, each added or subtracted (the first is added: key()).
+    const bool negative = key(e).negative;
+    for (const GiNaC::ex& term : ordered_operands(e)) {
+      const std::int32_t t = magnitude(term);
+      slot = slot < 0 ? t : emit(key(term).negative != negative ? Op::sub : Op::add, slot, t);
     }
   } else if (GiNaC::is_a<GiNaC::mul>(e)) {
-    // Factors with negative exponents divide; a coefficient of -1 negates.
+    // Factors with negative exponents divide; the signs are the product's (key()).
     std::int32_t num = -1;
     std::int32_t den = -1;
-    bool negate = false;
-    for (GiNaC::ex f : ordered_operands(e)) {
-      if (GiNaC::is_a<GiNaC::numeric>(f) && f.is_equal(-1)) {
-        negate = !negate;
-        continue;
-      }
-      bool inverse = false;
-      if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
-          GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
-        inverse = true;
-        f = GiNaC::pow(f.op(0), -f.op(1));
-      }
-      std::int32_t t = compile(f);
+    for (const GiNaC::ex& f : ordered_operands(e)) {
+      if (is_unit(f)) continue;
+      const bool inverse = GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+                           GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative();
+      const std::int32_t t = magnitude(inverse ? GiNaC::pow(f.op(0), -f.op(1)) : f);
       std::int32_t& acc = inverse ? den : num;
       acc = acc < 0 ? t : emit(Op::mul, acc, t);
     }
     if (num < 0) num = den < 0 ? constant(1.0) : -1;
     if (num < 0) slot = emit(Op::recip, den);
     else slot = den < 0 ? num : emit(Op::div, num, den);
-    if (negate) slot = emit(Op::neg, slot);
   } else if (GiNaC::is_a<GiNaC::power>(e)) {
-    slot = power(compile(e.op(0)), e.op(1));
+    if (small_integer(e.op(1))) slot = power(magnitude(e.op(0)), e.op(1));
+    else slot = power(value(e.op(0)), e.op(1));
   } else if (GiNaC::is_a<GiNaC::function>(e)) {
     const unsigned serial = GiNaC::ex_to<GiNaC::function>(e).get_serial();
-    const std::int32_t x = compile(e.op(0));
+    const std::int32_t x = value(e.op(0));
     if (serial == GiNaC::sin_SERIAL::serial) slot = emit(Op::sin, x);
     else if (serial == GiNaC::cos_SERIAL::serial) slot = emit(Op::cos, x);
     else if (serial == GiNaC::tan_SERIAL::serial) slot = emit(Op::tan, x);
     else if (serial == GiNaC::asin_SERIAL::serial) slot = emit(Op::asin, x);
     else if (serial == GiNaC::acos_SERIAL::serial) slot = emit(Op::acos, x);
     else if (serial == GiNaC::atan_SERIAL::serial) slot = emit(Op::atan, x);
-    else if (serial == GiNaC::atan2_SERIAL::serial) slot = emit(Op::atan2, x, compile(e.op(1)));
+    else if (serial == GiNaC::atan2_SERIAL::serial) slot = emit(Op::atan2, x, value(e.op(1)));
     else if (serial == GiNaC::sinh_SERIAL::serial) slot = emit(Op::sinh, x);
     else if (serial == GiNaC::cosh_SERIAL::serial) slot = emit(Op::cosh, x);
     else if (serial == GiNaC::tanh_SERIAL::serial) slot = emit(Op::tanh, x);
@@ -199,7 +234,7 @@ std::int32_t TapeBuilder::compile(const GiNaC::ex& e) {
   } else {
     KANEDYN_THROW_UNLESS(false, "no compiled form for expression ", e);
   }
-  memo_.emplace(e, slot);
+  slots_.emplace(k, slot);
   return slot;
 }
 

@@ -7,8 +7,9 @@ import time
 import numpy as np
 import pytest
 
-# Newton stops at max |f| < 1e-13 from different starting points (the previous point against the
-# file's state), so the two paths agree to the solve's sensitivity times that: 1e-10 leaves room.
+# Newton stops at max |f| < 1e-13 from different starting points (the previous point of the batch
+# against the file's state), so the two paths agree to the solve's sensitivity times that: 1e-10
+# leaves room.
 AGREE = 1e-10
 
 
@@ -31,6 +32,17 @@ def test_batch_does_not_depend_on_thread_count(fourbar):
     # A parameter leaves the configuration alone: the same floating-point operations, bit for bit.
     np.testing.assert_array_equal(one["speeds_after"], two["speeds_after"])
     assert one["speeds_after"].shape == (5000, 4) and one["impulses"].shape == (5000, 1)
+
+
+def test_batch_of_coordinates_does_not_depend_on_thread_count(fourbar):
+    # q1 moves the solved coordinates: every point ends the same Newton iterations from the same
+    # start, however the points are shared out (threads of at least 1024 points each).
+    q1 = np.linspace(0.0, 1.2, 5000)
+    one = fourbar.impulse_batch(q1=q1, threads=1)
+    for threads in (2, 3, 4):
+        other = fourbar.impulse_batch(q1=q1, threads=threads)
+        for key in ("q", "speeds_after", "impulses", "kinetic_energy"):
+            np.testing.assert_array_equal(one[key], other[key], err_msg=f"{key}, {threads} threads")
 
 
 def test_batch_error_names_the_point(fourbar):

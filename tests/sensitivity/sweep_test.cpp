@@ -50,9 +50,15 @@ TEST(Sweep, FourBarIsSmoothAndPassesThroughTheNotesPoint) {
   // Every point satisfies the linkage constraints (Newton's tolerance).
   for (Eigen::Index i = 0; i < r.values.size(); ++i)
     EXPECT_NEAR(r.q(i, 1) * r.q(i, 1) + r.q(i, 2) * r.q(i, 2), 2.5 * 2.5, 1e-12);
-  // One thread walks the grid from one end; two threads reach the second chunk by continuation.
-  const auto one = sensitivity::sweep(s.system, s.problem, s.tangents, s.state, q1, range, 1, false);
-  EXPECT_LT((one.u_after - r.u_after).cwiseAbs().maxCoeff(), 1e-10);
+  // Each point ends the same sequence of Newton solves however the threads share the grid: the
+  // same numbers, bit for bit.
+  for (const std::size_t threads : {1, 3}) {
+    const auto other = sensitivity::sweep(s.system, s.problem, s.tangents, s.state, q1, range, threads, true);
+    EXPECT_EQ(other.q, r.q) << threads << " threads";
+    EXPECT_EQ(other.u_after, r.u_after) << threads << " threads";
+    EXPECT_EQ(other.impulses, r.impulses) << threads << " threads";
+    EXPECT_EQ(other.d_u_after, r.d_u_after) << threads << " threads";
+  }
 }
 
 TEST(Sweep, FourBarStrikerPositionDoesNotEnterTheImpulse) {

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 namespace kanedyn::compile {
@@ -54,28 +55,54 @@ class TapeBuilder {
     return {tape.num_inputs_, tape.code_, tape.first_code_slot_, tape.initial_slots_, tape.outputs_};
   }
 
+  // A 128-bit hash of an expression's structure (TapeBuilder::key).
+  struct Key {
+    std::uint64_t hi = 0, lo = 0;
+    friend bool operator==(const Key&, const Key&) = default;
+    friend auto operator<=>(const Key&, const Key&) = default;
+  };
+
  private:
-  std::int32_t compile(const GiNaC::ex& e);
+  // The tape's operations must not follow GiNaC's order: GiNaC sorts the operands of a sum or a
+  // product by hash values seeded with the address of a type_info name (ginac/hash_seed.h), which
+  // moves from run to run with address randomization, and a floating-point sum depends on its
+  // order. GiNaC also turns the sign of a sum raised to an integer power by the sign of the sum's
+  // first term in that order: (a - b)^3 in one run is -(b - a)^3 in the next. So every node has a
+  // canonical magnitude and a sign (its value is the magnitude or minus it): a sum is oriented so
+  // that its first term by key is added, a product's sign is its factors'. The tape computes each
+  // magnitude once (one slot per key, whatever the form GiNaC gave it), subtracts a negative term,
+  // and negates only where a value is used whole.
+  struct SignedKey {
+    Key key;  // the magnitude's
+    bool negative;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const { return static_cast<std::size_t>(k.hi); }
+  };
+  // The key of e's magnitude, made from what does not move: an input's position, a number's value,
+  // a function's serial, and the keys of the operands (of the definition, for a Graph
+  // intermediate), a sum's and a product's in sorted order; and e's sign. Distinct magnitudes
+  // share a key with a probability of about n^2 / 2^129 for n nodes.
+  SignedKey key(const GiNaC::ex& e);
+  // A sum's or a product's operands sorted by key (the number, if any, last as in GiNaC).
+  std::vector<GiNaC::ex> ordered_operands(const GiNaC::ex& e);
+  const GiNaC::ex& definition(const GiNaC::ex& symbol) const;
+  // The slot of e's magnitude, emitted on first use; of its value.
+  std::int32_t magnitude(const GiNaC::ex& e);
+  std::int32_t value(const GiNaC::ex& e);
+  std::int32_t negated(std::int32_t slot);
   std::int32_t constant(double value);
   std::int32_t emit(Op op, std::int32_t a, std::int32_t b = 0);
   std::int32_t power(std::int32_t base, const GiNaC::ex& exponent);
-  // The tape's operation order must not follow GiNaC's: GiNaC orders the operands of a sum or a
-  // product by hash values seeded with the address of a type_info name (hash_seed.h), which moves
-  // from run to run with address randomization, and floating-point sums depend on their order.
-  // key(e) is a 64-bit hash of e's structure built from what does not move: the input's position,
-  // a number's value, a function's serial, and the keys of the operands (of an intermediate's
-  // definition for a Graph symbol), a sum's and a product's taken in sorted order.
-  std::uint64_t key(const GiNaC::ex& e);
-  // A sum's or a product's operands sorted by key (the numeric one, if any, last as in GiNaC).
-  std::vector<GiNaC::ex> ordered_operands(const GiNaC::ex& e);
 
   const symbolic::Graph* graph_;
   std::size_t num_inputs_;
-  GiNaC::exhashmap<std::int32_t> memo_;
-  GiNaC::exhashmap<std::uint64_t> keys_;  // key(e), by subexpression
+  GiNaC::exhashmap<SignedKey> keys_;                      // key(e), by subexpression
+  std::unordered_map<Key, std::int32_t, KeyHash> slots_;  // magnitude(e), by key
+  std::unordered_map<std::int32_t, std::int32_t> negated_;
+  std::unordered_map<std::uint64_t, std::int32_t> constant_slots_;  // by the value's bits
   std::vector<double> constants_;
   std::vector<Instruction> code_;
-  std::vector<GiNaC::ex> outputs_;
   std::vector<std::int32_t> output_slots_;
   // Slots are numbered provisionally (inputs, then constants and code interleaved by a tag) and
   // renumbered in build(): constants first, so code slots are contiguous.
