@@ -35,7 +35,9 @@ bool can_disable_randomization() { return run_command("setarch -R true 2>&1").st
 void expect_same_every_run(const std::string& args) {
   const std::string first = output("", args);
   for (int i = 1; i < kRuns; ++i) EXPECT_EQ(output("", args), first) << "run " << i << " of " << args;
-  if (can_disable_randomization()) EXPECT_EQ(output("setarch -R ", args), first) << "setarch -R " << args;
+  if (can_disable_randomization()) {
+    EXPECT_EQ(output("setarch -R ", args), first) << "setarch -R " << args;
+  }
 }
 
 TEST(Reproducible, FourBarImpulseJson) { expect_same_every_run("impulse " + kExamples + "fourbar.yaml --json"); }
