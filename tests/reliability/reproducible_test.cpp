@@ -48,7 +48,8 @@ TEST(Reproducible, SpinningBodySimulateJson) {
 
 TEST(Reproducible, SweepDoesNotDependOnTheThreads) {
   // q1 moves the four-bar's solved coordinates: each point ends a Newton iteration whose start
-  // must not depend on where the threads' chunks begin.
+  // must not depend on where the threads' chunks begin. The table has 10 digits; the numbers are
+  // compared bit for bit in tests/sensitivity/sweep_test.cpp and tests/python/test_batch.py.
   const std::string args = "sweep " + kExamples + "fourbar.yaml --vary q1=0:1.2:241 --derivatives --threads ";
   const std::string one = output("", args + "1");
   EXPECT_EQ(output("", args + "2"), one);
