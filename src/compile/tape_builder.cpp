@@ -160,17 +160,25 @@ const GiNaC::ex& TapeBuilder::definition(const GiNaC::ex& symbol) const {
 }
 
 std::vector<GiNaC::ex> TapeBuilder::ordered_operands(const GiNaC::ex& e) {
-  std::vector<std::pair<Key, GiNaC::ex>> keyed;
+  struct Keyed {
+    bool number;
+    SignedKey key;
+    GiNaC::ex operand;
+  };
+  std::vector<Keyed> keyed;
   keyed.reserve(e.nops());
-  for (std::size_t i = 0; i < e.nops(); ++i) keyed.emplace_back(key(e.op(i)).key, e.op(i));
-  // The operands of one sum (or product) have distinct magnitudes, hence distinct keys.
-  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
-    const bool a_number = is_number(a.second), b_number = is_number(b.second);
-    return a_number != b_number ? b_number : a.first < b.first;
+  for (std::size_t i = 0; i < e.nops(); ++i) keyed.push_back({is_number(e.op(i)), key(e.op(i)), e.op(i)});
+  // Distinct operands share a key where they are equal in value: two intermediates of one
+  // definition, x y and x' y with x' = x. The sign then decides (+t before -t), and operands alike
+  // in key and sign are interchangeable: the same slot.
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+    if (a.number != b.number) return b.number;
+    if (a.key.key != b.key.key) return a.key.key < b.key.key;
+    return a.key.negative < b.key.negative;
   });
   std::vector<GiNaC::ex> out;
   out.reserve(keyed.size());
-  for (auto& [k, o] : keyed) out.push_back(std::move(o));
+  for (Keyed& k : keyed) out.push_back(std::move(k.operand));
   return out;
 }
 

@@ -5,8 +5,11 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <cstdint>
 #include <iomanip>
 #include <sstream>
+#include <unordered_map>
+#include <vector>
 
 namespace kanedyn::kane::detail {
 
@@ -177,9 +180,34 @@ void Deriver::inverted_speed_definitions() {
   }
 }
 
-// The inverse of Y (u = Y q' + Z): by entries when Y is diagonal, else symbolically and whole (one
-// inverse per independent block gives entries that `kanedyn equations` then simplifies several
-// times slower: docs/performance.md, "Figures behind choices in the code").
+namespace {
+// The determinant of the rows rows[k..] of Y and the columns in `columns` (a bit mask, as many
+// as those rows), expanded along row rows[k]; the minors of one set of rows are memoized by their
+// columns. Zero entries and minors are skipped, so that a block-sparse Y costs its blocks.
+ex minor(const GiNaC::matrix& Y, const std::vector<std::size_t>& rows, std::size_t k, std::uint64_t columns,
+         std::unordered_map<std::uint64_t, ex>& memo) {
+  if (k == rows.size()) return 1;
+  if (auto it = memo.find(columns); it != memo.end()) return it->second;
+  ex sum = 0;
+  int sign = 1;
+  for (std::size_t j = 0; j < Y.cols(); ++j) {
+    if (!(columns >> j & 1)) continue;
+    if (!Y(rows[k], j).is_zero()) {
+      const ex m = minor(Y, rows, k + 1, columns & ~(std::uint64_t{1} << j), memo);
+      if (!m.is_zero()) sum += sign * Y(rows[k], j) * m;
+    }
+    sign = -sign;
+  }
+  return memo.emplace(columns, sum).first->second;
+}
+}  // namespace
+
+// The inverse of Y (u = Y q' + Z): by entries when Y is diagonal, else as adj(Y) / det(Y) by
+// cofactors. GiNaC's inverse (every algorithm of matrix::solve) simplifies with normal(), whose
+// result takes different forms from run to run (the order of its variables follows hashes of
+// addresses: docs/reliability.md), e.g. a denominator factored in one run and expanded in the
+// next, and the kinematical equations' numbers followed. The cofactors are sums of products of
+// Y's entries, the same expressions every run.
 GiNaC::matrix Deriver::inverse(const GiNaC::matrix& Y) {
   const std::size_t n = Y.rows();
   const Location speeds{d_.file, d_.speed_definitions[0].where.line, 0};
@@ -198,12 +226,26 @@ GiNaC::matrix Deriver::inverse(const GiNaC::matrix& Y) {
     }
     return Y_inv;
   }
-  // Symbolic inverse on the inlined expressions (motion variables over composed rotations).
-  GiNaC::matrix Yi(n, n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) Yi(i, j) = g_.inline_all(Y(i, j));
-  if (Yi.determinant().normal().is_zero()) throw Error(speeds, singular);
-  return Yi.inverse();
+  if (n > 63) throw Error(speeds, "more than 63 speed definitions mixing coordinate rates");
+  const std::uint64_t all = (std::uint64_t{1} << n) - 1;
+  std::vector<std::size_t> rows(n);
+  for (std::size_t i = 0; i < n; ++i) rows[i] = i;
+  std::unordered_map<std::uint64_t, ex> memo;
+  const ex det = minor(Y, rows, 0, all, memo);
+  // Zero as a function of the coordinates (normal() decides that alike in every run).
+  if (g_.inline_all(det).normal().is_zero()) throw Error(speeds, singular);
+  const ex named = name(det, "detY");
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<std::size_t> others;
+    for (std::size_t r = 0; r < n; ++r)
+      if (r != i) others.push_back(r);
+    memo.clear();
+    for (std::size_t j = 0; j < n; ++j) {
+      const ex m = minor(Y, others, 0, all & ~(std::uint64_t{1} << j), memo);
+      if (!m.is_zero()) Y_inv(j, i) = ((i + j) % 2 ? -m : m) / named;
+    }
+  }
+  return Y_inv;
 }
 
 }  // namespace kanedyn::kane::detail
