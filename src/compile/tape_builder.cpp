@@ -121,14 +121,26 @@ TapeBuilder::SignedKey TapeBuilder::key(const GiNaC::ex& e) {
   } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
     k = key(definition(e));  // the tape inlines it; its name (numbered in creation order) plays no part
   } else if (GiNaC::is_a<GiNaC::add>(e)) {
-    // Oriented so that the first term (by key) is added.
-    const std::vector<GiNaC::ex> terms = ordered_operands(e);
-    k = {tag(Kind::add), key(terms.front()).negative};
-    for (const GiNaC::ex& t : terms) k.key = combine(combine(k.key, key(t).key), key(t).negative != k.negative);
+    // Oriented by the first key (in order) whose terms do not cancel: terms alike in key are alike
+    // in value, so that the magnitude of -e is e's, whatever GiNaC's order. Where every key cancels
+    // (x - x' with x' = x), either orientation gives the same key and the value 0.
+    k = {tag(Kind::add), false};
+    const std::vector<GiNaC::ex> by_key = ordered_operands(e, false);
+    for (std::size_t i = 0, j = 0; i < by_key.size(); i = j) {
+      int net = 0;
+      for (j = i; j < by_key.size() && key(by_key[j]).key == key(by_key[i]).key; ++j)
+        net += key(by_key[j]).negative ? -1 : 1;
+      if (net != 0) {
+        k.negative = net < 0;
+        break;
+      }
+    }
+    for (const GiNaC::ex& t : ordered_operands(e, k.negative))
+      k.key = combine(combine(k.key, key(t).key), key(t).negative != k.negative);
   } else if (GiNaC::is_a<GiNaC::mul>(e)) {
     // A factor of -1 only turns the sign: -x is x, negative.
     std::vector<Key> factors;
-    for (const GiNaC::ex& f : ordered_operands(e)) {
+    for (const GiNaC::ex& f : ordered_operands(e, false)) {
       const SignedKey kf = key(f);
       k.negative = k.negative != kf.negative;
       if (!is_unit(f)) factors.push_back(kf.key);
@@ -159,7 +171,7 @@ const GiNaC::ex& TapeBuilder::definition(const GiNaC::ex& symbol) const {
   return d->value;
 }
 
-std::vector<GiNaC::ex> TapeBuilder::ordered_operands(const GiNaC::ex& e) {
+std::vector<GiNaC::ex> TapeBuilder::ordered_operands(const GiNaC::ex& e, bool flip) {
   struct Keyed {
     bool number;
     SignedKey key;
@@ -169,12 +181,12 @@ std::vector<GiNaC::ex> TapeBuilder::ordered_operands(const GiNaC::ex& e) {
   keyed.reserve(e.nops());
   for (std::size_t i = 0; i < e.nops(); ++i) keyed.push_back({is_number(e.op(i)), key(e.op(i)), e.op(i)});
   // Distinct operands share a key where they are equal in value: two intermediates of one
-  // definition, x y and x' y with x' = x. The sign then decides (+t before -t), and operands alike
-  // in key and sign are interchangeable: the same slot.
-  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+  // definition, x y and x' y with x' = x. The sign (relative to `flip`) orders them then, and
+  // operands alike in key and sign are interchangeable: the same slot.
+  std::sort(keyed.begin(), keyed.end(), [flip](const Keyed& a, const Keyed& b) {
     if (a.number != b.number) return b.number;
     if (a.key.key != b.key.key) return a.key.key < b.key.key;
-    return a.key.negative < b.key.negative;
+    return (a.key.negative != flip) < (b.key.negative != flip);
   });
   std::vector<GiNaC::ex> out;
   out.reserve(keyed.size());
@@ -198,7 +210,7 @@ std::int32_t TapeBuilder::magnitude(const GiNaC::ex& e) {
   } else if (GiNaC::is_a<GiNaC::add>(e)) {
     // The terms in key order, each added or subtracted (the first is added: key()).
     const bool negative = key(e).negative;
-    for (const GiNaC::ex& term : ordered_operands(e)) {
+    for (const GiNaC::ex& term : ordered_operands(e, negative)) {
       const std::int32_t t = magnitude(term);
       slot = slot < 0 ? t : emit(key(term).negative != negative ? Op::sub : Op::add, slot, t);
     }
@@ -206,7 +218,7 @@ std::int32_t TapeBuilder::magnitude(const GiNaC::ex& e) {
     // Factors with negative exponents divide; the signs are the product's (key()).
     std::int32_t num = -1;
     std::int32_t den = -1;
-    for (const GiNaC::ex& f : ordered_operands(e)) {
+    for (const GiNaC::ex& f : ordered_operands(e, false)) {
       if (is_unit(f)) continue;
       const bool inverse = GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
                            GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative();

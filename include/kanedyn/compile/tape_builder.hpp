@@ -68,8 +68,8 @@ class TapeBuilder {
   // moves from run to run with address randomization, and a floating-point sum depends on its
   // order. GiNaC also turns the sign of a sum raised to an integer power by the sign of the sum's
   // first term in that order: (a - b)^3 in one run is -(b - a)^3 in the next. So every node has a
-  // canonical magnitude and a sign (its value is the magnitude or minus it): a sum is oriented so
-  // that its first term by key is added, a product's sign is its factors'. The tape computes each
+  // canonical magnitude and a sign (its value is the magnitude or minus it): a sum is oriented by
+  // the first key (in order) whose terms do not cancel, a product's sign is its factors'. The tape computes each
   // magnitude once (one slot per key, whatever the form GiNaC gave it), subtracts a negative term,
   // and negates only where a value is used whole.
   struct SignedKey {
@@ -84,8 +84,9 @@ class TapeBuilder {
   // intermediate), a sum's and a product's in sorted order; and e's sign. Distinct magnitudes
   // share a key with a probability of about n^2 / 2^129 for n nodes.
   SignedKey key(const GiNaC::ex& e);
-  // A sum's or a product's operands sorted by key (the number, if any, last as in GiNaC).
-  std::vector<GiNaC::ex> ordered_operands(const GiNaC::ex& e);
+  // A sum's or a product's operands sorted by key (the number, if any, last as in GiNaC), then
+  // positive before negative (with the signs turned if `flip`: a sum's orientation).
+  std::vector<GiNaC::ex> ordered_operands(const GiNaC::ex& e, bool flip);
   const GiNaC::ex& definition(const GiNaC::ex& symbol) const;
   // The slot of e's magnitude, emitted on first use; of its value.
   std::int32_t magnitude(const GiNaC::ex& e);
