@@ -10,12 +10,12 @@ namespace kanedyn::testing_support {
 
 struct CliRun {
   int status;       // exit status; -1 if the program did not exit normally (a crash)
-  std::string out;  // standard output and standard error, merged
+  std::string out;  // its standard output (merged with the standard error by run_shell and run_cli)
 };
 
-// Runs `command` with /bin/sh; its exit status and merged output ("2>&1" is appended).
-inline CliRun run_shell(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+// Runs a shell command line as it is: its exit status and standard output.
+inline CliRun run_command(const std::string& cmd) {
+  FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
   while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
@@ -23,6 +23,10 @@ inline CliRun run_shell(const std::string& command) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+// Runs `command` with /bin/sh; its exit status and merged output ("2>&1" is appended).
+inline CliRun run_shell(const std::string& command) { return run_command(command + " 2>&1"); }
+
+// kanedyn ARGS, standard output and standard error merged.
 inline CliRun run_cli(const std::string& args) { return run_shell(std::string(KANEDYN_CLI) + " " + args); }
 
 }  // namespace kanedyn::testing_support
