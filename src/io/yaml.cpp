@@ -94,6 +94,16 @@ void require_input_text(const std::string& text, const std::string& file, const 
                                           " MiB (is it a model file? split large data out of it)");
   if (text.find('\0') != std::string::npos)
     throw Error(Location{file, 1, 1}, what + " contains NUL bytes: it is not a text file");
+  // yaml-cpp keeps about 500 bytes per node: a 15 MB flow list of 7.5 million items took 2 GB
+  // before the reader saw it. Every node but a document's first needs a comma, a line break or a
+  // bracket, so their count bounds the nodes; a 300-link chain's file has a few thousand.
+  const auto items = static_cast<std::size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return c == ',' || c == '\n' || c == '[' || c == '{'; }));
+  if (items > kMaxInputItems)
+    throw Error(Location{file, 1, 1}, what + " has " + std::to_string(items) +
+                                          " YAML items (commas, brackets and lines), beyond the limit of " +
+                                          std::to_string(kMaxInputItems) +
+                                          " (about 100 MB once parsed): is it a model file?");
 }
 
 std::string comma_hint(const std::string& piece) {

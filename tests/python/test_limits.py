@@ -63,3 +63,13 @@ def test_loads_meets_the_file_size_limit():
     assert (info.value.file, info.value.line) == ("big.yaml", 1)
     with pytest.raises(kanedyn.KanedynError, match="contains NUL bytes"):
         kanedyn.loads("kanedyn: 1\n\0", "nul.yaml")
+
+
+def test_a_huge_flow_list_is_refused_before_parsing():
+    # The reproducer's 15 MB `description:` flow list (under the 16 MiB limit) took 2 GB inside
+    # yaml-cpp and died with "internal error: std::bad_alloc"; 300 000 items are refused at once.
+    text = "kanedyn: 1\ndescription: [" + "1," * 300_000 + "1]\n"
+    with pytest.raises(kanedyn.KanedynError) as info:
+        kanedyn.loads(text, "list.yaml")
+    assert info.value.message.startswith("the input has 300003 YAML items (commas, brackets and lines), beyond the "
+                                         "limit of 200000")

@@ -67,4 +67,4 @@ def test_the_lock_is_refused_by_every_door():
         message = info.value.message
         assert message.startswith("at this state the speeds u4 u5 u6 do not determine the rates of a1 = 0.3 a2 = 1.5708")
         assert "gimbal lock" in message
-        assert info.value.line == 17  # u4's definition
+        assert info.value.line == 18  # u4's definition

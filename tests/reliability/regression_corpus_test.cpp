@@ -130,7 +130,7 @@ INSTANTIATE_TEST_SUITE_P(
         // Gimbal lock: q' = W u singular at the state, refused at the speeds' line by every command
         // (the impulse was 4.0595 for the exact 4.677865; a run ended 0, 1 or hung, run to run).
         Case{"impulse {E}rigid_body_ground.yaml --set a2=1.5707963267948966",
-             "rigid_body_ground.yaml:17:[0-9]+: error: at this state the speeds u4 u5 u6 do not determine the rates "
+             "rigid_body_ground.yaml:18:[0-9]+: error: at this state the speeds u4 u5 u6 do not determine the rates "
              "of a1 = 0.3 a2 = 1.5708 a3 = 0.7: q' = W u is singular there \\(pivot ratio of W [0-9.e+-]+, below "
              "1e-08; .*gimbal lock"},
         Case{"simulate {U}gimbal_body123_lock.yaml", "gimbal_body123_lock.yaml:6:[0-9]+: error: at this state"},

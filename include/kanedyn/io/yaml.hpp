@@ -18,11 +18,15 @@ namespace kanedyn::io {
 // Input files larger than this are refused before parsing (docs/reliability.md): model and
 // scenario files are a few kilobytes; the limit keeps /dev/zero or a FIFO from filling the memory.
 inline constexpr std::size_t kMaxInputFileBytes = std::size_t{16} << 20;
+// And at most this many YAML items (commas, brackets and line breaks bound the nodes yaml-cpp
+// makes, about 500 bytes each).
+inline constexpr std::size_t kMaxInputItems = 200000;
 
 // The whole text of an input file, at most kMaxInputFileBytes; `what` names it in errors.
 std::string read_text_file(const std::string& path, const std::string& what);
 
-// Throws kanedyn::Error at `file`:1:1 when `text` is over kMaxInputFileBytes or has a NUL byte:
+// Throws kanedyn::Error at `file`:1:1 when `text` is over kMaxInputFileBytes or kMaxInputItems or
+// has a NUL byte:
 // for files (read_text_file) and for text from a program (kanedyn.loads, load_*_from_string).
 void require_input_text(const std::string& text, const std::string& file, const std::string& what);
 
