@@ -88,16 +88,30 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   char chunk[1 << 16];
   while (text.size() <= kMaxInputFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
     text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  require_input_text(text, path, what);
+  return text;
+}
+
+void require_input_text(const std::string& text, const std::string& file, const std::string& what) {
   if (text.size() > kMaxInputFileBytes)
-    throw Error(Location{path, 1, 1}, what + " is larger than the limit of " +
+    throw Error(Location{file, 1, 1}, what + " is larger than the limit of " +
                                           std::to_string(kMaxInputFileBytes >> 20) +
                                           " MiB (is it a model file? split large data out of it)");
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw Error(Location{path, 1, 1}, what + " is empty" + (text.empty() ? "" : " (blank lines only)") +
                                           ", expected a YAML mapping of sections");
   if (text.find('\0') != std::string::npos)
-    throw Error(Location{path, 1, 1}, what + " contains NUL bytes: it is not a text file");
-  return text;
+    throw Error(Location{file, 1, 1}, what + " contains NUL bytes: it is not a text file");
+  // yaml-cpp keeps about 500 bytes per node: a 15 MB flow list of 7.5 million items took 2 GB
+  // before the reader saw it. Every node but a document's first needs a comma, a line break or a
+  // bracket, so their count bounds the nodes; a 300-link chain's file has a few thousand.
+  const auto items = static_cast<std::size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return c == ',' || c == '\n' || c == '[' || c == '{'; }));
+  if (items > kMaxInputItems)
+    throw Error(Location{file, 1, 1}, what + " has " + std::to_string(items) +
+                                          " YAML items (commas, brackets and lines), beyond the limit of " +
+                                          std::to_string(kMaxInputItems) +
+                                          " (about 100 MB once parsed): is it a model file?");
 }
 
 std::string comma_hint(const std::string& piece) {
@@ -191,6 +205,7 @@ void reject_duplicate_keys(const YAML::Node& root, const std::string& file) {
 
 void read_document(const std::string& text, const std::string& file,
                    const std::function<void(const YAML::Node& root)>& read) {
+  require_input_text(text, file, "the input");  // a file's text was checked as it was read; a string's here
   const YAML::Node root = parse_yaml(text, file);
   try {
     read(root);
