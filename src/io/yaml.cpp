@@ -89,6 +89,9 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   while (text.size() <= kMaxInputFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
     text.append(chunk, static_cast<std::size_t>(in.gcount()));
   require_input_text(text, path, what);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw Error(Location{path, 1, 1}, what + " is empty" + (text.empty() ? "" : " (blank lines only)") +
+                                          ", expected a YAML mapping of sections");
   return text;
 }
 
@@ -97,9 +100,6 @@ void require_input_text(const std::string& text, const std::string& file, const 
     throw Error(Location{file, 1, 1}, what + " is larger than the limit of " +
                                           std::to_string(kMaxInputFileBytes >> 20) +
                                           " MiB (is it a model file? split large data out of it)");
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-    throw Error(Location{path, 1, 1}, what + " is empty" + (text.empty() ? "" : " (blank lines only)") +
-                                          ", expected a YAML mapping of sections");
   if (text.find('\0') != std::string::npos)
     throw Error(Location{file, 1, 1}, what + " contains NUL bytes: it is not a text file");
   // yaml-cpp keeps about 500 bytes per node: a 15 MB flow list of 7.5 million items took 2 GB
